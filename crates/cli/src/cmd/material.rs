@@ -1,0 +1,111 @@
+//! `smact material`: list the built-in materials, show one, or export it as a
+//! TOML file that can be edited and loaded back (`--material FILE`).
+
+use anyhow::Result;
+use smact::fiber::{FiberModel, Material, PRESET_NAMES, ThermalModel};
+
+use super::common::load_material;
+use crate::output::{Report, Table, Value, write_atomic};
+
+/// Subcommands of `smact material`.
+#[derive(Debug, clap::Subcommand)]
+pub enum Command {
+    /// List the built-in material presets.
+    List,
+    /// Show a material (a preset name or a TOML file).
+    Show(ShowArgs),
+}
+
+/// Arguments of `smact material show`.
+#[derive(Debug, clap::Args)]
+pub struct ShowArgs {
+    /// Preset name or TOML file.
+    #[arg(default_value = "thesis-niti")]
+    pub material: String,
+    /// Output format: `toml` prints a file that loads back as a custom material.
+    #[arg(long, value_enum, default_value_t = ShowFormat::Table)]
+    pub format: ShowFormat,
+    /// Write to this file instead of standard output.
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<std::path::PathBuf>,
+}
+
+/// Formats of `smact material show`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ShowFormat {
+    /// Aligned text with derived constants.
+    Table,
+    /// An editable material file.
+    Toml,
+    /// JSON.
+    Json,
+    /// CSV (key, value).
+    Csv,
+}
+
+/// Runs `smact material`.
+pub fn run(cmd: &Command) -> Result<()> {
+    match cmd {
+        Command::List => {
+            let mut r = Report::new("Built-in materials");
+            let mut t = Table::new("materials", &["name", "diameter_mm", "thermal_c_c_per_a2s", "thermal_a_per_s"]);
+            for name in PRESET_NAMES {
+                let m = Material::preset(name)?;
+                let th = ThermalModel::from_material(&m);
+                t.push(vec![Value::from(*name), m.diameter_mm.into(), th.c.into(), th.a.into()]);
+            }
+            r.tables.push(t);
+            print!("{}", r.render(crate::output::Format::Table)?);
+            Ok(())
+        }
+        Command::Show(a) => {
+            let m = load_material(&a.material)?;
+            let text = match a.format {
+                ShowFormat::Toml => format!(
+                    "# smact material file: edit and load back with --material FILE.\n\
+                     # Units are in the key names (c = degC, mpa = MPa, mm = millimetre).\n{}",
+                    m.to_toml_string()
+                ),
+                ShowFormat::Table => describe(&m)?.render(crate::output::Format::Table)?,
+                ShowFormat::Json => describe(&m)?.render(crate::output::Format::Json)?,
+                ShowFormat::Csv => describe(&m)?.render(crate::output::Format::Csv)?,
+            };
+            match &a.out {
+                Some(p) => write_atomic(p, text.as_bytes()),
+                None => {
+                    print!("{text}");
+                    Ok(())
+                }
+            }
+        }
+    }
+}
+
+/// A material with its derived constants, as a report.
+pub fn describe(m: &Material) -> Result<Report> {
+    let model = FiberModel::new(m)?;
+    let (c_phys, a_phys) = ThermalModel::physical_constants(m);
+    let mut r = Report::new(format!("Material {}", m.name));
+    let toml_value: toml::Value = toml::from_str(&m.to_toml_string())?;
+    if let toml::Value::Table(t) = toml_value {
+        for (k, v) in t {
+            let val = match v {
+                toml::Value::Float(f) => Value::Num(f),
+                toml::Value::Integer(i) => Value::Int(i),
+                other => Value::Text(other.to_string().trim_matches('"').to_string()),
+            };
+            r.summary.push((k, val));
+        }
+    }
+    r.kv("derived_area_mm2", model.area_mm2)
+        .kv("derived_thermal_c_used_c_per_a2s", model.thermal.c)
+        .kv("derived_thermal_a_used_per_s", model.thermal.a)
+        .kv("derived_thermal_c_physical_c_per_a2s", c_phys)
+        .kv("derived_thermal_a_physical_per_s", a_phys)
+        .kv("derived_time_constant_s", model.thermal.time_constant_s())
+        .kv("derived_t0_cooling_c", model.phase.t0_cool_c)
+        .kv("derived_k_cooling_per_c", model.phase.k_cool)
+        .kv("derived_t0_heating_c", model.phase.t0_heat_c)
+        .kv("derived_k_heating_per_c", model.phase.k_heat);
+    Ok(r)
+}

@@ -1,0 +1,12 @@
+//! One module per subcommand. Each exposes its clap arguments and a `run`.
+
+pub mod actuator;
+pub mod bend;
+pub mod common;
+pub mod compare;
+pub mod design;
+pub mod fiber;
+pub mod main_job;
+pub mod material;
+pub mod reproduce;
+pub mod simulate;

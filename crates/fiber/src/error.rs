@@ -1,0 +1,49 @@
+//! Errors of the fiber model: one enum, carrying the numbers of the failure.
+
+use thiserror::Error;
+
+/// Everything that can go wrong when building or using a fiber model.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum FiberError {
+    /// A material or fiber parameter is outside its allowed range.
+    #[error("{field} = {value} is invalid: {allowed}")]
+    InvalidParameter {
+        /// Name of the field, as written in a material file (`af_c`, `ep_mpa`, ...).
+        field: String,
+        /// The offending value.
+        value: f64,
+        /// What is allowed, in words ("must be above As (97 C)").
+        allowed: String,
+    },
+    /// A material file could not be parsed.
+    #[error("material file is not valid TOML for a material: {0}")]
+    Parse(String),
+    /// No built-in preset of that name.
+    #[error("unknown material preset '{name}' (known: {known})")]
+    UnknownPreset {
+        /// The name asked for.
+        name: String,
+        /// Comma-separated list of known presets.
+        known: String,
+    },
+    /// A requested operating point cannot be reached (for example a temperature
+    /// below ambient, which no current reaches).
+    #[error("{what}: {detail}")]
+    Unreachable {
+        /// What was asked for.
+        what: String,
+        /// Why it cannot be reached, with numbers.
+        detail: String,
+    },
+}
+
+impl FiberError {
+    /// Shorthand for [`FiberError::InvalidParameter`].
+    pub fn invalid(field: &str, value: f64, allowed: impl Into<String>) -> Self {
+        FiberError::InvalidParameter {
+            field: field.to_string(),
+            value,
+            allowed: allowed.into(),
+        }
+    }
+}

@@ -1,0 +1,270 @@
+//! One fiber in time: the three blocks of thesis Fig. 3.1 chained
+//! (current -> temperature -> Martensite fraction -> stress-strain), with the
+//! fiber's thermal, phase and mechanical memory carried in a plain
+//! [`FiberState`].
+//!
+//! Stress-induced Martensite couples stress and phase: at a given strain and
+//! temperature the stress solves `sigma = stress(eps, Rm(T - cm*sigma))`
+//! (the thesis's `Stress_strain_T`, solved there by bisection). Here it is a
+//! safeguarded Newton iteration: `h(sigma) = sigma - stress(eps, Rm(sigma))`
+//! is strictly increasing (more stress, more Martensite, and Martensite is the
+//! softer phase), so the root is unique and bracketed by the stresses of pure
+//! Martensite and pure Austenite.
+
+use crate::error::FiberError;
+use crate::material::Material;
+use crate::phase::{Branch, PhaseModel, PhaseState};
+use crate::stress_strain::{MechMemory, StressStrain};
+use crate::thermal::ThermalModel;
+
+/// All the state of one fiber. Plain data, `Copy`; stepping is done by [`FiberModel`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FiberState {
+    /// Temperature, degC.
+    pub temperature_c: f64,
+    /// Phase state (Martensite fraction and loop memory).
+    pub phase: PhaseState,
+    /// Mechanical memory (spring-effect turning point).
+    pub mem: MechMemory,
+    /// Strain from the memorised (hot, unloaded) length.
+    pub strain: f64,
+    /// Tensile stress, MPa.
+    pub stress_mpa: f64,
+}
+
+impl FiberState {
+    /// Martensite fraction.
+    #[inline]
+    pub fn rm(&self) -> f64 {
+        self.phase.rm
+    }
+}
+
+/// The model of one fiber of a given material, with every constant
+/// precomputed. Cheap to copy.
+///
+/// ```
+/// use smact_fiber::{FiberModel, Material};
+/// let model = FiberModel::new(&Material::thesis_niti()).unwrap();
+/// let mut s = model.rest_state();
+/// // 0.2 s at 0.5 A under 100 MPa: heats, transforms, contracts.
+/// for _ in 0..200 { model.step_stress(&mut s, 0.5, 1e-3, 100.0); }
+/// assert!(s.temperature_c > 100.0 && s.rm() < 0.1);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FiberModel {
+    /// Electro-thermal constants.
+    pub thermal: ThermalModel,
+    /// Phase-model constants.
+    pub phase: PhaseModel,
+    /// Stress-strain constants.
+    pub mech: StressStrain,
+    /// Cross-section area, mm^2.
+    pub area_mm2: f64,
+}
+
+/// Result of a self-consistent stress solve at a given strain and temperature.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StressSolution {
+    /// Stress, MPa.
+    pub stress_mpa: f64,
+    /// Phase state consistent with that stress.
+    pub phase: PhaseState,
+}
+
+impl FiberModel {
+    /// Validates the material and precomputes the model constants.
+    pub fn new(material: &Material) -> Result<Self, FiberError> {
+        material.validate()?;
+        Ok(FiberModel {
+            thermal: ThermalModel::from_material(material),
+            phase: PhaseModel::from_material(material),
+            mech: StressStrain::from_material(material),
+            area_mm2: material.area_mm2(),
+        })
+    }
+
+    /// A fiber at ambient temperature, unloaded, on the major loop's heating
+    /// branch (fully Martensite when ambient is well below As).
+    pub fn rest_state(&self) -> FiberState {
+        let t = self.thermal.ambient_c;
+        self.state_on_major(t, Branch::Heating)
+    }
+
+    /// An unloaded fiber at `temperature_c` on the major loop of `branch`.
+    pub fn state_on_major(&self, temperature_c: f64, branch: Branch) -> FiberState {
+        FiberState {
+            temperature_c,
+            phase: self.phase.major_state(temperature_c, branch),
+            mem: MechMemory::fresh(0.0),
+            strain: 0.0,
+            stress_mpa: 0.0,
+        }
+    }
+
+    /// An unloaded fiber at `temperature_c` with any Martensite fraction
+    /// `rm` on `branch` (a start off the major loop).
+    pub fn state_with_fraction(&self, temperature_c: f64, rm: f64, branch: Branch) -> FiberState {
+        FiberState {
+            temperature_c,
+            phase: self.phase.state_at(temperature_c, rm, branch),
+            mem: MechMemory::fresh(0.0),
+            strain: 0.0,
+            stress_mpa: 0.0,
+        }
+    }
+
+    /// Memory after the fraction falls from `rm_old` to `rm_new` at strain
+    /// `eps`: the Martensite that turned to Austenite forgets its deformation,
+    /// so the distance to the turning point shrinks in proportion.
+    #[inline]
+    fn forget(mem: MechMemory, eps: f64, rm_old: f64, rm_new: f64) -> MechMemory {
+        if rm_new < rm_old && mem.eps_max > eps {
+            let keep = if rm_old > 0.0 { rm_new / rm_old } else { 0.0 };
+            MechMemory { eps_max: eps + (mem.eps_max - eps) * keep }
+        } else {
+            mem
+        }
+    }
+
+    /// One step with the stress imposed (a dead load): exact thermal update,
+    /// phase at the new generalised temperature, strain from the stress.
+    #[inline]
+    pub fn step_stress(&self, s: &mut FiberState, current_a: f64, dt_s: f64, stress_mpa: f64) {
+        let decay = self.thermal.decay(dt_s);
+        self.step_stress_with_decay(s, current_a, decay, stress_mpa);
+    }
+
+    /// [`FiberModel::step_stress`] with `exp(-a*dt)` precomputed.
+    #[inline]
+    pub fn step_stress_with_decay(&self, s: &mut FiberState, current_a: f64, decay: f64, stress_mpa: f64) {
+        s.temperature_c = self.thermal.step_with_decay(s.temperature_c, current_a, decay);
+        self.settle_stress(s, stress_mpa);
+    }
+
+    /// Brings the phase and strain to equilibrium with `stress_mpa` at the
+    /// current temperature (no time passes).
+    #[inline]
+    pub fn settle_stress(&self, s: &mut FiberState, stress_mpa: f64) {
+        let tg = self.phase.generalised_c(s.temperature_c, stress_mpa);
+        let rm_old = s.phase.rm;
+        s.phase = self.phase.advance(&s.phase, tg);
+        s.mem = Self::forget(s.mem, s.strain, rm_old, s.phase.rm);
+        s.strain = self.mech.strain_mem(stress_mpa, s.phase.rm, s.mem);
+        if s.strain > s.mem.eps_max {
+            s.mem.eps_max = s.strain;
+        }
+        s.stress_mpa = stress_mpa;
+    }
+
+    /// One step with the strain imposed (a fixed length): exact thermal
+    /// update, then the self-consistent stress with stress-induced Martensite.
+    #[inline]
+    pub fn step_strain(&self, s: &mut FiberState, current_a: f64, dt_s: f64, strain: f64) {
+        s.temperature_c = self.thermal.step(s.temperature_c, current_a, dt_s);
+        self.settle_strain(s, strain);
+    }
+
+    /// Brings the phase and stress to equilibrium with `strain` at the current
+    /// temperature (no time passes).
+    #[inline]
+    pub fn settle_strain(&self, s: &mut FiberState, strain: f64) {
+        let sol = self.solve_stress(s, s.temperature_c, strain);
+        let rm_old = s.phase.rm;
+        s.phase = sol.phase;
+        s.mem = Self::forget(s.mem, s.strain, rm_old, s.phase.rm);
+        if strain > s.mem.eps_max {
+            s.mem.eps_max = strain;
+        }
+        s.strain = strain;
+        s.stress_mpa = sol.stress_mpa;
+    }
+
+    /// Stress the fiber would carry at `temperature_c` and `strain`, starting
+    /// from state `s` (which is not changed): solves stress-induced
+    /// Martensite self-consistently.
+    pub fn solve_stress(&self, s: &FiberState, temperature_c: f64, strain: f64) -> StressSolution {
+        let mem = if strain > s.mem.eps_max { MechMemory { eps_max: strain } } else { s.mem };
+        let eval = |sigma: f64| {
+            let tg = self.phase.generalised_c(temperature_c, sigma);
+            let ph = self.phase.advance(&s.phase, tg);
+            (sigma - self.mech.stress_mem(strain, ph.rm, mem), ph, tg)
+        };
+        let a = self.mech.stress_mem(strain, 0.0, mem);
+        let b = self.mech.stress_mem(strain, 1.0, mem);
+        let (mut lo, mut hi) = if a < b { (a, b) } else { (b, a) };
+        let mut sigma = s.stress_mpa.clamp(lo, hi);
+        let tol = 1e-9 * (1.0 + hi.abs());
+        for _ in 0..100 {
+            let (h, ph, tg) = eval(sigma);
+            if h.abs() <= tol || hi - lo <= tol {
+                return StressSolution { stress_mpa: sigma, phase: ph };
+            }
+            if h > 0.0 {
+                hi = sigma;
+            } else {
+                lo = sigma;
+            }
+            // h'(sigma) = 1 + cm * dRm/dTg * (sigma_m - sigma_p) >= 1.
+            let d_rm = self.phase.slope(&s.phase, tg);
+            let dh = 1.0 + self.phase.cm_c_per_mpa * d_rm * (b - a);
+            let newton = sigma - h / dh;
+            sigma = if newton > lo && newton < hi { newton } else { 0.5 * (lo + hi) };
+        }
+        let (_, ph, _) = eval(sigma);
+        StressSolution { stress_mpa: sigma, phase: ph }
+    }
+
+    /// Stress at a temperature and strain on the major loop of `branch`
+    /// (the thesis's `Stress_strain_T`), MPa.
+    ///
+    /// ```
+    /// use smact_fiber::{Branch, FiberModel, Material};
+    /// let m = FiberModel::new(&Material::thesis_niti()).unwrap();
+    /// // Hot enough for pure Austenite even under load: Ep * eps.
+    /// let s = m.stress_at_temperature(200.0, 0.005, Branch::Heating);
+    /// assert!((s - 300.0).abs() < 1e-3);
+    /// ```
+    pub fn stress_at_temperature(&self, temperature_c: f64, strain: f64, branch: Branch) -> f64 {
+        let start = self.major_start(branch);
+        self.solve_stress(&start, temperature_c, strain).stress_mpa
+    }
+
+    /// Martensite fraction consistent with the stress at a temperature and
+    /// strain on the major loop of `branch` (the thesis's `Rm_T_epsilon`).
+    pub fn rm_at_temperature_strain(&self, temperature_c: f64, strain: f64, branch: Branch) -> f64 {
+        let start = self.major_start(branch);
+        self.solve_stress(&start, temperature_c, strain).phase.rm
+    }
+
+    /// Strain at a temperature and stress on the major loop of `branch`
+    /// (the thesis's `Strain_stress_T`).
+    pub fn strain_at_temperature(&self, temperature_c: f64, stress_mpa: f64, branch: Branch) -> f64 {
+        let rm = self.rm_at_temperature_stress(temperature_c, stress_mpa, branch);
+        self.mech.strain(stress_mpa, rm)
+    }
+
+    /// Martensite fraction on the major loop at a temperature and stress
+    /// (the thesis's `Rm_T_sigma`, Eq. 3.9 with Rma = 1, Rmb = 0).
+    #[inline]
+    pub fn rm_at_temperature_stress(&self, temperature_c: f64, stress_mpa: f64, branch: Branch) -> f64 {
+        self.phase.major(branch, self.phase.generalised_c(temperature_c, stress_mpa))
+    }
+
+    /// A state that follows the major curve of `branch` for any temperature.
+    fn major_start(&self, branch: Branch) -> FiberState {
+        let far = match branch {
+            Branch::Heating => -1.0e6,
+            Branch::Cooling => 1.0e6,
+        };
+        let mut s = self.state_on_major(far, branch);
+        s.mem = MechMemory::fresh(0.0);
+        s
+    }
+
+    /// Tension of the fiber, N (stress times cross-section).
+    #[inline]
+    pub fn tension_n(&self, stress_mpa: f64) -> f64 {
+        stress_mpa * self.area_mm2
+    }
+}
