@@ -1,0 +1,172 @@
+//! Geometry of the woven actuator (thesis Eq. 4.1-4.7) and its exact
+//! large-stroke form.
+//!
+//! Between two successive disks there are `2*Nn` fiber segments. With disk
+//! spacing `d = La/(Ns-1)` (Eq. 4.1), chord `L = D*sin(beta/2)` (Eq. 4.2),
+//! segment length `l = sqrt(d^2 + L^2)` (Eq. 4.3) and pitch angle
+//! `sin(alpha) = d/l` (Eq. 4.4), the actuator force is `2*Nn*sin(alpha)`
+//! times the fiber tension (Eq. 4.6) and the displacement gain is
+//! `1/sin(alpha)` (Eq. 4.7).
+//!
+//! Strain convention (MODEL-NOTES): the fibers are at their memorised length
+//! when the actuator is fully contracted, at length `La`; the stroke `x` is
+//! the extension from there. At stroke `x` the spacing is `(La + x)/(Ns-1)`
+//! and the fiber strain is exactly `l(x)/l(0) - 1`. Eq. 4.8's
+//! `x*sin(alpha)/sqrt(La^2 + (Ns-1)^2 L^2)` is its first-order term
+//! ([`Geometry::strain_linear`]).
+
+use crate::error::ActuatorError;
+use crate::spec::ActuatorSpec;
+
+/// The geometry of an actuator, precomputed. Lengths in mm.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Geometry {
+    /// Number of notches Nn.
+    pub notches: u32,
+    /// Number of disks Ns.
+    pub disks: u32,
+    /// Contracted length La, mm.
+    pub length_mm: f64,
+    /// Chord L = D*sin(beta/2), mm (Eq. 4.2).
+    pub chord_mm: f64,
+    /// Contracted disk spacing d0 = La/(Ns-1), mm (Eq. 4.1).
+    pub spacing0_mm: f64,
+    /// Contracted segment length l0 = sqrt(d0^2 + L^2), mm (Eq. 4.3).
+    pub segment0_mm: f64,
+}
+
+impl Geometry {
+    /// The geometry of a validated spec.
+    pub fn new(spec: &ActuatorSpec) -> Result<Self, ActuatorError> {
+        spec.validate()?;
+        Ok(Self::from_parts(spec.notches, spec.disks, spec.length_mm, spec.disk_diameter_mm, spec.offset_angle_deg))
+    }
+
+    /// The geometry from its parameters (no validation: callers validate).
+    #[inline]
+    pub fn from_parts(notches: u32, disks: u32, length_mm: f64, disk_diameter_mm: f64, offset_angle_deg: f64) -> Self {
+        let chord = disk_diameter_mm * (0.5 * offset_angle_deg.to_radians()).sin();
+        let d0 = length_mm / (disks - 1) as f64;
+        Geometry {
+            notches,
+            disks,
+            length_mm,
+            chord_mm: chord,
+            spacing0_mm: d0,
+            segment0_mm: (d0 * d0 + chord * chord).sqrt(),
+        }
+    }
+
+    /// Number of fibers, `2*Nn` (one per segment position between two disks).
+    #[inline]
+    pub fn fibers(&self) -> u32 {
+        2 * self.notches
+    }
+
+    /// Number of gaps between disks, `Ns - 1`.
+    #[inline]
+    pub fn gaps(&self) -> f64 {
+        (self.disks - 1) as f64
+    }
+
+    /// Disk spacing at stroke `x`, mm.
+    #[inline]
+    pub fn spacing_mm(&self, stroke_mm: f64) -> f64 {
+        (self.length_mm + stroke_mm) / self.gaps()
+    }
+
+    /// Segment length at stroke `x`, mm.
+    #[inline]
+    pub fn segment_mm(&self, stroke_mm: f64) -> f64 {
+        let d = self.spacing_mm(stroke_mm);
+        (d * d + self.chord_mm * self.chord_mm).sqrt()
+    }
+
+    /// `sin(alpha)` at stroke `x` (Eq. 4.4).
+    #[inline]
+    pub fn sin_alpha(&self, stroke_mm: f64) -> f64 {
+        self.spacing_mm(stroke_mm) / self.segment_mm(stroke_mm)
+    }
+
+    /// Pitch angle alpha at stroke `x`, degrees.
+    pub fn alpha_deg(&self, stroke_mm: f64) -> f64 {
+        self.sin_alpha(stroke_mm).asin().to_degrees()
+    }
+
+    /// Geometric factor `2*Nn*sin(alpha)` at stroke `x` (Eq. 4.6).
+    #[inline]
+    pub fn factor(&self, stroke_mm: f64) -> f64 {
+        2.0 * self.notches as f64 * self.sin_alpha(stroke_mm)
+    }
+
+    /// Instantaneous displacement gain `dx/d(fiber length) = 1/sin(alpha)`
+    /// (Eq. 4.7) at stroke `x`; it grows as the actuator contracts.
+    #[inline]
+    pub fn gain(&self, stroke_mm: f64) -> f64 {
+        1.0 / self.sin_alpha(stroke_mm)
+    }
+
+    /// Exact fiber strain at stroke `x`: `l(x)/l0 - 1`.
+    ///
+    /// ```
+    /// use smact_actuator::Geometry;
+    /// let g = Geometry::from_parts(6, 8, 14.0, 16.0, 120.0);
+    /// assert_eq!(g.strain(0.0), 0.0);
+    /// // Eq. 4.8 is the first-order term: for a small stroke the two agree
+    /// // (the relative gap is about x/(2*La) = 0.2 % at 0.05 mm).
+    /// assert!((g.strain(0.05) / g.strain_linear(0.05) - 1.0).abs() < 0.01);
+    /// ```
+    #[inline]
+    pub fn strain(&self, stroke_mm: f64) -> f64 {
+        self.segment_mm(stroke_mm) / self.segment0_mm - 1.0
+    }
+
+    /// Eq. 4.8's linearised strain `x*sin(alpha0)/sqrt(La^2 + (Ns-1)^2 L^2)`.
+    pub fn strain_linear(&self, stroke_mm: f64) -> f64 {
+        let s0 = self.spacing0_mm / self.segment0_mm;
+        stroke_mm * s0 / (self.gaps() * self.segment0_mm)
+    }
+
+    /// Stroke at which the fibers have strain `eps` (exact inverse of
+    /// [`Geometry::strain`]); `None` if the fibers would have to be shorter
+    /// than the chord (no such stroke).
+    #[inline]
+    pub fn stroke_for_strain(&self, eps: f64) -> Option<f64> {
+        let l = self.segment0_mm * (1.0 + eps);
+        let d2 = l * l - self.chord_mm * self.chord_mm;
+        if d2 < 0.0 {
+            return None;
+        }
+        Some(d2.sqrt() * self.gaps() - self.length_mm)
+    }
+
+    /// d(strain)/d(stroke) at stroke `x`, 1/mm.
+    #[inline]
+    pub fn strain_rate(&self, stroke_mm: f64) -> f64 {
+        let d = self.spacing_mm(stroke_mm);
+        d / (self.segment_mm(stroke_mm) * self.segment0_mm * self.gaps())
+    }
+
+    /// Actuator force (N, pulling, positive) for fiber stress `sigma` (MPa) at stroke `x`:
+    /// Eq. 4.8, `2*Nn*sin(alpha)*sigma*s`. Slack fibers (compression) pull nothing.
+    #[inline]
+    pub fn force_n(&self, stroke_mm: f64, stress_mpa: f64, fiber_area_mm2: f64) -> f64 {
+        self.factor(stroke_mm) * stress_mpa.max(0.0) * fiber_area_mm2
+    }
+
+    /// Fiber stress (MPa) that makes force `force_n` at stroke `x` (Eq. 4.9's second line).
+    #[inline]
+    pub fn stress_for_force(&self, stroke_mm: f64, force_n: f64, fiber_area_mm2: f64) -> f64 {
+        force_n / (self.factor(stroke_mm) * fiber_area_mm2)
+    }
+
+    /// Length of one fiber from the first to the last disk when contracted, mm.
+    pub fn fiber_length_mm(&self) -> f64 {
+        self.gaps() * self.segment0_mm
+    }
+
+    /// Total length of wire in the actuator when contracted, mm.
+    pub fn total_wire_mm(&self) -> f64 {
+        self.fibers() as f64 * self.fiber_length_mm()
+    }
+}
