@@ -11,8 +11,10 @@
 
 mod error;
 mod geometry;
+mod model;
 mod spec;
 
 pub use error::ActuatorError;
 pub use geometry::Geometry;
+pub use model::ActuatorModel;
 pub use spec::{ActuatorSpec, MaterialChoice, PRESET_NAMES, Wiring};
