@@ -41,7 +41,9 @@ pub enum BendError {
         previous_height_mm: f64,
     },
     /// A fiber must name one notch on every disk, bottom to top.
-    #[error("fiber \"{fiber}\" names {given} notches but the actuator has {disks} disks (one notch per disk, bottom to top)")]
+    #[error(
+        "fiber \"{fiber}\" names {given} notches but the actuator has {disks} disks (one notch per disk, bottom to top)"
+    )]
     FiberLength {
         /// Name of the fiber.
         fiber: String,
@@ -51,7 +53,9 @@ pub enum BendError {
         disks: usize,
     },
     /// A fiber names a notch that its disk does not have.
-    #[error("fiber \"{fiber}\" uses notch {notch} on disk {disk}, which has only {count} notches (0..{count})")]
+    #[error(
+        "fiber \"{fiber}\" uses notch {notch} on disk {disk}, which has only {count} notches (0..{count})"
+    )]
     NotchIndex {
         /// Name of the fiber.
         fiber: String,
@@ -63,7 +67,9 @@ pub enum BendError {
         count: usize,
     },
     /// A weave generator needed a notch at an angle that the disk lacks.
-    #[error("weave: fiber \"{fiber}\" needs a notch at {angle_deg} deg on disk {disk}; the nearest notch is at {nearest_deg} deg")]
+    #[error(
+        "weave: fiber \"{fiber}\" needs a notch at {angle_deg} deg on disk {disk}; the nearest notch is at {nearest_deg} deg"
+    )]
     NoNotchAtAngle {
         /// Name of the fiber being generated.
         fiber: String,

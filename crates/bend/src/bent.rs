@@ -1,0 +1,287 @@
+//! The bent actuator: every notch carried by its disk's rigid motion
+//! (thesis Eq. 5.6-5.9, corrected) and the length and strain of every fiber
+//! segment and whole fiber (Section 5.2).
+//!
+//! Conventions (docs/MODEL-bend.md):
+//! - a segment's length is the straight distance between the two notches it
+//!   joins; its strain change is `(l_bent - l_straight) / l_straight`;
+//! - a fiber's strain change is the change of its total length over its
+//!   total straight length (the wire may slide through the notches);
+//! - negative strain: the fiber must contract (an active, heated fiber);
+//!   positive: it is stretched (an inactive fiber).
+//!
+//! [`Actuator::bend_into`] reuses a [`BentActuator`]'s storage, so repeated
+//! evaluation (sweeps, the reachable-angle search) allocates nothing.
+
+use nalgebra::{Isometry3, Point3, Unit, UnitQuaternion, Vector3};
+
+use crate::arc::end_offsets;
+use crate::error::Result;
+use crate::geometry::Actuator;
+use crate::pose::{Bend, disk_poses_into};
+
+/// Strains within this of zero count as unchanged: far above round-off of a
+/// length difference (~1e-15) and far below any strain that matters for SMA
+/// (recoverable strain ~1e-2).
+pub const STRAIN_DEAD_BAND: f64 = 1e-9;
+
+/// What a fiber (or segment) has to do to follow the bend.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum FiberAction {
+    /// It shortens: it must contract (be heated) or go slack.
+    Contracts,
+    /// It lengthens: it is stretched.
+    Stretched,
+    /// Its length is unchanged (within [`STRAIN_DEAD_BAND`]).
+    Unchanged,
+}
+
+impl FiberAction {
+    /// Classify a strain change.
+    pub fn of_strain(strain: f64) -> FiberAction {
+        if strain < -STRAIN_DEAD_BAND {
+            FiberAction::Contracts
+        } else if strain > STRAIN_DEAD_BAND {
+            FiberAction::Stretched
+        } else {
+            FiberAction::Unchanged
+        }
+    }
+
+    /// Lower-case name for tables: `contracts`, `stretched`, `unchanged`.
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            FiberAction::Contracts => "contracts",
+            FiberAction::Stretched => "stretched",
+            FiberAction::Unchanged => "unchanged",
+        }
+    }
+}
+
+/// The actuator in one bent pose: disk motions, notch positions, lengths
+/// and strains. Made by [`Actuator::bend`] / [`Actuator::bend_into`].
+#[derive(Debug, Clone, Default)]
+pub struct BentActuator {
+    bend: Option<Bend>,
+    axis: Vector3<f64>,
+    bend_direction: Vector3<f64>,
+    segment_angles_rad: Vec<f64>,
+    segment_heights_mm: Vec<f64>,
+    disk_poses: Vec<Isometry3<f64>>,
+    notch_offset: Vec<usize>,
+    notch_positions: Vec<Point3<f64>>,
+    segments_per_fiber: usize,
+    segment_lengths_mm: Vec<f64>,
+    segment_strains: Vec<f64>,
+    fiber_lengths_mm: Vec<f64>,
+    fiber_strains: Vec<f64>,
+}
+
+impl Actuator {
+    /// Bend the actuator (see [`Actuator::bend_into`]).
+    ///
+    /// ```
+    /// use smact_bend::{Bend, BendAngle, Preset};
+    /// let act = Preset::OnePair.actuator();
+    /// let bent = act.bend(&Bend::from_degrees(90.0, BendAngle::Total(20.0))?)?;
+    /// // psi = 90 deg bends toward +X: fiber A1 (at 0 deg) is inside and shortens.
+    /// assert!(bent.fiber_strain(0) < 0.0 && bent.fiber_strain(1) > 0.0);
+    /// # Ok::<(), smact_bend::BendError>(())
+    /// ```
+    pub fn bend(&self, bend: &Bend) -> Result<BentActuator> {
+        let mut out = BentActuator::default();
+        self.bend_into(bend, &mut out)?;
+        Ok(out)
+    }
+
+    /// Bend the actuator into `out`, reusing its storage: disk poses, notch
+    /// positions, segment and fiber lengths and strains. Fails only if a
+    /// segment would bend by more than [`crate::MAX_SEGMENT_ANGLE_RAD`].
+    pub fn bend_into(&self, bend: &Bend, out: &mut BentActuator) -> Result<()> {
+        disk_poses_into(self, bend, &mut out.segment_angles_rad, &mut out.disk_poses)?;
+        out.bend = Some(*bend);
+        out.axis = bend.axis();
+        out.bend_direction = bend.bend_direction();
+        if out.notch_offset != self.notch_offsets() {
+            out.notch_offset.clear();
+            out.notch_offset.extend_from_slice(self.notch_offsets());
+        }
+        out.segment_heights_mm.clear();
+        out.segment_heights_mm
+            .extend(self.disks().iter().map(|d| d.height_mm));
+
+        // Notches: rigid motion of each disk applied to its local notches.
+        out.notch_positions.clear();
+        for (disk, pose) in self.disks().iter().zip(&out.disk_poses) {
+            let r = pose.rotation.to_rotation_matrix();
+            let t = pose.translation.vector;
+            out.notch_positions.extend(
+                disk.notches
+                    .iter()
+                    .map(|n| Point3::from(r * n.local_position().coords + t)),
+            );
+        }
+
+        // Segments and fibers.
+        let n_seg = self.segment_count();
+        out.segments_per_fiber = n_seg;
+        out.segment_lengths_mm.clear();
+        out.segment_strains.clear();
+        out.fiber_lengths_mm.clear();
+        out.fiber_strains.clear();
+        let offsets = self.notch_offsets();
+        for (f, fiber) in self.weave().fibers().iter().enumerate() {
+            let mut total = 0.0;
+            for j in 0..n_seg {
+                let a = out.notch_positions[offsets[j] + fiber.notches[j]];
+                let b = out.notch_positions[offsets[j + 1] + fiber.notches[j + 1]];
+                let l = (b - a).norm();
+                let l0 = self.straight_segment_mm(f, j);
+                out.segment_lengths_mm.push(l);
+                out.segment_strains.push((l - l0) / l0);
+                total += l;
+            }
+            let l0 = self.straight_fiber_mm(f);
+            out.fiber_lengths_mm.push(total);
+            out.fiber_strains.push((total - l0) / l0);
+        }
+        Ok(())
+    }
+}
+
+impl BentActuator {
+    /// The bend this pose was made with (straight if never bent).
+    pub fn bend(&self) -> Bend {
+        self.bend.unwrap_or_else(Bend::straight)
+    }
+
+    /// Bend angle of every backbone segment, rad.
+    pub fn segment_angles_rad(&self) -> &[f64] {
+        &self.segment_angles_rad
+    }
+
+    /// Angle between the bottom and top disk normals (sum of segment
+    /// angles), rad.
+    pub fn total_angle_rad(&self) -> f64 {
+        self.segment_angles_rad.iter().sum()
+    }
+
+    /// Rigid motion of every disk from its straight pose at the origin
+    /// (disk `i`'s local frame: centre at the origin, plane X-Z), bottom
+    /// disk = identity.
+    pub fn disk_poses(&self) -> &[Isometry3<f64>] {
+        &self.disk_poses
+    }
+
+    /// Every notch's position, mm, all disks flattened bottom to top
+    /// (index with [`Actuator::flat_notch_index`]).
+    pub fn notch_positions(&self) -> &[Point3<f64>] {
+        &self.notch_positions
+    }
+
+    /// Position of notch `notch` of disk `disk`, mm.
+    pub fn notch_position(&self, disk: usize, notch: usize) -> Point3<f64> {
+        self.notch_positions[self.notch_offset[disk] + notch]
+    }
+
+    /// Number of segments of each fiber (disks - 1).
+    pub fn segments_per_fiber(&self) -> usize {
+        self.segments_per_fiber
+    }
+
+    /// Number of fibers.
+    pub fn fiber_count(&self) -> usize {
+        self.fiber_strains.len()
+    }
+
+    /// Bent length of segment `segment` of fiber `fiber`, mm.
+    pub fn segment_length_mm(&self, fiber: usize, segment: usize) -> f64 {
+        self.segment_lengths_mm[fiber * self.segments_per_fiber + segment]
+    }
+
+    /// Strain change of segment `segment` of fiber `fiber`,
+    /// `(l_bent - l_straight)/l_straight`.
+    pub fn segment_strain(&self, fiber: usize, segment: usize) -> f64 {
+        self.segment_strains[fiber * self.segments_per_fiber + segment]
+    }
+
+    /// All segment strains, fiber-major.
+    pub fn segment_strains(&self) -> &[f64] {
+        &self.segment_strains
+    }
+
+    /// Bent length of the whole fiber, mm.
+    pub fn fiber_length_mm(&self, fiber: usize) -> f64 {
+        self.fiber_lengths_mm[fiber]
+    }
+
+    /// Strain change of the whole fiber (total length change over total
+    /// straight length).
+    pub fn fiber_strain(&self, fiber: usize) -> f64 {
+        self.fiber_strains[fiber]
+    }
+
+    /// All whole-fiber strains.
+    pub fn fiber_strains(&self) -> &[f64] {
+        &self.fiber_strains
+    }
+
+    /// What fiber `fiber` has to do: contract, be stretched, or nothing.
+    pub fn fiber_action(&self, fiber: usize) -> FiberAction {
+        FiberAction::of_strain(self.fiber_strains[fiber])
+    }
+
+    /// Point of the backbone at arc length `s_mm` from the bottom disk
+    /// (clamped to the actuator), mm.
+    pub fn backbone_point(&self, s_mm: f64) -> Point3<f64> {
+        let h = &self.segment_heights_mm;
+        let n_seg = self.segment_angles_rad.len();
+        if n_seg == 0 {
+            return Point3::origin();
+        }
+        let s = s_mm.clamp(0.0, h[n_seg]);
+        let j = h[1..n_seg].partition_point(|&hj| hj <= s);
+        let d = h[j + 1] - h[j];
+        let frac = (s - h[j]) / d;
+        let pose = &self.disk_poses[j];
+        let (lateral, axial) = end_offsets(frac * d, frac * self.segment_angles_rad[j]);
+        // The bend direction and Y, turned with disk j.
+        let turned_b = pose.rotation * self.bend_direction;
+        let turned_y = pose.rotation * Vector3::y();
+        Point3::from(pose.translation.vector + turned_b * lateral + turned_y * axial)
+    }
+
+    /// The backbone as a polyline with `samples_per_segment` (>= 1) pieces
+    /// per segment, bottom to top, mm.
+    pub fn backbone_polyline(&self, samples_per_segment: usize) -> Vec<Point3<f64>> {
+        let n = samples_per_segment.max(1);
+        let h = &self.segment_heights_mm;
+        let mut pts = Vec::with_capacity(self.segment_angles_rad.len() * n + 1);
+        for j in 0..self.segment_angles_rad.len() {
+            for k in 0..n {
+                pts.push(self.backbone_point(h[j] + (h[j + 1] - h[j]) * k as f64 / n as f64));
+            }
+        }
+        if let Some(&top) = h.last() {
+            pts.push(self.backbone_point(top));
+        }
+        pts
+    }
+
+    /// The bending axis `u` of this pose (unit, in the bottom disk's plane).
+    pub fn axis(&self) -> Vector3<f64> {
+        self.axis
+    }
+
+    /// Rotation of the top disk.
+    pub fn top_rotation(&self) -> UnitQuaternion<f64> {
+        self.disk_poses
+            .last()
+            .map_or_else(UnitQuaternion::identity, |p| p.rotation)
+    }
+
+    /// Centre of curvature's direction in the bottom disk plane (unit).
+    pub fn bend_direction(&self) -> Unit<Vector3<f64>> {
+        Unit::new_unchecked(self.bend_direction)
+    }
+}
