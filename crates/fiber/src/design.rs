@@ -13,7 +13,11 @@ fn positive(field: &str, v: f64) -> Result<f64, FiberError> {
     if v.is_finite() && v > 0.0 {
         Ok(v)
     } else {
-        Err(FiberError::invalid(field, v, "must be a positive finite number"))
+        Err(FiberError::invalid(
+            field,
+            v,
+            "must be a positive finite number",
+        ))
     }
 }
 
@@ -35,7 +39,13 @@ fn fraction(v: f64) -> Result<f64, FiberError> {
 /// let a = design::area_for_force(&ss, 6.0, 1.0, 100.0, 0.0).unwrap();
 /// assert!((a - 0.01).abs() < 1e-12);
 /// ```
-pub fn area_for_force(ss: &StressStrain, force_n: f64, stroke_mm: f64, length_mm: f64, rm: f64) -> Result<f64, FiberError> {
+pub fn area_for_force(
+    ss: &StressStrain,
+    force_n: f64,
+    stroke_mm: f64,
+    length_mm: f64,
+    rm: f64,
+) -> Result<f64, FiberError> {
     let force_n = positive("force_n", force_n)?;
     let eps = positive("stroke_mm", stroke_mm)? / positive("length_mm", length_mm)?;
     let sigma = ss.stress(eps, fraction(rm)?);
@@ -55,13 +65,25 @@ pub fn diameter_for_area(area_mm2: f64) -> f64 {
 /// let s = design::stroke_for_force(&ss, 6.0, 0.01, 100.0, 0.0).unwrap();
 /// assert!((s - 1.0).abs() < 1e-12);
 /// ```
-pub fn stroke_for_force(ss: &StressStrain, force_n: f64, area_mm2: f64, length_mm: f64, rm: f64) -> Result<f64, FiberError> {
+pub fn stroke_for_force(
+    ss: &StressStrain,
+    force_n: f64,
+    area_mm2: f64,
+    length_mm: f64,
+    rm: f64,
+) -> Result<f64, FiberError> {
     let sigma = positive("force_n", force_n)? / positive("area_mm2", area_mm2)?;
     Ok(positive("length_mm", length_mm)? * ss.strain(sigma, fraction(rm)?))
 }
 
 /// Length (mm) a fiber of `area_mm2` needs so that `force_n` goes with `stroke_mm`.
-pub fn length_for_stroke(ss: &StressStrain, force_n: f64, stroke_mm: f64, area_mm2: f64, rm: f64) -> Result<f64, FiberError> {
+pub fn length_for_stroke(
+    ss: &StressStrain,
+    force_n: f64,
+    stroke_mm: f64,
+    area_mm2: f64,
+    rm: f64,
+) -> Result<f64, FiberError> {
     let sigma = positive("force_n", force_n)? / positive("area_mm2", area_mm2)?;
     let eps = ss.strain(sigma, fraction(rm)?);
     Ok(positive("stroke_mm", stroke_mm)? / eps)
@@ -74,7 +96,12 @@ pub fn length_for_stroke(ss: &StressStrain, force_n: f64, stroke_mm: f64, area_m
 /// let e = smact_fiber::design::required_modulus(6.0, 1.0, 100.0, 0.01).unwrap();
 /// assert!((e - 60000.0).abs() < 1e-9);
 /// ```
-pub fn required_modulus(force_n: f64, stroke_mm: f64, length_mm: f64, area_mm2: f64) -> Result<f64, FiberError> {
+pub fn required_modulus(
+    force_n: f64,
+    stroke_mm: f64,
+    length_mm: f64,
+    area_mm2: f64,
+) -> Result<f64, FiberError> {
     let sigma = positive("force_n", force_n)? / positive("area_mm2", area_mm2)?;
     let eps = positive("stroke_mm", stroke_mm)? / positive("length_mm", length_mm)?;
     Ok(sigma / eps)

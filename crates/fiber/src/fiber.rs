@@ -121,7 +121,9 @@ impl FiberModel {
     fn forget(mem: MechMemory, eps: f64, rm_old: f64, rm_new: f64) -> MechMemory {
         if rm_new < rm_old && mem.eps_max > eps {
             let keep = if rm_old > 0.0 { rm_new / rm_old } else { 0.0 };
-            MechMemory { eps_max: eps + (mem.eps_max - eps) * keep }
+            MechMemory {
+                eps_max: eps + (mem.eps_max - eps) * keep,
+            }
         } else {
             mem
         }
@@ -137,8 +139,16 @@ impl FiberModel {
 
     /// [`FiberModel::step_stress`] with `exp(-a*dt)` precomputed.
     #[inline]
-    pub fn step_stress_with_decay(&self, s: &mut FiberState, current_a: f64, decay: f64, stress_mpa: f64) {
-        s.temperature_c = self.thermal.step_with_decay(s.temperature_c, current_a, decay);
+    pub fn step_stress_with_decay(
+        &self,
+        s: &mut FiberState,
+        current_a: f64,
+        decay: f64,
+        stress_mpa: f64,
+    ) {
+        s.temperature_c = self
+            .thermal
+            .step_with_decay(s.temperature_c, current_a, decay);
         self.settle_stress(s, stress_mpa);
     }
 
@@ -184,7 +194,11 @@ impl FiberModel {
     /// from state `s` (which is not changed): solves stress-induced
     /// Martensite self-consistently.
     pub fn solve_stress(&self, s: &FiberState, temperature_c: f64, strain: f64) -> StressSolution {
-        let mem = if strain > s.mem.eps_max { MechMemory { eps_max: strain } } else { s.mem };
+        let mem = if strain > s.mem.eps_max {
+            MechMemory { eps_max: strain }
+        } else {
+            s.mem
+        };
         let eval = |sigma: f64| {
             let tg = self.phase.generalised_c(temperature_c, sigma);
             let ph = self.phase.advance(&s.phase, tg);
@@ -198,7 +212,10 @@ impl FiberModel {
         for _ in 0..100 {
             let (h, ph, tg) = eval(sigma);
             if h.abs() <= tol || hi - lo <= tol {
-                return StressSolution { stress_mpa: sigma, phase: ph };
+                return StressSolution {
+                    stress_mpa: sigma,
+                    phase: ph,
+                };
             }
             if h > 0.0 {
                 hi = sigma;
@@ -209,10 +226,17 @@ impl FiberModel {
             let d_rm = self.phase.slope(&s.phase, tg);
             let dh = 1.0 + self.phase.cm_c_per_mpa * d_rm * (b - a);
             let newton = sigma - h / dh;
-            sigma = if newton > lo && newton < hi { newton } else { 0.5 * (lo + hi) };
+            sigma = if newton > lo && newton < hi {
+                newton
+            } else {
+                0.5 * (lo + hi)
+            };
         }
         let (_, ph, _) = eval(sigma);
-        StressSolution { stress_mpa: sigma, phase: ph }
+        StressSolution {
+            stress_mpa: sigma,
+            phase: ph,
+        }
     }
 
     /// Stress at a temperature and strain on the major loop of `branch`
@@ -239,7 +263,12 @@ impl FiberModel {
 
     /// Strain at a temperature and stress on the major loop of `branch`
     /// (the thesis's `Strain_stress_T`).
-    pub fn strain_at_temperature(&self, temperature_c: f64, stress_mpa: f64, branch: Branch) -> f64 {
+    pub fn strain_at_temperature(
+        &self,
+        temperature_c: f64,
+        stress_mpa: f64,
+        branch: Branch,
+    ) -> f64 {
         let rm = self.rm_at_temperature_stress(temperature_c, stress_mpa, branch);
         self.mech.strain(stress_mpa, rm)
     }
@@ -247,8 +276,14 @@ impl FiberModel {
     /// Martensite fraction on the major loop at a temperature and stress
     /// (the thesis's `Rm_T_sigma`, Eq. 3.9 with Rma = 1, Rmb = 0).
     #[inline]
-    pub fn rm_at_temperature_stress(&self, temperature_c: f64, stress_mpa: f64, branch: Branch) -> f64 {
-        self.phase.major(branch, self.phase.generalised_c(temperature_c, stress_mpa))
+    pub fn rm_at_temperature_stress(
+        &self,
+        temperature_c: f64,
+        stress_mpa: f64,
+        branch: Branch,
+    ) -> f64 {
+        self.phase
+            .major(branch, self.phase.generalised_c(temperature_c, stress_mpa))
     }
 
     /// A state that follows the major curve of `branch` for any temperature.

@@ -200,7 +200,10 @@ impl Material {
             ("resistance_ohm_per_m", self.resistance_ohm_per_m),
             ("diameter_mm", self.diameter_mm),
             ("ambient_c", self.ambient_c),
-            ("thermal_c_c_per_a2s", self.thermal_c_c_per_a2s.unwrap_or(1.0)),
+            (
+                "thermal_c_c_per_a2s",
+                self.thermal_c_c_per_a2s.unwrap_or(1.0),
+            ),
         ];
         for (name, v) in fields {
             if !v.is_finite() {
@@ -276,7 +279,11 @@ impl Material {
             if let Some(v) = v
                 && !(v.is_finite() && v > 0.0)
             {
-                return Err(FiberError::invalid(name, v, "must be a positive finite number"));
+                return Err(FiberError::invalid(
+                    name,
+                    v,
+                    "must be a positive finite number",
+                ));
             }
         }
         Ok(())

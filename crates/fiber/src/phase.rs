@@ -68,16 +68,29 @@ pub struct PhaseState {
     pub anchor_tg_c: f64,
     /// Martensite fraction at the last switching point.
     pub anchor_rm: f64,
-    /// Major-loop fraction of the branch at the anchor (`f_h(Tg_s)` on
-    /// heating, `1 - f_c(Tg_s)` on cooling): the branch's scale factor.
-    anchor_scale: f64,
     /// Furthest generalised temperature reached on this branch, degC.
     pub extreme_tg_c: f64,
+    /// The branch's logistic argument at the anchor (see [`PhaseModel`]);
+    /// `-inf` for a branch that is the major curve itself.
+    anchor_u: f64,
+    /// `1 + exp(-|anchor_u|)`, cached for the branch ratio.
+    anchor_num: f64,
 }
 
 #[inline]
 fn logistic(k: f64, x: f64) -> f64 {
     1.0 / (1.0 + (k * x).exp())
+}
+
+/// Logistic argument of a branch: `u = km*(Tg - T0m)` on heating and
+/// `u = -km*(Tg - T0m)` on cooling, so that on both branches the fraction
+/// still to transform is `1/(1 + exp(u))` and `u` grows as the branch advances.
+#[inline]
+fn branch_u(p: &PhaseModel, branch: Branch, tg_c: f64) -> f64 {
+    match branch {
+        Branch::Heating => p.k_heat * (tg_c - p.t0_heat_c),
+        Branch::Cooling => -p.k_cool * (tg_c - p.t0_cool_c),
+    }
 }
 
 impl PhaseModel {
@@ -108,12 +121,20 @@ impl PhaseModel {
     /// let half = p.ikuta(p.t0_heat_c, 0.0, Branch::Heating, 1.0, 0.0);
     /// assert!((half - 0.5).abs() < 1e-12);
     /// ```
-    pub fn ikuta(&self, temperature_c: f64, stress_mpa: f64, branch: Branch, rma: f64, rmb: f64) -> f64 {
+    pub fn ikuta(
+        &self,
+        temperature_c: f64,
+        stress_mpa: f64,
+        branch: Branch,
+        rma: f64,
+        rmb: f64,
+    ) -> f64 {
         let tg = self.generalised_c(temperature_c, stress_mpa);
         rma * self.major(branch, tg) + rmb
     }
 
-    /// Major-loop Martensite fraction of a branch at generalised temperature `tg_c`.
+    /// Major-loop Martensite fraction of a branch at generalised temperature `tg_c`
+    /// (Eq. 3.9 with `Rma = 1`, `Rmb = 0`).
     #[inline]
     pub fn major(&self, branch: Branch, tg_c: f64) -> f64 {
         match branch {
@@ -133,74 +154,64 @@ impl PhaseModel {
     /// ```
     pub fn state_at(&self, tg_c: f64, rm: f64, branch: Branch) -> PhaseState {
         let rm = rm.clamp(0.0, 1.0);
-        let mut s = PhaseState {
+        let u = branch_u(self, branch, tg_c);
+        PhaseState {
             rm,
             branch,
             anchor_tg_c: tg_c,
             anchor_rm: rm,
-            anchor_scale: 1.0,
             extreme_tg_c: tg_c,
-        };
-        s.anchor_scale = self.scale_at(branch, tg_c);
-        s
+            anchor_u: u,
+            anchor_num: 1.0 + (-u.abs()).exp(),
+        }
     }
 
-    /// The state on the major loop at `tg_c`: fully Martensite cold
-    /// (`Branch::Heating` when `tg_c` is below the heating midpoint) or on
-    /// the cooling branch from fully Austenite when hot. Used to start a
-    /// fiber "from rest" at a temperature.
+    /// The state on the major loop of `branch` at `tg_c`: the branch is the
+    /// major curve itself (from fully Martensite when heating, from fully
+    /// Austenite when cooling). Used to start a fiber "from rest".
     pub fn major_state(&self, tg_c: f64, branch: Branch) -> PhaseState {
-        let rm = self.major(branch, tg_c);
-        // Anchor at the branch's far end, so the branch is the major curve itself.
-        let mut s = self.state_at(tg_c, rm, branch);
-        match branch {
-            Branch::Heating => {
-                s.anchor_rm = 1.0;
-                s.anchor_scale = 1.0;
-            }
-            Branch::Cooling => {
-                s.anchor_rm = 0.0;
-                s.anchor_scale = 1.0;
-            }
+        PhaseState {
+            rm: self.major(branch, tg_c),
+            branch,
+            anchor_tg_c: tg_c,
+            anchor_rm: match branch {
+                Branch::Heating => 1.0,
+                Branch::Cooling => 0.0,
+            },
+            extreme_tg_c: tg_c,
+            anchor_u: f64::NEG_INFINITY,
+            anchor_num: 1.0,
         }
-        s
     }
 
+    /// `(1 + exp(u_s)) / (1 + exp(u))` for `u >= u_s`: the share of the
+    /// anchor's untransformed fraction that is still untransformed at `u`,
+    /// computed without overflow for any arguments.
     #[inline]
-    fn scale_at(&self, branch: Branch, tg_c: f64) -> f64 {
-        match branch {
-            Branch::Heating => self.major(Branch::Heating, tg_c),
-            Branch::Cooling => 1.0 - self.major(Branch::Cooling, tg_c),
+    fn ratio(s: &PhaseState, u: f64) -> f64 {
+        if s.anchor_u <= 0.0 {
+            s.anchor_num / (1.0 + u.exp())
+        } else {
+            // (1+e^us)/(1+e^u) = e^(us-u) (1+e^-us)/(1+e^-u)
+            (s.anchor_u - u).exp() * s.anchor_num / (1.0 + (-u).exp())
         }
     }
 
-    /// Fraction on the state's current branch at `tg_c`, assuming `tg_c` lies
-    /// beyond the anchor in the branch's direction.
+    /// Fraction on the state's branch at `tg_c` beyond the anchor.
     #[inline]
     fn on_branch(&self, s: &PhaseState, tg_c: f64) -> f64 {
+        let r = Self::ratio(s, branch_u(self, s.branch, tg_c)).min(1.0);
         match s.branch {
-            Branch::Heating => {
-                let f = self.major(Branch::Heating, tg_c);
-                if s.anchor_scale > 0.0 {
-                    (s.anchor_rm * f / s.anchor_scale).min(s.anchor_rm)
-                } else {
-                    0.0
-                }
-            }
-            Branch::Cooling => {
-                let g = 1.0 - self.major(Branch::Cooling, tg_c);
-                if s.anchor_scale > 0.0 {
-                    (1.0 - (1.0 - s.anchor_rm) * g / s.anchor_scale).max(s.anchor_rm)
-                } else {
-                    1.0
-                }
-            }
+            Branch::Heating => s.anchor_rm * r,
+            Branch::Cooling => 1.0 - (1.0 - s.anchor_rm) * r,
         }
     }
 
     /// The state after the generalised temperature moves to `tg_c`.
-    /// Pure function of the previous state: callers may evaluate trial
-    /// states without committing them.
+    /// A pure function of the previous state, so callers may evaluate trial
+    /// states without committing them. A reversal beyond the dead band
+    /// switches branch at the reversal point and follows the new branch
+    /// from there, so one large step gives the same result as many small ones.
     ///
     /// ```
     /// use smact_fiber::{Branch, Material, PhaseModel};
@@ -211,45 +222,66 @@ impl PhaseModel {
     /// ```
     #[inline]
     pub fn advance(&self, s: &PhaseState, tg_c: f64) -> PhaseState {
-        let mut n = *s;
         match s.branch {
             Branch::Heating => {
                 if tg_c > s.extreme_tg_c {
+                    let mut n = *s;
                     n.extreme_tg_c = tg_c;
                     n.rm = self.on_branch(s, tg_c);
+                    n
                 } else if tg_c < s.extreme_tg_c - self.deadband_c {
-                    n = self.state_at(tg_c, s.rm, Branch::Cooling);
+                    let switch =
+                        self.state_at(s.extreme_tg_c - self.deadband_c, s.rm, Branch::Cooling);
+                    self.advance(&switch, tg_c)
+                } else {
+                    *s
                 }
             }
             Branch::Cooling => {
                 if tg_c < s.extreme_tg_c {
+                    let mut n = *s;
                     n.extreme_tg_c = tg_c;
                     n.rm = self.on_branch(s, tg_c);
+                    n
                 } else if tg_c > s.extreme_tg_c + self.deadband_c {
-                    n = self.state_at(tg_c, s.rm, Branch::Heating);
+                    let switch =
+                        self.state_at(s.extreme_tg_c + self.deadband_c, s.rm, Branch::Heating);
+                    self.advance(&switch, tg_c)
+                } else {
+                    *s
                 }
             }
         }
-        n
     }
 
-    /// Derivative of Rm along the current branch with respect to `tg`, at
-    /// `tg_c` beyond the extreme (0 inside the held region). Used by Newton
-    /// solves of stress-induced Martensite.
+    /// Derivative of the fraction that [`PhaseModel::advance`] would give at
+    /// `tg_c` from state `s`, with respect to `tg_c` (0 inside the held
+    /// region). Used by Newton solves of stress-induced Martensite.
     #[inline]
     pub fn slope(&self, s: &PhaseState, tg_c: f64) -> f64 {
-        match s.branch {
-            Branch::Heating if tg_c > s.extreme_tg_c && s.anchor_scale > 0.0 => {
-                let f = self.major(Branch::Heating, tg_c);
-                // d f/d tg = -k f (1-f)
-                -s.anchor_rm / s.anchor_scale * self.k_heat * f * (1.0 - f)
+        let n = match s.branch {
+            Branch::Heating if tg_c < s.extreme_tg_c - self.deadband_c => {
+                self.state_at(s.extreme_tg_c - self.deadband_c, s.rm, Branch::Cooling)
             }
-            Branch::Cooling if tg_c < s.extreme_tg_c && s.anchor_scale > 0.0 => {
-                let f = self.major(Branch::Cooling, tg_c);
-                // Rm = 1 - (1-r)(1-f)/S ; dRm/dtg = (1-r)/S * df/dtg = -(1-r)/S k f(1-f)
-                -(1.0 - s.anchor_rm) / s.anchor_scale * self.k_cool * f * (1.0 - f)
+            Branch::Cooling if tg_c > s.extreme_tg_c + self.deadband_c => {
+                self.state_at(s.extreme_tg_c + self.deadband_c, s.rm, Branch::Heating)
             }
-            _ => 0.0,
+            _ => *s,
+        };
+        let beyond = match n.branch {
+            Branch::Heating => tg_c > n.extreme_tg_c,
+            Branch::Cooling => tg_c < n.extreme_tg_c,
+        };
+        if !beyond {
+            return 0.0;
+        }
+        let u = branch_u(self, n.branch, tg_c);
+        let r = Self::ratio(&n, u);
+        let sig = 1.0 / (1.0 + (-u).exp());
+        // dRm/dtg = -anchor_share * k * ratio * sigmoid(u) on either branch.
+        match n.branch {
+            Branch::Heating => -n.anchor_rm * self.k_heat * r * sig,
+            Branch::Cooling => -(1.0 - n.anchor_rm) * self.k_cool * r * sig,
         }
     }
 }

@@ -51,7 +51,9 @@ pub struct MechMemory {
 impl MechMemory {
     /// A fiber that has not been loaded beyond `eps`.
     pub fn fresh(eps: f64) -> Self {
-        MechMemory { eps_max: eps.max(0.0) }
+        MechMemory {
+            eps_max: eps.max(0.0),
+        }
     }
 }
 
@@ -77,7 +79,9 @@ impl StressStrain {
         } else if eps < self.eps_d {
             self.em * self.eps_y + self.et * (eps - self.eps_y)
         } else {
-            self.em * self.eps_y + self.et * (self.eps_d - self.eps_y) + self.ed * (eps - self.eps_d)
+            self.em * self.eps_y
+                + self.et * (self.eps_d - self.eps_y)
+                + self.ed * (eps - self.eps_d)
         }
     }
 
@@ -201,6 +205,7 @@ impl StressStrain {
     /// assert!(ss.residual_strain(0.03, 0.0).abs() < 1e-12);
     /// ```
     pub fn residual_strain(&self, eps0: f64, rm: f64) -> f64 {
-        self.strain_mem(0.0, rm, MechMemory { eps_max: eps0 }).max(0.0)
+        self.strain_mem(0.0, rm, MechMemory { eps_max: eps0 })
+            .max(0.0)
     }
 }
