@@ -107,7 +107,9 @@ impl Value {
     }
     fn json(&self) -> Json {
         match self {
-            Value::Num(v) if v.is_finite() => serde_json::Number::from_f64(*v).map(Json::Number).unwrap_or(Json::Null),
+            Value::Num(v) if v.is_finite() => serde_json::Number::from_f64(*v)
+                .map(Json::Number)
+                .unwrap_or(Json::Null),
             Value::Num(_) => Json::Null,
             Value::Int(v) => Json::from(*v),
             Value::Text(s) => Json::from(s.clone()),
@@ -151,11 +153,20 @@ pub struct Table {
 impl Table {
     /// An empty table with these columns.
     pub fn new(name: &str, columns: &[&str]) -> Self {
-        Table { name: name.into(), columns: columns.iter().map(|c| c.to_string()).collect(), rows: Vec::new() }
+        Table {
+            name: name.into(),
+            columns: columns.iter().map(|c| c.to_string()).collect(),
+            rows: Vec::new(),
+        }
     }
     /// Appends a row (must match the columns).
     pub fn push(&mut self, row: Vec<Value>) {
-        debug_assert_eq!(row.len(), self.columns.len(), "row length of table {}", self.name);
+        debug_assert_eq!(
+            row.len(),
+            self.columns.len(),
+            "row length of table {}",
+            self.name
+        );
         self.rows.push(row);
     }
     /// Appends a row of numbers.
@@ -164,7 +175,11 @@ impl Table {
     }
     /// The numeric column named `name`, for plotting.
     pub fn column(&self, name: &str) -> Vec<f64> {
-        let i = self.columns.iter().position(|c| c == name).unwrap_or_else(|| panic!("no column {name} in {}", self.name));
+        let i = self
+            .columns
+            .iter()
+            .position(|c| c == name)
+            .unwrap_or_else(|| panic!("no column {name} in {}", self.name));
         self.rows
             .iter()
             .map(|r| match &r[i] {
@@ -192,7 +207,10 @@ pub struct Report {
 impl Report {
     /// An empty report.
     pub fn new(title: impl Into<String>) -> Self {
-        Report { title: title.into(), ..Default::default() }
+        Report {
+            title: title.into(),
+            ..Default::default()
+        }
     }
     /// Adds a summary value.
     pub fn kv(&mut self, key: &str, v: impl Into<Value>) -> &mut Self {
@@ -217,7 +235,11 @@ impl Report {
     fn render_text(&self) -> String {
         let mut s = String::new();
         if !self.title.is_empty() {
-            s += &format!("{}\n{}\n", self.title, "=".repeat(self.title.chars().count()));
+            s += &format!(
+                "{}\n{}\n",
+                self.title,
+                "=".repeat(self.title.chars().count())
+            );
         }
         let w = self.summary.iter().map(|(k, _)| k.len()).max().unwrap_or(0);
         for (k, v) in &self.summary {
@@ -225,12 +247,28 @@ impl Report {
         }
         for t in &self.tables {
             s += &format!("\n[{}]\n", t.name);
-            let cells: Vec<Vec<String>> = t.rows.iter().map(|r| r.iter().map(Value::text).collect()).collect();
+            let cells: Vec<Vec<String>> = t
+                .rows
+                .iter()
+                .map(|r| r.iter().map(Value::text).collect())
+                .collect();
             let widths: Vec<usize> = (0..t.columns.len())
-                .map(|i| cells.iter().map(|r| r[i].len()).chain([t.columns[i].len()]).max().unwrap_or(0))
+                .map(|i| {
+                    cells
+                        .iter()
+                        .map(|r| r[i].len())
+                        .chain([t.columns[i].len()])
+                        .max()
+                        .unwrap_or(0)
+                })
                 .collect();
             let line = |row: &[String]| -> String {
-                row.iter().zip(&widths).map(|(c, w)| format!("{c:>w$}")).collect::<Vec<_>>().join("  ") + "\n"
+                row.iter()
+                    .zip(&widths)
+                    .map(|(c, w)| format!("{c:>w$}"))
+                    .collect::<Vec<_>>()
+                    .join("  ")
+                    + "\n"
             };
             s += &line(&t.columns);
             for r in &cells {
@@ -285,7 +323,15 @@ impl Report {
             let rows = t
                 .rows
                 .iter()
-                .map(|r| Json::Object(t.columns.iter().cloned().zip(r.iter().map(Value::json)).collect()))
+                .map(|r| {
+                    Json::Object(
+                        t.columns
+                            .iter()
+                            .cloned()
+                            .zip(r.iter().map(Value::json))
+                            .collect(),
+                    )
+                })
                 .collect();
             tables.insert(t.name.clone(), Json::Array(rows));
         }
@@ -311,27 +357,37 @@ pub fn emit(report: &Report, out: &OutputArgs, figure: Option<&Figure>) -> Resul
         None => {
             let stdout = std::io::stdout();
             let mut lock = stdout.lock();
-            lock.write_all(text.as_bytes()).or_else(ignore_broken_pipe)?;
+            lock.write_all(text.as_bytes())
+                .or_else(ignore_broken_pipe)?;
             Ok(())
         }
     }
 }
 
 fn ignore_broken_pipe(e: std::io::Error) -> std::io::Result<()> {
-    if e.kind() == std::io::ErrorKind::BrokenPipe { Ok(()) } else { Err(e) }
+    if e.kind() == std::io::ErrorKind::BrokenPipe {
+        Ok(())
+    } else {
+        Err(e)
+    }
 }
 
 /// The image format of a figure path, or an error naming the path.
 pub fn figure_format(path: &Path) -> Result<ImageFormat> {
     ImageFormat::from_path(&path.to_string_lossy()).with_context(|| {
-        format!("--plot {}: the file name must end in .svg or .png", path.display())
+        format!(
+            "--plot {}: the file name must end in .svg or .png",
+            path.display()
+        )
     })
 }
 
 /// Renders a figure to a file whose extension says the format.
 pub fn save_figure(fig: &Figure, path: &Path) -> Result<()> {
     let format = figure_format(path)?;
-    let bytes = fig.render(format).with_context(|| format!("rendering {}", path.display()))?;
+    let bytes = fig
+        .render(format)
+        .with_context(|| format!("rendering {}", path.display()))?;
     write_atomic(path, &bytes)
 }
 
@@ -342,10 +398,20 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
         _ => PathBuf::from("."),
     };
     if !dir.is_dir() {
-        bail!("cannot write {}: directory {} does not exist", path.display(), dir.display());
+        bail!(
+            "cannot write {}: directory {} does not exist",
+            path.display(),
+            dir.display()
+        );
     }
-    let name = path.file_name().with_context(|| format!("{} is not a file path", path.display()))?;
-    let tmp = dir.join(format!(".{}.tmp{}", name.to_string_lossy(), std::process::id()));
+    let name = path
+        .file_name()
+        .with_context(|| format!("{} is not a file path", path.display()))?;
+    let tmp = dir.join(format!(
+        ".{}.tmp{}",
+        name.to_string_lossy(),
+        std::process::id()
+    ));
     std::fs::write(&tmp, bytes).with_context(|| format!("writing {}", tmp.display()))?;
     std::fs::rename(&tmp, path).with_context(|| {
         let _ = std::fs::remove_file(&tmp);

@@ -1,1 +1,58 @@
-fn main() {}
+//! Cost of one fiber state update (thermal + phase + stress-strain).
+//!
+//! Run: `cargo bench -p smact-fiber --bench fiber`. Each iteration runs 1000
+//! updates of a 100 um thesis fiber driven through heating and cooling by a
+//! square current wave, so minor loops and branch switches are included.
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use smact_fiber::{FiberModel, Material};
+use std::hint::black_box;
+
+const UPDATES: u64 = 1000;
+
+fn current(k: u64) -> f64 {
+    // 0.3 A for 200 updates, off for 200: heats through As and cools back.
+    if (k / 200) % 2 == 0 { 0.3 } else { 0.0 }
+}
+
+fn bench(c: &mut Criterion) {
+    let model = FiberModel::new(&Material::thesis_niti()).unwrap();
+    let dt = 1e-3;
+    let decay = model.thermal.decay(dt);
+    let mut g = c.benchmark_group("fiber_update");
+    g.throughput(Throughput::Elements(UPDATES));
+
+    g.bench_function("thermal_only", |b| {
+        b.iter(|| {
+            let mut t = 25.0;
+            for k in 0..UPDATES {
+                t = model.thermal.step_with_decay(t, current(k), decay);
+            }
+            black_box(t)
+        })
+    });
+
+    g.bench_function("stress_imposed", |b| {
+        b.iter(|| {
+            let mut s = model.rest_state();
+            for k in 0..UPDATES {
+                model.step_stress_with_decay(&mut s, black_box(current(k)), decay, 150.0);
+            }
+            black_box(s)
+        })
+    });
+
+    g.bench_function("strain_imposed_with_sim_solve", |b| {
+        b.iter(|| {
+            let mut s = model.rest_state();
+            for k in 0..UPDATES {
+                model.step_strain(&mut s, black_box(current(k)), dt, 0.02);
+            }
+            black_box(s)
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -61,20 +61,42 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
     /// How to draw it.
     pub style: Style,
+    /// Fixed colour (RGB); `None` takes the next colour of the palette.
+    pub color: Option<(u8, u8, u8)>,
 }
 
 impl Series {
     /// A solid line.
     pub fn line(label: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
-        Series { label: label.into(), points, style: Style::Line }
+        Series {
+            label: label.into(),
+            points,
+            style: Style::Line,
+            color: None,
+        }
     }
     /// A dashed line.
     pub fn dashed(label: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
-        Series { label: label.into(), points, style: Style::Dashed }
+        Series {
+            label: label.into(),
+            points,
+            style: Style::Dashed,
+            color: None,
+        }
+    }
+    /// The same series in a fixed colour.
+    pub fn color(mut self, r: u8, g: u8, b: u8) -> Self {
+        self.color = Some((r, g, b));
+        self
     }
     /// Markers only.
     pub fn points(label: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
-        Series { label: label.into(), points, style: Style::Points }
+        Series {
+            label: label.into(),
+            points,
+            style: Style::Points,
+            color: None,
+        }
     }
 }
 
@@ -97,7 +119,11 @@ pub struct Panel {
 
 impl Panel {
     /// An empty panel.
-    pub fn new(title: impl Into<String>, x_label: impl Into<String>, y_label: impl Into<String>) -> Self {
+    pub fn new(
+        title: impl Into<String>,
+        x_label: impl Into<String>,
+        y_label: impl Into<String>,
+    ) -> Self {
         Panel {
             title: title.into(),
             x_label: x_label.into(),
@@ -124,10 +150,19 @@ impl Panel {
     }
 
     fn data_range(&self) -> Option<((f64, f64), (f64, f64))> {
-        let pts = self.series.iter().flat_map(|s| s.points.iter()).filter(|(x, y)| x.is_finite() && y.is_finite());
+        let pts = self
+            .series
+            .iter()
+            .flat_map(|s| s.points.iter())
+            .filter(|(x, y)| x.is_finite() && y.is_finite());
         let mut it = pts.peekable();
         it.peek()?;
-        let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+        let (mut x0, mut x1, mut y0, mut y1) = (
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        );
         for &(x, y) in it {
             x0 = x0.min(x);
             x1 = x1.max(x);
@@ -197,12 +232,20 @@ const PALETTE: [RGBColor; 8] = [
 impl Figure {
     /// A figure of one panel titled like the panel.
     pub fn single(panel: Panel) -> Self {
-        Figure { title: String::new(), panels: vec![panel], panel_size: (800, 560) }
+        Figure {
+            title: String::new(),
+            panels: vec![panel],
+            panel_size: (800, 560),
+        }
     }
 
     /// A figure of several panels side by side.
     pub fn row(title: impl Into<String>, panels: Vec<Panel>) -> Self {
-        Figure { title: title.into(), panels, panel_size: (640, 520) }
+        Figure {
+            title: title.into(),
+            panels,
+            panel_size: (640, 520),
+        }
     }
 
     /// Renders the figure; SVG text as UTF-8 bytes, or PNG bytes.
@@ -217,7 +260,8 @@ impl Figure {
                 {
                     let root = SVGBackend::with_string(&mut text, size).into_drawing_area();
                     self.draw(&root, title_h)?;
-                    root.present().map_err(|e| PlotError::Backend(e.to_string()))?;
+                    root.present()
+                        .map_err(|e| PlotError::Backend(e.to_string()))?;
                 }
                 Ok(text.into_bytes())
             }
@@ -226,7 +270,8 @@ impl Figure {
                 {
                     let root = BitMapBackend::with_buffer(&mut rgb, size).into_drawing_area();
                     self.draw(&root, title_h)?;
-                    root.present().map_err(|e| PlotError::Backend(e.to_string()))?;
+                    root.present()
+                        .map_err(|e| PlotError::Backend(e.to_string()))?;
                 }
                 let img = image::RgbImage::from_raw(size.0, size.1, rgb)
                     .ok_or_else(|| PlotError::Backend("image buffer size mismatch".into()))?;
@@ -238,7 +283,11 @@ impl Figure {
         }
     }
 
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, plotters::coord::Shift>, title_h: u32) -> Result<(), PlotError> {
+    fn draw<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, plotters::coord::Shift>,
+        title_h: u32,
+    ) -> Result<(), PlotError> {
         let be = |e: DrawingAreaErrorKind<DB::ErrorType>| PlotError::Backend(e.to_string());
         root.fill(&WHITE).map_err(be)?;
         let body = if title_h > 0 {
@@ -250,7 +299,9 @@ impl Figure {
         };
         let areas = body.split_evenly((1, self.panels.len().max(1)));
         for (panel, area) in self.panels.iter().zip(areas.iter()) {
-            let ((x0, x1), (y0, y1)) = panel.data_range().ok_or_else(|| PlotError::Empty(panel.title.clone()))?;
+            let ((x0, x1), (y0, y1)) = panel
+                .data_range()
+                .ok_or_else(|| PlotError::Empty(panel.title.clone()))?;
             let mut chart = ChartBuilder::on(area)
                 .caption(&panel.title, (FONT_NAME, 20))
                 .margin(12)
@@ -269,10 +320,20 @@ impl Figure {
                 .map_err(be)?;
             let mut any_label = false;
             for (i, s) in panel.series.iter().enumerate() {
-                let color = PALETTE[i % PALETTE.len()];
-                let pts: Vec<(f64, f64)> = s.points.iter().copied().filter(|(x, y)| x.is_finite() && y.is_finite()).collect();
+                let color = s
+                    .color
+                    .map(|(r, g, b)| RGBColor(r, g, b))
+                    .unwrap_or(PALETTE[i % PALETTE.len()]);
+                let pts: Vec<(f64, f64)> = s
+                    .points
+                    .iter()
+                    .copied()
+                    .filter(|(x, y)| x.is_finite() && y.is_finite())
+                    .collect();
                 let anno = match s.style {
-                    Style::Line => chart.draw_series(LineSeries::new(pts, color.stroke_width(2))).map_err(be)?,
+                    Style::Line => chart
+                        .draw_series(LineSeries::new(pts, color.stroke_width(2)))
+                        .map_err(be)?,
                     Style::Dashed => chart
                         .draw_series(DashedLineSeries::new(pts, 8, 5, color.stroke_width(2)))
                         .map_err(be)?,
@@ -282,8 +343,9 @@ impl Figure {
                 };
                 if !s.label.is_empty() {
                     any_label = true;
-                    anno.label(s.label.clone())
-                        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2)));
+                    anno.label(s.label.clone()).legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
+                    });
                 }
             }
             if any_label {
@@ -332,8 +394,13 @@ mod tests {
 
     #[test]
     fn empty_panel_is_an_error_not_a_panic() {
-        let f = Figure::single(Panel::new("nothing", "x", "y").with(Series::line("nan", vec![(f64::NAN, 0.0)])));
-        assert!(matches!(f.render(ImageFormat::Svg), Err(PlotError::Empty(_))));
+        let f = Figure::single(
+            Panel::new("nothing", "x", "y").with(Series::line("nan", vec![(f64::NAN, 0.0)])),
+        );
+        assert!(matches!(
+            f.render(ImageFormat::Svg),
+            Err(PlotError::Empty(_))
+        ));
     }
 
     #[test]

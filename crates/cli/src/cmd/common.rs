@@ -18,7 +18,8 @@ pub fn load_material(spec: &str) -> Result<Material> {
             PRESET_NAMES.join(", ")
         );
     }
-    let text = std::fs::read_to_string(path).with_context(|| format!("reading material file {spec}"))?;
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("reading material file {spec}"))?;
     Material::from_toml_str(&text).with_context(|| format!("material file {spec}"))
 }
 
@@ -51,12 +52,20 @@ pub fn within(flag: &str, value: f64, lo: f64, hi: f64) -> Result<f64> {
 
 /// `value` must be finite.
 pub fn finite(flag: &str, value: f64) -> Result<f64> {
-    if value.is_finite() { Ok(value) } else { bail!("{flag} ({value}) must be a finite number") }
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        bail!("{flag} ({value}) must be a finite number")
+    }
 }
 
 /// A count of points for a curve: at least 2, at most 10 million.
 pub fn points(flag: &str, n: usize) -> Result<usize> {
-    if (2..=10_000_000).contains(&n) { Ok(n) } else { bail!("{flag} ({n}) must be between 2 and 10000000") }
+    if (2..=10_000_000).contains(&n) {
+        Ok(n)
+    } else {
+        bail!("{flag} ({n}) must be between 2 and 10000000")
+    }
 }
 
 /// `n` evenly spaced values from `a` to `b` inclusive.

@@ -1,13 +1,512 @@
-//! `smact fiber`: one fiber (being built).
+//! `smact fiber`: one fiber. Heating under current pulses (thesis Fig. 3.2),
+//! Martensite fraction along a temperature path with major and minor loops
+//! (Fig. 3.4-3.6), stress-strain curves (Fig. 3.10) and strain versus
+//! Martensite fraction (Fig. 3.9).
+
+use anyhow::{Result, bail};
+use smact::fiber::{Branch, FiberModel, Material};
+use smact_plot::{Figure, Panel, Series};
+
+use super::common::{finite, linspace, load_material, non_negative, points, positive, within};
+use crate::output::{OutputArgs, Report, Table, Value, emit};
 
 /// Subcommands of `smact fiber`.
 #[derive(Debug, clap::Subcommand)]
 pub enum Command {
-    /// Temperature versus time for current pulses.
-    Heat,
+    /// Temperature versus time for current pulses (thesis Fig. 3.2).
+    Heat(HeatArgs),
+    /// Martensite fraction along a temperature path: major and minor loops (Fig. 3.4-3.6).
+    Phase(PhaseArgs),
+    /// Stress versus strain at fixed Martensite fractions or temperatures (Fig. 3.10).
+    StressStrain(StressStrainArgs),
+    /// Strain versus Martensite fraction at fixed loads (Fig. 3.9).
+    StrainFraction(StrainFractionArgs),
+}
+
+/// Arguments of `smact fiber heat`.
+#[derive(Debug, Clone, clap::Args)]
+#[command(allow_negative_numbers = true)]
+pub struct HeatArgs {
+    /// Material: preset name or TOML file.
+    #[arg(long, default_value = "thesis-niti")]
+    pub material: String,
+    /// Pulse amplitudes in one fiber, A (comma-separated).
+    #[arg(long = "current-a", value_delimiter = ',', default_values_t = vec![0.6, 0.7, 0.8, 0.9, 1.0, 1.1])]
+    pub current_a: Vec<f64>,
+    /// Pulse width, ms.
+    #[arg(long = "pulse-ms", default_value_t = 50.0)]
+    pub pulse_ms: f64,
+    /// Simulated time, s.
+    #[arg(long = "duration-s", default_value_t = 0.5)]
+    pub duration_s: f64,
+    /// Output sample interval, ms (the integration is exact at any step).
+    #[arg(long = "dt-ms", default_value_t = 1.0)]
+    pub dt_ms: f64,
+    /// Starting temperature, degC (default: the material's ambient).
+    #[arg(long = "start-c")]
+    pub start_c: Option<f64>,
+    #[command(flatten)]
+    pub out: OutputArgs,
+}
+
+/// Arguments of `smact fiber phase`.
+#[derive(Debug, Clone, clap::Args)]
+#[command(allow_negative_numbers = true)]
+pub struct PhaseArgs {
+    /// Material: preset name or TOML file.
+    #[arg(long, default_value = "thesis-niti")]
+    pub material: String,
+    /// Temperature turning points of the path, degC (comma-separated). The
+    /// default runs the major loop: 130 C down to 30 C and back.
+    #[arg(long = "path-c", value_delimiter = ',', default_values_t = vec![130.0, 30.0, 130.0])]
+    pub path_c: Vec<f64>,
+    /// Constant stress on the fiber, MPa (shifts the loop by cm*stress).
+    #[arg(long = "stress-mpa", default_value_t = 0.0)]
+    pub stress_mpa: f64,
+    /// Martensite fraction at the start of the path (default: on the major loop).
+    #[arg(long = "start-rm")]
+    pub start_rm: Option<f64>,
+    /// Temperature step along the path, degC.
+    #[arg(long = "step-c", default_value_t = 0.25)]
+    pub step_c: f64,
+    #[command(flatten)]
+    pub out: OutputArgs,
+}
+
+/// Arguments of `smact fiber stress-strain`.
+#[derive(Debug, Clone, clap::Args)]
+#[command(allow_negative_numbers = true)]
+pub struct StressStrainArgs {
+    /// Material: preset name or TOML file.
+    #[arg(long, default_value = "thesis-niti")]
+    pub material: String,
+    /// Martensite fractions, one curve each (comma-separated).
+    #[arg(long, value_delimiter = ',', default_values_t = vec![0.0, 0.5, 1.0], conflicts_with = "temperature_c")]
+    pub rm: Vec<f64>,
+    /// Temperatures instead of fractions, degC: stress-induced Martensite is
+    /// solved self-consistently on the heating branch (comma-separated).
+    #[arg(long = "temperature-c", value_delimiter = ',')]
+    pub temperature_c: Option<Vec<f64>>,
+    /// Largest strain of the curves.
+    #[arg(long = "strain-max", default_value_t = 0.06)]
+    pub strain_max: f64,
+    /// Unload from this strain back to zero stress and reload (spring effect, Eq. 3.15).
+    #[arg(long = "unload-from")]
+    pub unload_from: Option<f64>,
+    /// Points per curve.
+    #[arg(long, default_value_t = 121)]
+    pub points: usize,
+    #[command(flatten)]
+    pub out: OutputArgs,
+}
+
+/// Arguments of `smact fiber strain-fraction`.
+#[derive(Debug, Clone, clap::Args)]
+#[command(allow_negative_numbers = true)]
+pub struct StrainFractionArgs {
+    /// Material: preset name or TOML file.
+    #[arg(long, default_value = "thesis-niti")]
+    pub material: String,
+    /// Loads, MPa (comma-separated); the thesis uses 200 to 1000 in 100 MPa steps.
+    #[arg(long = "stress-mpa", value_delimiter = ',', default_values_t = vec![200.0, 300.0, 400.0, 500.0, 600.0, 700.0, 800.0, 900.0, 1000.0])]
+    pub stress_mpa: Vec<f64>,
+    /// Points per curve.
+    #[arg(long, default_value_t = 101)]
+    pub points: usize,
+    #[command(flatten)]
+    pub out: OutputArgs,
 }
 
 /// Runs `smact fiber`.
-pub fn run(_cmd: &Command) -> anyhow::Result<()> {
-    anyhow::bail!("`smact fiber` is not available yet")
+pub fn run(cmd: &Command) -> Result<()> {
+    match cmd {
+        Command::Heat(a) => {
+            a.out.validate()?;
+            let (r, f) = heat(a)?;
+            emit(&r, &a.out, Some(&f))
+        }
+        Command::Phase(a) => {
+            a.out.validate()?;
+            let (r, f) = phase(a)?;
+            emit(&r, &a.out, Some(&f))
+        }
+        Command::StressStrain(a) => {
+            a.out.validate()?;
+            let (r, f) = stress_strain(a)?;
+            emit(&r, &a.out, Some(&f))
+        }
+        Command::StrainFraction(a) => {
+            a.out.validate()?;
+            let (r, f) = strain_fraction(a)?;
+            emit(&r, &a.out, Some(&f))
+        }
+    }
+}
+
+fn model(material: &str) -> Result<(Material, FiberModel)> {
+    let m = load_material(material)?;
+    let f = FiberModel::new(&m)?;
+    Ok((m, f))
+}
+
+fn amp_label(i: f64) -> String {
+    format!("{i:.2} A")
+}
+
+/// Temperature of a fiber under one current pulse for each amplitude.
+pub fn heat(a: &HeatArgs) -> Result<(Report, Figure)> {
+    let (m, f) = model(&a.material)?;
+    if a.current_a.is_empty() {
+        bail!("--current-a: give at least one current");
+    }
+    for &i in &a.current_a {
+        non_negative("--current-a", i)?;
+    }
+    let pulse_s = positive("--pulse-ms", a.pulse_ms)? * 1e-3;
+    let duration = positive("--duration-s", a.duration_s)?;
+    let dt = positive("--dt-ms", a.dt_ms)? * 1e-3;
+    let start = finite("--start-c", a.start_c.unwrap_or(m.ambient_c))?;
+    let steps = (duration / dt).round() as usize;
+    points("--duration-s / --dt-ms", steps + 1)?;
+
+    let mut cols = vec!["time_s".to_string()];
+    cols.extend(a.current_a.iter().map(|i| format!("temperature_c@{i}a")));
+    let mut table = Table {
+        name: "temperature".into(),
+        columns: cols,
+        rows: Vec::new(),
+    };
+    let mut temps = vec![start; a.current_a.len()];
+    let mut series: Vec<Vec<(f64, f64)>> = vec![vec![(0.0, start)]; a.current_a.len()];
+    table.push(
+        std::iter::once(Value::Num(0.0))
+            .chain(temps.iter().map(|&t| Value::Num(t)))
+            .collect(),
+    );
+    for k in 1..=steps {
+        let t0 = (k - 1) as f64 * dt;
+        let t1 = k as f64 * dt;
+        for (j, &i) in a.current_a.iter().enumerate() {
+            // Split the step at the pulse end so the exact solution stays exact.
+            let on = (pulse_s.min(t1) - t0).max(0.0);
+            let mut temp = f.thermal.step(temps[j], i, on);
+            temp = f.thermal.step(temp, 0.0, dt - on);
+            temps[j] = temp;
+            series[j].push((t1, temp));
+        }
+        table.push(
+            std::iter::once(Value::Num(t1))
+                .chain(temps.iter().map(|&t| Value::Num(t)))
+                .collect(),
+        );
+    }
+
+    let mut r = Report::new(format!(
+        "Fiber heating: {} ms pulses, {} um fiber",
+        a.pulse_ms,
+        m.diameter_mm * 1000.0
+    ));
+    r.kv("material", m.name.as_str())
+        .kv("thermal_c_c_per_a2s", f.thermal.c)
+        .kv("thermal_a_per_s", f.thermal.a)
+        .kv("time_constant_s", f.thermal.time_constant_s())
+        .kv("ambient_c", m.ambient_c);
+    let mut peaks = Table::new(
+        "pulse_summary",
+        &[
+            "current_a",
+            "peak_temperature_c",
+            "time_to_as_s",
+            "time_to_af_s",
+            "steady_state_c",
+        ],
+    );
+    for (j, &i) in a.current_a.iter().enumerate() {
+        let peak = series[j]
+            .iter()
+            .map(|p| p.1)
+            .fold(f64::NEG_INFINITY, f64::max);
+        let reach = |target: f64| match f.thermal.time_to_reach(start, target, i) {
+            Some(t) if t <= pulse_s => Value::Num(t),
+            _ => Value::Text("not reached".into()),
+        };
+        peaks.push(vec![
+            i.into(),
+            peak.into(),
+            reach(m.as_c),
+            reach(m.af_c),
+            f.thermal.steady_state_c(i).into(),
+        ]);
+    }
+    r.tables.push(peaks);
+    r.tables.push(table);
+
+    let mut panel = Panel::new(
+        format!(
+            "Temperature-current relationship ({} ms pulses)",
+            a.pulse_ms
+        ),
+        "time_s",
+        "temperature_C",
+    );
+    let mut detail =
+        Panel::new("Detail", "time_s", "temperature_C").x_range(0.0, (3.0 * pulse_s).min(duration));
+    for (j, &i) in a.current_a.iter().enumerate() {
+        panel = panel.with(Series::line(amp_label(i), series[j].clone()));
+        detail = detail.with(Series::line(
+            amp_label(i),
+            series[j]
+                .iter()
+                .copied()
+                .filter(|p| p.0 <= 3.0 * pulse_s)
+                .collect(),
+        ));
+    }
+    Ok((
+        r,
+        Figure::row(
+            "Fig. 3.2: fiber temperature under current pulses",
+            vec![panel, detail],
+        ),
+    ))
+}
+
+/// Martensite fraction along a temperature path.
+pub fn phase(a: &PhaseArgs) -> Result<(Report, Figure)> {
+    let (m, f) = model(&a.material)?;
+    if a.path_c.len() < 2 {
+        bail!("--path-c: give at least two temperatures (start and end)");
+    }
+    for &t in &a.path_c {
+        within("--path-c", t, -273.15, 2000.0)?;
+    }
+    let stress = within("--stress-mpa", a.stress_mpa, 0.0, 3000.0)?;
+    let step = within("--step-c", a.step_c, 1e-4, 100.0)?;
+    let p = f.phase;
+    let tg0 = p.generalised_c(a.path_c[0], stress);
+    let first_heating = a.path_c[1] > a.path_c[0];
+    let branch = if first_heating {
+        Branch::Heating
+    } else {
+        Branch::Cooling
+    };
+    let mut s = match a.start_rm {
+        Some(rm) => p.state_at(tg0, within("--start-rm", rm, 0.0, 1.0)?, branch),
+        None => p.major_state(tg0, branch),
+    };
+    let mut table = Table::new("phase", &["temperature_c", "rm", "branch"]);
+    let mut segments: Vec<(Branch, Vec<(f64, f64)>)> = Vec::new();
+    let mut push = |t: f64, s: &smact::fiber::PhaseState, table: &mut Table| {
+        table.push(vec![t.into(), s.rm.into(), branch_name(s.branch).into()]);
+        match segments.last_mut() {
+            Some((b, pts)) if *b == s.branch => pts.push((t, s.rm)),
+            _ => segments.push((s.branch, vec![(t, s.rm)])),
+        }
+    };
+    push(a.path_c[0], &s, &mut table);
+    let mut total = 0usize;
+    for w in a.path_c.windows(2) {
+        let n = ((w[1] - w[0]).abs() / step).ceil().max(1.0) as usize;
+        total += n;
+        points("--path-c / --step-c", total)?;
+        for k in 1..=n {
+            let t = w[0] + (w[1] - w[0]) * k as f64 / n as f64;
+            s = p.advance(&s, p.generalised_c(t, stress));
+            push(t, &s, &mut table);
+        }
+    }
+    let mut r = Report::new(format!(
+        "Martensite fraction along a temperature path at {stress} MPa"
+    ));
+    r.kv("material", m.name.as_str())
+        .kv("stress_mpa", stress)
+        .kv("shift_c", p.cm_c_per_mpa * stress)
+        .kv("ms_c", m.ms_c)
+        .kv("mf_c", m.mf_c)
+        .kv("as_c", m.as_c)
+        .kv("af_c", m.af_c)
+        .kv("kappa", m.kappa);
+    r.tables.push(table);
+    let mut panel = Panel::new(
+        "Martensite fraction versus temperature",
+        "temperature_C",
+        "Rm (Martensite fraction)",
+    )
+    .y_range(-0.02, 1.02);
+    let (mut heat_done, mut cool_done) = (false, false);
+    for (b, pts) in segments {
+        let label = match b {
+            Branch::Heating if !heat_done => {
+                heat_done = true;
+                "heating"
+            }
+            Branch::Cooling if !cool_done => {
+                cool_done = true;
+                "cooling"
+            }
+            _ => "",
+        };
+        panel = panel.with(match b {
+            Branch::Heating => Series::line(label, pts).color(214, 39, 40),
+            Branch::Cooling => Series::dashed(label, pts).color(31, 119, 180),
+        });
+    }
+    Ok((r, Figure::single(panel)))
+}
+
+fn branch_name(b: Branch) -> &'static str {
+    match b {
+        Branch::Heating => "heating",
+        Branch::Cooling => "cooling",
+    }
+}
+
+/// Stress-strain curves at fixed fractions or temperatures.
+pub fn stress_strain(a: &StressStrainArgs) -> Result<(Report, Figure)> {
+    let (m, f) = model(&a.material)?;
+    let eps_max = within("--strain-max", a.strain_max, 1e-6, 0.2)?;
+    let n = points("--points", a.points)?;
+    let mut r = Report::new("Stress-strain relationship");
+    r.kv("material", m.name.as_str())
+        .kv("ep_mpa", m.ep_mpa)
+        .kv("em_mpa", m.em_mpa)
+        .kv("et_mpa", m.et_mpa)
+        .kv("ed_mpa", m.ed_mpa);
+    let mut panel = Panel::new(
+        "Stress-strain at different phases",
+        "strain (-)",
+        "stress_MPa",
+    );
+    let (labels, curves): (Vec<String>, Vec<Vec<(f64, f64)>>) = match &a.temperature_c {
+        Some(temps) => {
+            let mut out = (Vec::new(), Vec::new());
+            for &t in temps {
+                within("--temperature-c", t, -273.15, 2000.0)?;
+                out.0.push(format!("stress_mpa@{t}c"));
+                out.1.push(
+                    linspace(0.0, eps_max, n)
+                        .map(|e| (e, f.stress_at_temperature(t, e, Branch::Heating)))
+                        .collect(),
+                );
+            }
+            out
+        }
+        None => {
+            let mut out = (Vec::new(), Vec::new());
+            for &rm in &a.rm {
+                within("--rm", rm, 0.0, 1.0)?;
+                out.0.push(format!("stress_mpa@rm{rm}"));
+                out.1.push(
+                    linspace(0.0, eps_max, n)
+                        .map(|e| (e, f.mech.stress(e, rm)))
+                        .collect(),
+                );
+            }
+            out
+        }
+    };
+    if curves.is_empty() {
+        bail!("--rm / --temperature-c: give at least one value");
+    }
+    let mut cols = vec!["strain".to_string()];
+    cols.extend(labels.iter().cloned());
+    let mut t = Table {
+        name: "stress_strain".into(),
+        columns: cols,
+        rows: Vec::new(),
+    };
+    for k in 0..n {
+        t.push(
+            std::iter::once(Value::Num(curves[0][k].0))
+                .chain(curves.iter().map(|c| Value::Num(c[k].1)))
+                .collect(),
+        );
+    }
+    r.tables.push(t);
+    for (l, c) in labels.iter().zip(&curves) {
+        panel = panel.with(Series::line(l.trim_start_matches("stress_mpa@"), c.clone()));
+    }
+    if let Some(eps0) = a.unload_from {
+        let eps0 = within("--unload-from", eps0, 1e-6, 0.2)?;
+        let mut cycle = Table::new(
+            "spring_effect",
+            &["rm", "strain", "stress_mpa", "phase_of_cycle"],
+        );
+        let rms: Vec<f64> = if a.temperature_c.is_some() {
+            vec![1.0]
+        } else {
+            a.rm.clone()
+        };
+        for &rm in &rms {
+            let mem = smact::fiber::MechMemory { eps_max: eps0 };
+            let residual = f.mech.residual_strain(eps0, rm);
+            let mut pts = Vec::new();
+            for e in linspace(0.0, eps0, n) {
+                pts.push((e, f.mech.stress(e, rm)));
+                cycle.push(vec![
+                    rm.into(),
+                    e.into(),
+                    f.mech.stress(e, rm).into(),
+                    "loading".into(),
+                ]);
+            }
+            for e in linspace(eps0, residual, n) {
+                let s = f.mech.stress_mem(e, rm, mem);
+                pts.push((e, s));
+                cycle.push(vec![rm.into(), e.into(), s.into(), "unloading".into()]);
+            }
+            r.kv(&format!("residual_strain@rm{rm}"), residual);
+            panel = panel.with(Series::dashed(format!("unload rm {rm}"), pts));
+        }
+        r.tables.push(cycle);
+    }
+    Ok((r, Figure::single(panel)))
+}
+
+/// Strain versus Martensite fraction at fixed loads.
+pub fn strain_fraction(a: &StrainFractionArgs) -> Result<(Report, Figure)> {
+    let (m, f) = model(&a.material)?;
+    let n = points("--points", a.points)?;
+    if a.stress_mpa.is_empty() {
+        bail!("--stress-mpa: give at least one load");
+    }
+    for &s in &a.stress_mpa {
+        within("--stress-mpa", s, 0.0, 3000.0)?;
+    }
+    let mut cols = vec!["rm".to_string()];
+    cols.extend(a.stress_mpa.iter().map(|s| format!("strain@{s}mpa")));
+    let mut t = Table {
+        name: "strain_fraction".into(),
+        columns: cols,
+        rows: Vec::new(),
+    };
+    let mut panel = Panel::new(
+        "Strain versus Martensite fraction for various loads",
+        "Rm (Martensite fraction)",
+        "strain (-)",
+    );
+    let rms: Vec<f64> = linspace(0.0, 1.0, n).collect();
+    for &rm in &rms {
+        t.push(
+            std::iter::once(Value::Num(rm))
+                .chain(
+                    a.stress_mpa
+                        .iter()
+                        .map(|&s| Value::Num(f.mech.strain(s, rm))),
+                )
+                .collect(),
+        );
+    }
+    for &s in &a.stress_mpa {
+        panel = panel.with(Series::line(
+            format!("{s} MPa"),
+            rms.iter().map(|&rm| (rm, f.mech.strain(s, rm))).collect(),
+        ));
+    }
+    let mut r = Report::new("Strain versus Martensite fraction");
+    r.kv("material", m.name.as_str())
+        .kv("eps_yield", m.eps_yield)
+        .kv("eps_detwin", m.eps_detwin);
+    r.tables.push(t);
+    Ok((r, Figure::single(panel)))
 }

@@ -48,11 +48,24 @@ pub fn run(cmd: &Command) -> Result<()> {
     match cmd {
         Command::List => {
             let mut r = Report::new("Built-in materials");
-            let mut t = Table::new("materials", &["name", "diameter_mm", "thermal_c_c_per_a2s", "thermal_a_per_s"]);
+            let mut t = Table::new(
+                "materials",
+                &[
+                    "name",
+                    "diameter_mm",
+                    "thermal_c_c_per_a2s",
+                    "thermal_a_per_s",
+                ],
+            );
             for name in PRESET_NAMES {
                 let m = Material::preset(name)?;
                 let th = ThermalModel::from_material(&m);
-                t.push(vec![Value::from(*name), m.diameter_mm.into(), th.c.into(), th.a.into()]);
+                t.push(vec![
+                    Value::from(*name),
+                    m.diameter_mm.into(),
+                    th.c.into(),
+                    th.a.into(),
+                ]);
             }
             r.tables.push(t);
             print!("{}", r.render(crate::output::Format::Table)?);

@@ -1,0 +1,200 @@
+//! End-to-end tests of `smact material` and `smact fiber`: the outputs parse,
+//! carry their units, agree with closed forms, and bad input fails cleanly.
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+use serde_json::Value;
+
+fn smact() -> Command {
+    Command::cargo_bin("smact").unwrap()
+}
+
+fn json(args: &[&str]) -> Value {
+    let out = smact()
+        .args(args)
+        .args(["--format", "json"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    serde_json::from_slice(&out).unwrap()
+}
+
+#[test]
+fn phase_json_stays_in_bounds_and_starts_austenite() {
+    let v = json(&["fiber", "phase"]);
+    let rows = v["tables"]["phase"].as_array().unwrap();
+    assert!(rows.len() > 100);
+    for r in rows {
+        let rm = r["rm"].as_f64().unwrap();
+        assert!((0.0..=1.0).contains(&rm));
+    }
+    // 130 C is 37.5 C above Af: the cooling branch's fraction 1/(1+exp(0.62*63)) ~ 1e-17.
+    assert!(rows[0]["rm"].as_f64().unwrap() < 1e-10);
+    // Back from 30 C (Mf - 32 C): fully Martensite at the turn, Austenite again at 130 C.
+    let turn = rows.iter().find(|r| r["temperature_c"] == 30.0).unwrap();
+    assert!(turn["rm"].as_f64().unwrap() > 1.0 - 1e-8);
+}
+
+#[test]
+fn heat_matches_the_closed_form_at_the_end_of_the_pulse() {
+    let v = json(&["fiber", "heat", "--current-a", "1.1", "--duration-s", "0.1"]);
+    let rows = v["tables"]["temperature"].as_array().unwrap();
+    let at = rows
+        .iter()
+        .find(|r| (r["time_s"].as_f64().unwrap() - 0.05).abs() < 1e-12)
+        .unwrap();
+    // T = 25 + C i^2/a (1 - exp(-a t)), C = 4179.78, a = 0.656559 (Appendix A, Eq. 3.3).
+    let (c, a) = (4179.78_f64, 0.656559_f64);
+    let expected = 25.0 + c * 1.21 / a * (1.0 - (-a * 0.05).exp());
+    let got = at["temperature_c@1.1a"].as_f64().unwrap();
+    // C and a above are rounded to 6 digits, so agreement to 1e-5 relative.
+    assert!((got / expected - 1.0).abs() < 1e-5, "{got} vs {expected}");
+}
+
+#[test]
+fn material_toml_round_trips_through_a_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("m.toml");
+    smact()
+        .args([
+            "material",
+            "show",
+            "thesis-niti-fitted",
+            "--format",
+            "toml",
+            "--out",
+        ])
+        .arg(&path)
+        .assert()
+        .success();
+    let text = std::fs::read_to_string(&path).unwrap();
+    assert!(text.contains("thermal_c_c_per_a2s = 2120.0"));
+    let v = json(&[
+        "fiber",
+        "heat",
+        "--material",
+        path.to_str().unwrap(),
+        "--current-a",
+        "0.5",
+    ]);
+    assert_eq!(v["summary"]["thermal_c_c_per_a2s"], 2120.0);
+}
+
+#[test]
+fn bad_material_file_names_the_field_and_exits_non_zero() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("bad.toml");
+    let text = smact::fiber::Material::thesis_niti()
+        .to_toml_string()
+        .replace("af_c = 97.5", "af_c = 85.0");
+    std::fs::write(&path, text).unwrap();
+    smact()
+        .args(["fiber", "phase", "--material"])
+        .arg(&path)
+        .assert()
+        .failure()
+        .stderr(
+            predicate::str::contains("af_c").and(predicate::str::contains(
+                "Af (85 C) must be above As (87.5 C)",
+            )),
+        );
+}
+
+#[test]
+fn unknown_material_lists_the_presets() {
+    smact()
+        .args(["fiber", "heat", "--material", "unobtainium"])
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("thesis-niti"));
+}
+
+#[test]
+fn invalid_numbers_are_refused_with_the_flag_named() {
+    for (args, flag) in [
+        (vec!["fiber", "heat", "--current-a", "-1"], "--current-a"),
+        (vec!["fiber", "heat", "--pulse-ms", "0"], "--pulse-ms"),
+        (vec!["fiber", "phase", "--start-rm", "1.5"], "--start-rm"),
+        (vec!["fiber", "stress-strain", "--rm", "2"], "--rm"),
+        (
+            vec!["fiber", "stress-strain", "--strain-max", "NaN"],
+            "--strain-max",
+        ),
+    ] {
+        smact()
+            .args(&args)
+            .assert()
+            .failure()
+            .stderr(predicate::str::contains(flag));
+    }
+}
+
+#[test]
+fn plot_is_written_and_a_bad_extension_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("ss.svg");
+    smact()
+        .args(["fiber", "stress-strain", "--plot"])
+        .arg(&svg)
+        .assert()
+        .success();
+    assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
+    let pdf = dir.path().join("ss.pdf");
+    smact()
+        .args(["fiber", "stress-strain", "--plot"])
+        .arg(&pdf)
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains(".svg or .png"));
+    assert!(!pdf.exists());
+    // Output into a directory that does not exist: refused, nothing left behind.
+    smact()
+        .args(["fiber", "heat", "--out"])
+        .arg(dir.path().join("nope/x.csv"))
+        .assert()
+        .failure();
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+}
+
+#[test]
+fn csv_header_names_units() {
+    let out = smact()
+        .args([
+            "fiber",
+            "strain-fraction",
+            "--format",
+            "csv",
+            "--stress-mpa",
+            "200,600",
+        ])
+        .assert()
+        .success();
+    let text = String::from_utf8(out.get_output().stdout.clone()).unwrap();
+    let header = text.lines().find(|l| !l.starts_with('#')).unwrap();
+    assert_eq!(header, "rm,strain@200mpa,strain@600mpa");
+}
+
+#[test]
+fn spring_effect_residual_strain_is_reported() {
+    let v = json(&[
+        "fiber",
+        "stress-strain",
+        "--rm",
+        "1",
+        "--unload-from",
+        "0.04",
+    ]);
+    // 0.04 - 697.496536/37000 (Eq. 3.11 and 3.15, see the fiber crate's hand calculation).
+    let expected = 0.04 - 697.496536 / 37000.0;
+    assert!((v["summary"]["residual_strain@rm1"].as_f64().unwrap() - expected).abs() < 1e-12);
+}
+
+#[test]
+fn main_job_runs_with_no_arguments() {
+    smact()
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("thesis"));
+}
