@@ -112,14 +112,13 @@ impl Actuator {
 
         // Notches: rigid motion of each disk applied to its local notches.
         out.notch_positions.clear();
-        for (disk, pose) in self.disks().iter().zip(&out.disk_poses) {
+        let local = self.local_notches();
+        for (i, pose) in out.disk_poses.iter().enumerate() {
             let r = pose.rotation.to_rotation_matrix();
             let t = pose.translation.vector;
-            out.notch_positions.extend(
-                disk.notches
-                    .iter()
-                    .map(|n| Point3::from(r * n.local_position().coords + t)),
-            );
+            let range = self.notch_offsets()[i]..self.notch_offsets()[i + 1];
+            out.notch_positions
+                .extend(local[range].iter().map(|p| Point3::from(r * p.coords + t)));
         }
 
         // Segments and fibers.

@@ -262,10 +262,11 @@ impl WeaveConfig {
                         notches: f.notches.clone(),
                     })
                     .collect();
+                // Names first (duplicates), then the pairs that refer to them.
+                let unpaired = Weave::new(fibers, vec![])?;
                 let index = |name: &str, other: &str| {
-                    fibers
-                        .iter()
-                        .position(|f| f.name == name)
+                    unpaired
+                        .fiber_index(name)
                         .ok_or_else(|| BendError::BadPair {
                             first: name.to_string(),
                             second: other.to_string(),
@@ -276,7 +277,7 @@ impl WeaveConfig {
                     .iter()
                     .map(|[a, b]| Ok((index(a, b)?, index(b, a)?)))
                     .collect::<Result<Vec<_>>>()?;
-                Weave::new(fibers, pair_idx)
+                Weave::new(unpaired.fibers().to_vec(), pair_idx)
             }
         }
     }

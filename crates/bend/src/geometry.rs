@@ -118,6 +118,9 @@ pub struct Actuator {
     weave: Weave,
     /// `notch_offset[i]` = index of disk `i`'s first notch in flat notch arrays.
     notch_offset: Vec<usize>,
+    /// Every notch's position in its disk's local frame, flat, mm (cached:
+    /// the hot loop would otherwise spend most of its time in sin/cos).
+    local_notch: Vec<Point3<f64>>,
     /// Straight length of every fiber segment, fiber-major, mm.
     straight_segment_mm: Vec<f64>,
     /// Straight length of every whole fiber, mm.
@@ -195,9 +198,15 @@ impl Actuator {
             disks,
             weave,
             notch_offset,
+            local_notch: Vec::new(),
             straight_segment_mm: Vec::new(),
             straight_fiber_mm: Vec::new(),
         };
+        actuator.local_notch = actuator
+            .disks
+            .iter()
+            .flat_map(|d| d.notches.iter().map(Notch::local_position))
+            .collect();
         // Straight lengths: distance between the notches in the straight
         // actuator (disk i at height h_i, no rotation).
         let mut seg = Vec::with_capacity(actuator.weave.fibers().len() * actuator.segment_count());
@@ -256,6 +265,11 @@ impl Actuator {
 
     pub(crate) fn notch_offsets(&self) -> &[usize] {
         &self.notch_offset
+    }
+
+    /// Local positions of all notches, flat (see [`Notch::local_position`]).
+    pub(crate) fn local_notches(&self) -> &[Point3<f64>] {
+        &self.local_notch
     }
 
     /// Position of notch `k` of disk `i` in the straight actuator, mm.

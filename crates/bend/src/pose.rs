@@ -145,16 +145,16 @@ pub fn disk_poses_into(
     poses.clear();
     let mut turned = 0.0;
     let mut centre = Vector3::zeros();
+    let mut q = UnitQuaternion::identity();
     poses.push(Isometry3::identity());
     for (j, &t) in angles.iter().enumerate() {
-        let q = UnitQuaternion::from_axis_angle(&axis, turned);
         let (lateral, axial) = end_offsets(actuator.segment_length_mm(j), t);
         centre += q * (b * lateral + y * axial);
         turned += t;
-        poses.push(Isometry3::from_parts(
-            Translation3::from(centre),
-            UnitQuaternion::from_axis_angle(&axis, turned),
-        ));
+        // From the accumulated angle, not by composing turns, so round-off
+        // does not build up along long actuators.
+        q = UnitQuaternion::from_axis_angle(&axis, turned);
+        poses.push(Isometry3::from_parts(Translation3::from(centre), q));
     }
     Ok(())
 }
