@@ -21,6 +21,35 @@ pub enum ActuatorError {
     /// An actuator file could not be parsed.
     #[error("actuator file is not valid: {0}")]
     Parse(String),
+    /// A design problem has no solution in the range searched.
+    #[error(
+        "no {variable} in [{range_lo}, {range_hi}] gives {force_n} N at {stroke_mm} mm: \
+         the most force reachable there is {best_force_n} N (at {variable} = {best_value})"
+    )]
+    NoSolution {
+        /// The free design variable (`length_mm`, `notches`, ...).
+        variable: String,
+        /// Force asked for, N.
+        force_n: f64,
+        /// Stroke asked for, mm.
+        stroke_mm: f64,
+        /// Lower end of the range searched.
+        range_lo: f64,
+        /// Upper end of the range searched.
+        range_hi: f64,
+        /// Largest force found in the range, N.
+        best_force_n: f64,
+        /// Where it was found.
+        best_value: f64,
+    },
+    /// A requested operating point cannot be reached.
+    #[error("{what}: {detail}")]
+    Unreachable {
+        /// What was asked for.
+        what: String,
+        /// Why not, with numbers.
+        detail: String,
+    },
     /// No built-in preset of that name.
     #[error("unknown actuator preset '{name}' (known: {known})")]
     UnknownPreset {
@@ -34,6 +63,10 @@ pub enum ActuatorError {
 impl ActuatorError {
     /// Shorthand for [`ActuatorError::InvalidParameter`].
     pub fn invalid(field: &str, value: f64, allowed: impl Into<String>) -> Self {
-        ActuatorError::InvalidParameter { field: field.into(), value, allowed: allowed.into() }
+        ActuatorError::InvalidParameter {
+            field: field.into(),
+            value,
+            allowed: allowed.into(),
+        }
     }
 }

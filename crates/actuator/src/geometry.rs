@@ -15,8 +15,28 @@
 //! `x*sin(alpha)/sqrt(La^2 + (Ns-1)^2 L^2)` is its first-order term
 //! ([`Geometry::strain_linear`]).
 
+use serde::{Deserialize, Serialize};
+
 use crate::error::ActuatorError;
 use crate::spec::ActuatorSpec;
+
+/// How fiber strain and the geometric factor follow the stroke.
+///
+/// The thesis's Eq. 4.8 is linearised about the contracted actuator: it uses
+/// the contracted pitch `sin(alpha0)` both in the strain and in the factor.
+/// The exact form uses the geometry at the stroke itself. At the prototype's
+/// 2.5 mm stroke the exact strain is about 9 % larger and the factor about
+/// 17 % larger, so the exact force is about 28 % above Eq. 4.8's
+/// (see docs/MODEL-actuator.md).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum StrainModel {
+    /// `eps = l(x)/l0 - 1` and factor `2*Nn*sin(alpha(x))` (default).
+    #[default]
+    Exact,
+    /// Eq. 4.8 as printed: `eps = x*sin(alpha0)/((Ns-1)*l0)`, factor `2*Nn*sin(alpha0)`.
+    Linear,
+}
 
 /// The geometry of an actuator, precomputed. Lengths in mm.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -39,12 +59,24 @@ impl Geometry {
     /// The geometry of a validated spec.
     pub fn new(spec: &ActuatorSpec) -> Result<Self, ActuatorError> {
         spec.validate()?;
-        Ok(Self::from_parts(spec.notches, spec.disks, spec.length_mm, spec.disk_diameter_mm, spec.offset_angle_deg))
+        Ok(Self::from_parts(
+            spec.notches,
+            spec.disks,
+            spec.length_mm,
+            spec.disk_diameter_mm,
+            spec.offset_angle_deg,
+        ))
     }
 
     /// The geometry from its parameters (no validation: callers validate).
     #[inline]
-    pub fn from_parts(notches: u32, disks: u32, length_mm: f64, disk_diameter_mm: f64, offset_angle_deg: f64) -> Self {
+    pub fn from_parts(
+        notches: u32,
+        disks: u32,
+        length_mm: f64,
+        disk_diameter_mm: f64,
+        offset_angle_deg: f64,
+    ) -> Self {
         let chord = disk_diameter_mm * (0.5 * offset_angle_deg.to_radians()).sin();
         let d0 = length_mm / (disks - 1) as f64;
         Geometry {
@@ -90,7 +122,7 @@ impl Geometry {
 
     /// Pitch angle alpha at stroke `x`, degrees.
     pub fn alpha_deg(&self, stroke_mm: f64) -> f64 {
-        self.sin_alpha(stroke_mm).asin().to_degrees()
+        self.alpha_rad(stroke_mm).to_degrees()
     }
 
     /// Geometric factor `2*Nn*sin(alpha)` at stroke `x` (Eq. 4.6).
@@ -122,6 +154,7 @@ impl Geometry {
     }
 
     /// Eq. 4.8's linearised strain `x*sin(alpha0)/sqrt(La^2 + (Ns-1)^2 L^2)`.
+    #[inline]
     pub fn strain_linear(&self, stroke_mm: f64) -> f64 {
         let s0 = self.spacing0_mm / self.segment0_mm;
         stroke_mm * s0 / (self.gaps() * self.segment0_mm)
@@ -158,6 +191,40 @@ impl Geometry {
     #[inline]
     pub fn stress_for_force(&self, stroke_mm: f64, force_n: f64, fiber_area_mm2: f64) -> f64 {
         force_n / (self.factor(stroke_mm) * fiber_area_mm2)
+    }
+
+    /// Fiber strain at stroke `x` under a strain model.
+    #[inline]
+    pub fn strain_in(&self, model: StrainModel, stroke_mm: f64) -> f64 {
+        match model {
+            StrainModel::Exact => self.strain(stroke_mm),
+            StrainModel::Linear => self.strain_linear(stroke_mm),
+        }
+    }
+
+    /// Geometric factor at stroke `x` under a strain model (Eq. 4.6).
+    #[inline]
+    pub fn factor_in(&self, model: StrainModel, stroke_mm: f64) -> f64 {
+        match model {
+            StrainModel::Exact => self.factor(stroke_mm),
+            StrainModel::Linear => self.factor(0.0),
+        }
+    }
+
+    /// Stroke at fiber strain `eps` under a strain model: the inverse of
+    /// [`Geometry::strain_in`]; `None` when no stroke gives that strain.
+    #[inline]
+    pub fn stroke_for_strain_in(&self, model: StrainModel, eps: f64) -> Option<f64> {
+        match model {
+            StrainModel::Exact => self.stroke_for_strain(eps),
+            StrainModel::Linear => Some(eps * self.gaps() * self.segment0_mm * self.gain(0.0)),
+        }
+    }
+
+    /// Pitch angle alpha at stroke `x` in radians.
+    #[inline]
+    pub fn alpha_rad(&self, stroke_mm: f64) -> f64 {
+        self.spacing_mm(stroke_mm).atan2(self.chord_mm)
     }
 
     /// Length of one fiber from the first to the last disk when contracted, mm.

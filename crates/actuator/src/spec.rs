@@ -1,7 +1,13 @@
 //! The description of a Grant-Hayward woven tension actuator (thesis
-//! Chapter 4, Fig. 4.1-4.2): disks, notches, offset angle, length, fiber and
-//! wiring, as plain data with validation and TOML form, and the thesis's
-//! designs as presets.
+//! Chapter 4, Fig. 4.1-4.2, Appendix B's `actuator_base`): disks, notches,
+//! offset angle, length, fiber, wiring, masses and preloading springs, as
+//! plain data with validation and TOML form, and the thesis's designs as
+//! presets.
+//!
+//! The preset numbers the thesis does not state (disk diameter `D` and offset
+//! angle `beta` of the prototype, the length `La` of the microgrippers and of
+//! the muscle-size designs, the disk masses) are chosen by the rules written
+//! in `docs/MODEL-actuator.md`; each preset's comment repeats its rule.
 
 use serde::{Deserialize, Serialize};
 use smact_fiber::Material;
@@ -9,7 +15,21 @@ use smact_fiber::Material;
 use crate::error::ActuatorError;
 
 /// Names of the built-in actuator presets.
-pub const PRESET_NAMES: &[&str] = &["thesis-prototype", "microgripper-a", "microgripper-b", "muscle-100um", "muscle-200um"];
+pub const PRESET_NAMES: &[&str] = &[
+    "thesis-prototype",
+    "microgripper-a",
+    "microgripper-b",
+    "muscle-100um",
+    "muscle-200um",
+];
+
+/// Mass of one "white aluminium" disk of Appendix A, g, taken to be a disk of
+/// the prototype (notch circle 16 mm). Other presets scale it with the disk
+/// area, `(D/16 mm)^2`, at the same thickness.
+pub const PROTOTYPE_DISK_MASS_G: f64 = 0.63;
+
+/// Notch-circle diameter of the prototype preset, mm (see [`ActuatorSpec::preset`]).
+const PROTOTYPE_D_MM: f64 = 16.0;
 
 /// Which material the fibers are made of: a preset name or an inline table.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -33,35 +53,55 @@ pub enum Wiring {
 }
 
 /// A woven tension actuator. Lengths in mm, angles in degrees, masses in g.
+///
+/// Every field is also the key of an actuator TOML file (see
+/// `examples/actuators/`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ActuatorSpec {
     /// Free-text name.
     pub name: String,
-    /// Disk diameter D (the circle the notches lie on), mm.
+    /// Disk diameter D: the circle the notches lie on, mm.
     pub disk_diameter_mm: f64,
-    /// Offset angle beta between the notches one fiber joins on successive disks, degrees (0 < beta < 360).
+    /// Offset angle beta between the notches one fiber joins on successive
+    /// disks, degrees (0 < beta < 360).
     pub offset_angle_deg: f64,
-    /// Actuator length La when fully contracted (fibers at their memorised length), mm.
+    /// Actuator length La, first to last disk, when fully contracted (fibers
+    /// at their memorised length), mm.
     pub length_mm: f64,
     /// Number of notches per disk Nn (there are `2*Nn` fibers).
     pub notches: u32,
     /// Number of disks Ns (at least 2).
     pub disks: u32,
-    /// Fiber diameter, mm (the material's resistance per metre is rescaled to it).
+    /// Fiber diameter, mm (the material's resistance per metre and thermal
+    /// constants are rescaled to it, see [`ActuatorSpec::fiber_material`]).
     pub fiber_diameter_mm: f64,
     /// Fiber material.
     pub material: MaterialChoice,
     /// Electrical wiring of the fibers (default parallel).
     #[serde(default)]
     pub wiring: Wiring,
-    /// Mass of one disk, g (default 0.25, the thesis's white plastic disk).
+    /// Mass of one disk, g (default 0.25, Appendix A's white plastic disk).
     #[serde(default = "default_disk_mass")]
     pub disk_mass_g: f64,
-    /// Mass of one preloading spring, g (default 0).
+    /// Mass of the preloading spring(s) of one gap, g (default 0).
     #[serde(default)]
     pub spring_mass_g: f64,
-    /// Largest fiber strain the design may use, dimensionless (default 0.05).
+    /// Stiffness of the preloading spring(s) in one gap between two disks,
+    /// N/mm (default 0: no springs, as in the thesis's model).
+    #[serde(default)]
+    pub spring_rate_n_per_mm: f64,
+    /// Free length of the preloading spring(s) of one gap, mm: the gap at
+    /// which they stop pushing (default 0; must exceed the contracted gap
+    /// `La/(Ns-1)` when `spring_rate_n_per_mm > 0`).
+    #[serde(default)]
+    pub spring_free_gap_mm: f64,
+    /// Thickness of one disk, mm (default 0); counts once (half a disk at
+    /// each end) in the overall length checked against an envelope.
+    #[serde(default)]
+    pub disk_thickness_mm: f64,
+    /// Largest fiber strain the design may use, dimensionless (default 0.05;
+    /// at most the alloy's detwinning strain).
     #[serde(default = "default_max_strain")]
     pub max_fiber_strain: f64,
 }
@@ -79,74 +119,106 @@ impl ActuatorSpec {
     /// ```
     /// let p = smact_actuator::ActuatorSpec::preset("thesis-prototype").unwrap();
     /// assert_eq!((p.disks, p.notches), (8, 6));
+    /// assert_eq!(p.length_mm / (p.disks - 1) as f64, 2.0); // 2 mm disk spacing
     /// ```
     pub fn preset(name: &str) -> Result<Self, ActuatorError> {
+        let disk_mass = |d_mm: f64| PROTOTYPE_DISK_MASS_G * (d_mm / PROTOTYPE_D_MM).powi(2);
         let base = ActuatorSpec {
             name: name.to_string(),
-            disk_diameter_mm: 16.0,
+            // Rule (docs/MODEL-actuator.md): D = envelope diameter - 1 mm
+            // (17 mm cylinder); beta = 120 deg, a multiple of 360/Nn = 60 deg
+            // and of those the one whose force at 2.5 mm is closest to 4 N.
+            disk_diameter_mm: PROTOTYPE_D_MM,
             offset_angle_deg: 120.0,
+            // 8 disks 2 mm apart: La = 7 * 2 mm.
             length_mm: 14.0,
             notches: 6,
             disks: 8,
             fiber_diameter_mm: 0.1,
             material: MaterialChoice::Preset("thesis-niti-fitted".into()),
             wiring: Wiring::Parallel,
-            disk_mass_g: 0.25,
+            disk_mass_g: PROTOTYPE_DISK_MASS_G,
             spring_mass_g: 0.0,
+            spring_rate_n_per_mm: 0.0,
+            spring_free_gap_mm: 0.0,
+            disk_thickness_mm: 0.0,
             max_fiber_strain: 0.05,
         };
+        // Microgrippers: D = 6 mm - 1 mm. The length is not stated; it is
+        // pinned by the one strain the thesis states for design B (1.7 % at
+        // 0.3 mm by Eq. 4.8, shorter of the two roots, 5.30 mm), and design A
+        // has "the same length and diameter".
+        let gripper_d = 5.0;
+        let gripper_la = 5.30;
+        // Muscles: D = 15 mm - 1 mm; La pinned by the stated gain 3.4:
+        // d = L/sqrt(3.4^2 - 1) = 9.8995/3.2496 = 3.0464 mm, La = 34 d = 103.6 mm.
+        let muscle_d = 14.0;
+        let muscle_la = 103.6;
         let spec = match name {
-            // 8 disks 2 mm apart (La = 7*2 mm), 6 notches, inside a 17 mm x 30 mm
-            // cylinder; beta and D are not given by the thesis (see docs/MODEL.md).
             "thesis-prototype" => base,
             // 5 disks, 4 notches, 90 deg, in a 6 mm x 13 mm envelope.
             "microgripper-a" => ActuatorSpec {
-                disk_diameter_mm: 5.0,
+                disk_diameter_mm: gripper_d,
                 offset_angle_deg: 90.0,
-                length_mm: 12.0,
+                length_mm: gripper_la,
                 notches: 4,
                 disks: 5,
+                disk_mass_g: disk_mass(gripper_d),
                 ..base
             },
             // 3 disks, 5 notches, 108 deg, same envelope.
             "microgripper-b" => ActuatorSpec {
-                disk_diameter_mm: 5.0,
+                disk_diameter_mm: gripper_d,
                 offset_angle_deg: 108.0,
-                length_mm: 12.0,
+                length_mm: gripper_la,
                 notches: 5,
                 disks: 3,
+                disk_mass_g: disk_mass(gripper_d),
                 ..base
             },
             // 24 notches, 35 disks, 90 deg, 147 mm x 15 mm McKibben envelope.
             "muscle-100um" => ActuatorSpec {
-                disk_diameter_mm: 14.0,
+                disk_diameter_mm: muscle_d,
                 offset_angle_deg: 90.0,
-                length_mm: 122.0,
+                length_mm: muscle_la,
                 notches: 24,
                 disks: 35,
-                material: MaterialChoice::Preset("thesis-niti".into()),
+                disk_mass_g: disk_mass(muscle_d),
                 ..base
             },
             "muscle-200um" => ActuatorSpec {
-                disk_diameter_mm: 14.0,
+                disk_diameter_mm: muscle_d,
                 offset_angle_deg: 90.0,
-                length_mm: 122.0,
+                length_mm: muscle_la,
                 notches: 24,
                 disks: 35,
                 fiber_diameter_mm: 0.2,
-                material: MaterialChoice::Preset("thesis-niti".into()),
+                disk_mass_g: disk_mass(muscle_d),
                 ..base
             },
             _ => {
-                return Err(ActuatorError::UnknownPreset { name: name.into(), known: PRESET_NAMES.join(", ") });
+                return Err(ActuatorError::UnknownPreset {
+                    name: name.into(),
+                    known: PRESET_NAMES.join(", "),
+                });
             }
         };
         Ok(spec)
     }
 
     /// Parses and validates an actuator from TOML (keys are the field names).
+    ///
+    /// ```
+    /// use smact_actuator::ActuatorSpec;
+    /// let p = ActuatorSpec::preset("muscle-100um").unwrap();
+    /// assert_eq!(ActuatorSpec::from_toml_str(&p.to_toml_string()).unwrap(), p);
+    /// let bad = p.to_toml_string().replace("disks = 35", "disks = 1");
+    /// let err = ActuatorSpec::from_toml_str(&bad).unwrap_err().to_string();
+    /// assert!(err.contains("disks"), "{err}");
+    /// ```
     pub fn from_toml_str(text: &str) -> Result<Self, ActuatorError> {
-        let s: ActuatorSpec = toml::from_str(text).map_err(|e| ActuatorError::Parse(e.to_string()))?;
+        let s: ActuatorSpec =
+            toml::from_str(text).map_err(|e| ActuatorError::Parse(e.to_string()))?;
         s.validate()?;
         Ok(s)
     }
@@ -157,56 +229,118 @@ impl ActuatorSpec {
     }
 
     /// The fiber material at this actuator's fiber diameter.
+    ///
+    /// Drawing the alloy to another diameter keeps its resistivity (the
+    /// resistance per metre scales with `1/d^2`). Thermal constants fitted
+    /// for one diameter are carried to another by the trend of Eq. 3.3, as
+    /// the thesis recommends: `C ~ R'/(rho Cp s) ~ 1/d^4`, `a ~ h pi d/(rho Cp s) ~ 1/d`.
     pub fn fiber_material(&self) -> Result<Material, ActuatorError> {
         let m = match &self.material {
             MaterialChoice::Preset(n) => Material::preset(n)?,
             MaterialChoice::Inline(m) => (**m).clone(),
         };
         m.validate()?;
-        if (m.diameter_mm - self.fiber_diameter_mm).abs() > 1e-12 {
-            Ok(m.with_diameter(self.fiber_diameter_mm))
-        } else {
-            Ok(m)
+        if (m.diameter_mm - self.fiber_diameter_mm).abs() <= 1e-12 {
+            return Ok(m);
         }
+        let ratio = m.diameter_mm / self.fiber_diameter_mm;
+        let mut scaled = m.with_diameter(self.fiber_diameter_mm);
+        scaled.thermal_c_c_per_a2s = m.thermal_c_c_per_a2s.map(|c| c * ratio.powi(4));
+        scaled.thermal_a_per_s = m.thermal_a_per_s.map(|a| a * ratio);
+        Ok(scaled)
     }
 
     /// Checks every field, naming the first one out of range.
     pub fn validate(&self) -> Result<(), ActuatorError> {
         let pos = |field: &str, v: f64| {
-            if v.is_finite() && v > 0.0 { Ok(()) } else { Err(ActuatorError::invalid(field, v, "must be a positive number")) }
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(ActuatorError::invalid(
+                    field,
+                    v,
+                    "must be a positive number",
+                ))
+            }
         };
         pos("disk_diameter_mm", self.disk_diameter_mm)?;
         pos("length_mm", self.length_mm)?;
         pos("fiber_diameter_mm", self.fiber_diameter_mm)?;
-        if !(self.offset_angle_deg.is_finite() && self.offset_angle_deg > 0.0 && self.offset_angle_deg < 360.0) {
-            return Err(ActuatorError::invalid("offset_angle_deg", self.offset_angle_deg, "must be between 0 and 360 degrees (exclusive)"));
+        if !(self.offset_angle_deg.is_finite()
+            && self.offset_angle_deg > 0.0
+            && self.offset_angle_deg < 360.0)
+        {
+            return Err(ActuatorError::invalid(
+                "offset_angle_deg",
+                self.offset_angle_deg,
+                "must be between 0 and 360 degrees (exclusive)",
+            ));
         }
         if self.disks < 2 {
-            return Err(ActuatorError::invalid("disks", self.disks as f64, "an actuator needs at least 2 disks"));
+            return Err(ActuatorError::invalid(
+                "disks",
+                self.disks as f64,
+                "an actuator needs at least 2 disks",
+            ));
         }
         if self.notches < 1 {
-            return Err(ActuatorError::invalid("notches", self.notches as f64, "needs at least 1 notch per disk"));
+            return Err(ActuatorError::invalid(
+                "notches",
+                self.notches as f64,
+                "needs at least 1 notch per disk",
+            ));
         }
-        for (f, v) in [("disk_mass_g", self.disk_mass_g), ("spring_mass_g", self.spring_mass_g)] {
+        for (f, v) in [
+            ("disk_mass_g", self.disk_mass_g),
+            ("spring_mass_g", self.spring_mass_g),
+            ("spring_rate_n_per_mm", self.spring_rate_n_per_mm),
+            ("spring_free_gap_mm", self.spring_free_gap_mm),
+            ("disk_thickness_mm", self.disk_thickness_mm),
+        ] {
             if !(v.is_finite() && v >= 0.0) {
                 return Err(ActuatorError::invalid(f, v, "must be zero or positive"));
             }
+        }
+        let gap = self.length_mm / (self.disks - 1) as f64;
+        if self.spring_rate_n_per_mm > 0.0 && self.spring_free_gap_mm <= gap {
+            return Err(ActuatorError::invalid(
+                "spring_free_gap_mm",
+                self.spring_free_gap_mm,
+                format!(
+                    "must exceed the contracted disk gap La/(Ns-1) = {gap} mm, \
+                     or the springs would not preload the fibers"
+                ),
+            ));
         }
         if self.fiber_diameter_mm >= self.disk_diameter_mm {
             return Err(ActuatorError::invalid(
                 "fiber_diameter_mm",
                 self.fiber_diameter_mm,
-                format!("must be smaller than the disk diameter ({} mm)", self.disk_diameter_mm),
+                format!(
+                    "must be smaller than the disk diameter ({} mm)",
+                    self.disk_diameter_mm
+                ),
             ));
         }
         let m = self.fiber_material()?;
-        if !(self.max_fiber_strain.is_finite() && self.max_fiber_strain > 0.0 && self.max_fiber_strain <= m.eps_detwin) {
+        if !(self.max_fiber_strain.is_finite()
+            && self.max_fiber_strain > 0.0
+            && self.max_fiber_strain <= m.eps_detwin)
+        {
             return Err(ActuatorError::invalid(
                 "max_fiber_strain",
                 self.max_fiber_strain,
-                format!("must be positive and at most the alloy's detwinning strain ({})", m.eps_detwin),
+                format!(
+                    "must be positive and at most the alloy's detwinning strain ({})",
+                    m.eps_detwin
+                ),
             ));
         }
         Ok(())
+    }
+
+    /// Contracted disk gap `d0 = La/(Ns-1)`, mm (Eq. 4.1).
+    pub fn gap_mm(&self) -> f64 {
+        self.length_mm / (self.disks.max(2) - 1) as f64
     }
 }
