@@ -1,1 +1,570 @@
+//! Design of a woven tension actuator for a force and a stroke (thesis
+//! Section 4.3, Eq. 4.10, and Appendix B's `actuator_GP`: `Notch_force_stroke`,
+//! `Stack_force_stroke`, `actuator_length`, `actuator_Diameter`).
+//!
+//! Given the force `F` the actuator must pull at stroke `x` in a thermal
+//! state ([`Drive`]), and all design variables but one, find the free one:
+//!
+//! * `Nn` and `Ns` are integers: every integer in the range is evaluated and
+//!   the feasible ones (force at least `F`, constraints met) are reported
+//!   with their force margins. For `Nn` the force is linear in `Nn` when
+//!   the drive does not depend on it, so Eq. 4.10 gives the real-valued
+//!   `Nn` directly (reported as [`DesignSolution::eq_4_10_notches`]).
+//! * `La`, `D` (and `beta`) are real: `F(v) - F_req` is scanned on a fixed
+//!   grid and every sign change, and every interior extremum that crosses
+//!   zero between grid points, is refined by Brent's method
+//!   ([`crate::root::all_roots`]), so both lengths of Fig. 4.4 are found.
+//!
+//! When nothing in the range reaches `F`, the solver fails with
+//! [`ActuatorError::NoSolution`], which carries the best force reachable and
+//! where. Constraints (maximum fiber strain, maximum stress, envelope
+//! diameter and length) are checked on every candidate.
+//!
+//! Sweeps give the relation between two design variables (Fig. 4.3-4.5):
+//! the force (and strain, stress, gain) at the stroke as one variable
+//! changes ([`DesignProblem::sweep`]), or, holding the force, the value of a
+//! second variable that meets it ([`DesignProblem::sweep_solve`]).
 
+use serde::{Deserialize, Serialize};
+
+use crate::drive::Drive;
+use crate::error::ActuatorError;
+use crate::geometry::{Geometry, StrainModel};
+use crate::model::ActuatorModel;
+use crate::root::{Spacing, all_roots};
+use crate::spec::ActuatorSpec;
+
+/// A design variable of the woven actuator.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DesignVariable {
+    /// Notches per disk Nn (integer).
+    Notches,
+    /// Number of disks Ns (integer).
+    Disks,
+    /// Contracted length La, mm.
+    Length,
+    /// Disk (notch-circle) diameter D, mm.
+    Diameter,
+    /// Offset angle beta, degrees.
+    OffsetAngle,
+}
+
+impl DesignVariable {
+    /// Every variable, in a fixed order.
+    pub const ALL: [DesignVariable; 5] = [
+        DesignVariable::Notches,
+        DesignVariable::Disks,
+        DesignVariable::Length,
+        DesignVariable::Diameter,
+        DesignVariable::OffsetAngle,
+    ];
+
+    /// The variable's key, with its unit (as in an actuator file).
+    pub fn key(&self) -> &'static str {
+        match self {
+            DesignVariable::Notches => "notches",
+            DesignVariable::Disks => "disks",
+            DesignVariable::Length => "length_mm",
+            DesignVariable::Diameter => "disk_diameter_mm",
+            DesignVariable::OffsetAngle => "offset_angle_deg",
+        }
+    }
+
+    /// The variable named by its key (or a short name: `nn`, `ns`, `la`, `d`, `beta`).
+    pub fn parse(name: &str) -> Result<Self, ActuatorError> {
+        Ok(match name.to_ascii_lowercase().as_str() {
+            "notches" | "nn" => DesignVariable::Notches,
+            "disks" | "ns" => DesignVariable::Disks,
+            "length_mm" | "length" | "la" => DesignVariable::Length,
+            "disk_diameter_mm" | "diameter" | "d" => DesignVariable::Diameter,
+            "offset_angle_deg" | "beta" | "offset_angle" => DesignVariable::OffsetAngle,
+            _ => {
+                return Err(ActuatorError::Unreachable {
+                    what: format!("design variable '{name}'"),
+                    detail: "known: notches (nn), disks (ns), length_mm (la), disk_diameter_mm (d), offset_angle_deg (beta)"
+                        .into(),
+                });
+            }
+        })
+    }
+
+    /// Whether the variable takes integer values.
+    pub fn is_integer(&self) -> bool {
+        matches!(self, DesignVariable::Notches | DesignVariable::Disks)
+    }
+}
+
+/// The five geometric design variables of one design.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DesignParams {
+    /// Notches per disk Nn.
+    pub notches: u32,
+    /// Disks Ns.
+    pub disks: u32,
+    /// Contracted length La, mm.
+    pub length_mm: f64,
+    /// Disk diameter D, mm.
+    pub disk_diameter_mm: f64,
+    /// Offset angle beta, degrees.
+    pub offset_angle_deg: f64,
+}
+
+impl DesignParams {
+    /// The design variables of a spec.
+    pub fn of(spec: &ActuatorSpec) -> Self {
+        DesignParams {
+            notches: spec.notches,
+            disks: spec.disks,
+            length_mm: spec.length_mm,
+            disk_diameter_mm: spec.disk_diameter_mm,
+            offset_angle_deg: spec.offset_angle_deg,
+        }
+    }
+
+    /// The value of one variable.
+    pub fn get(&self, var: DesignVariable) -> f64 {
+        match var {
+            DesignVariable::Notches => self.notches as f64,
+            DesignVariable::Disks => self.disks as f64,
+            DesignVariable::Length => self.length_mm,
+            DesignVariable::Diameter => self.disk_diameter_mm,
+            DesignVariable::OffsetAngle => self.offset_angle_deg,
+        }
+    }
+
+    /// The same design with one variable changed (integers rounded); not validated.
+    #[inline]
+    pub fn with(mut self, var: DesignVariable, v: f64) -> Self {
+        match var {
+            DesignVariable::Notches => self.notches = v.round().max(0.0) as u32,
+            DesignVariable::Disks => self.disks = v.round().max(0.0) as u32,
+            DesignVariable::Length => self.length_mm = v,
+            DesignVariable::Diameter => self.disk_diameter_mm = v,
+            DesignVariable::OffsetAngle => self.offset_angle_deg = v,
+        }
+        self
+    }
+
+    /// Checks one variable's value, naming it.
+    pub fn check(var: DesignVariable, v: f64) -> Result<(), ActuatorError> {
+        let ok = v.is_finite()
+            && match var {
+                DesignVariable::Notches => v >= 1.0,
+                DesignVariable::Disks => v >= 2.0,
+                DesignVariable::Length | DesignVariable::Diameter => v > 0.0,
+                DesignVariable::OffsetAngle => v > 0.0 && v < 360.0,
+            };
+        if ok {
+            Ok(())
+        } else {
+            let allowed = match var {
+                DesignVariable::Notches => "must be at least 1",
+                DesignVariable::Disks => "must be at least 2",
+                DesignVariable::Length | DesignVariable::Diameter => "must be positive",
+                DesignVariable::OffsetAngle => "must be between 0 and 360 degrees (exclusive)",
+            };
+            Err(ActuatorError::invalid(var.key(), v, allowed))
+        }
+    }
+
+    /// The geometry of these variables (Eq. 4.1-4.4).
+    #[inline]
+    pub fn geometry(&self) -> Geometry {
+        Geometry::from_parts(
+            self.notches,
+            self.disks,
+            self.length_mm,
+            self.disk_diameter_mm,
+            self.offset_angle_deg,
+        )
+    }
+}
+
+/// What the actuator must do: pull `force_n` at `stroke_mm` in `drive`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Requirement {
+    /// Net pulling force required, N.
+    pub force_n: f64,
+    /// Stroke at which it is required, mm.
+    pub stroke_mm: f64,
+    /// Thermal state in which it is required.
+    pub drive: Drive,
+}
+
+/// Limits a real design obeys. `None` means unconstrained.
+#[derive(Clone, Copy, Debug, PartialEq, Default, Serialize, Deserialize)]
+pub struct Constraints {
+    /// Largest fiber strain at the stroke (default: the spec's `max_fiber_strain`).
+    pub max_fiber_strain: Option<f64>,
+    /// Largest fiber stress at the stroke, MPa.
+    pub max_stress_mpa: Option<f64>,
+    /// Envelope diameter, mm: the disk diameter plus one fiber diameter must fit.
+    pub envelope_diameter_mm: Option<f64>,
+    /// Envelope length, mm: `La + stroke + disk thickness` must fit.
+    pub envelope_length_mm: Option<f64>,
+}
+
+/// One evaluated design.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Candidate {
+    /// Value of the free variable.
+    pub value: f64,
+    /// All design variables of this candidate.
+    pub params: DesignParams,
+    /// Net force at the stroke, N.
+    pub force_n: f64,
+    /// Force margin `force/required - 1` (0 at a root).
+    pub margin: f64,
+    /// Fiber strain at the stroke.
+    pub fiber_strain: f64,
+    /// Fiber stress at the stroke, MPa.
+    pub stress_mpa: f64,
+    /// Martensite fraction at the stroke.
+    pub rm: f64,
+    /// Displacement gain `1/sin(alpha)` of the contracted actuator.
+    pub gain: f64,
+    /// Overall length at the stroke, mm.
+    pub overall_length_mm: f64,
+    /// Fiber strain within the limit.
+    pub strain_ok: bool,
+    /// Stress within the limit.
+    pub stress_ok: bool,
+    /// Fits the envelope.
+    pub envelope_ok: bool,
+}
+
+impl Candidate {
+    /// Every constraint met.
+    pub fn feasible(&self) -> bool {
+        self.strain_ok && self.stress_ok && self.envelope_ok
+    }
+}
+
+/// The answer of a design solve.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct DesignSolution {
+    /// The free variable.
+    pub variable: DesignVariable,
+    /// Range searched.
+    pub range: (f64, f64),
+    /// Roots (real variables, in increasing order) or integers reaching the
+    /// force (integer variables), each with its constraint flags.
+    pub candidates: Vec<Candidate>,
+    /// The design of largest force in the range.
+    pub best: Candidate,
+    /// Real-valued Nn of Eq. 4.10 (notch solves whose drive does not depend on Nn).
+    pub eq_4_10_notches: Option<f64>,
+}
+
+impl DesignSolution {
+    /// The candidates that meet every constraint.
+    pub fn feasible(&self) -> impl Iterator<Item = &Candidate> {
+        self.candidates.iter().filter(|c| c.feasible())
+    }
+}
+
+/// A design problem: a base design, a requirement and constraints.
+///
+/// ```
+/// use smact_actuator::design::{Constraints, DesignProblem, DesignVariable, Requirement};
+/// use smact_actuator::{ActuatorSpec, Drive, StrainModel};
+/// let spec = ActuatorSpec::preset("thesis-prototype")?;
+/// let req = Requirement { force_n: 40.0, stroke_mm: 2.5, drive: Drive::AUSTENITE };
+/// let p = DesignProblem::new(&spec, StrainModel::Exact, req, Constraints::default())?;
+/// let s = p.solve(DesignVariable::Length, None)?;
+/// // Force against length rises to a peak (about 57 N near 135 mm) then
+/// // falls (Fig. 4.4): two lengths give 40 N.
+/// assert_eq!(s.candidates.len(), 2);
+/// # Ok::<(), smact_actuator::ActuatorError>(())
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct DesignProblem {
+    /// The base actuator (fiber, wiring, springs, masses).
+    pub model: ActuatorModel,
+    /// The base design variables.
+    pub params: DesignParams,
+    /// What the design must do.
+    pub requirement: Requirement,
+    /// Limits.
+    pub constraints: Constraints,
+}
+
+const GRID_POINTS: usize = 160;
+const ANGLE_GRID_POINTS: usize = 181;
+const INTEGER_SCAN_MAX: f64 = 400.0;
+
+impl DesignProblem {
+    /// Validates the base design, the requirement and the constraints.
+    pub fn new(
+        spec: &ActuatorSpec,
+        strain_model: StrainModel,
+        requirement: Requirement,
+        constraints: Constraints,
+    ) -> Result<Self, ActuatorError> {
+        let model = ActuatorModel::new(spec)?.with_strain_model(strain_model);
+        if !(requirement.force_n.is_finite() && requirement.force_n > 0.0) {
+            return Err(ActuatorError::invalid(
+                "force_n",
+                requirement.force_n,
+                "must be a positive pulling force",
+            ));
+        }
+        if !(requirement.stroke_mm.is_finite() && requirement.stroke_mm > 0.0) {
+            return Err(ActuatorError::invalid(
+                "stroke_mm",
+                requirement.stroke_mm,
+                "must be a positive stroke",
+            ));
+        }
+        model.phase(&requirement.drive)?;
+        let pos = |f: &str, v: Option<f64>| match v {
+            Some(v) if !(v.is_finite() && v > 0.0) => {
+                Err(ActuatorError::invalid(f, v, "must be a positive number"))
+            }
+            _ => Ok(()),
+        };
+        pos("max_fiber_strain", constraints.max_fiber_strain)?;
+        pos("max_stress_mpa", constraints.max_stress_mpa)?;
+        pos("envelope_diameter_mm", constraints.envelope_diameter_mm)?;
+        pos("envelope_length_mm", constraints.envelope_length_mm)?;
+        Ok(DesignProblem {
+            model,
+            params: DesignParams::of(spec),
+            requirement,
+            constraints,
+        })
+    }
+
+    /// Evaluates the base design with one variable set to `v` (no checks on `v`).
+    #[inline]
+    pub fn evaluate(&self, var: DesignVariable, v: f64) -> Candidate {
+        let params = self.params.with(var, v);
+        let m = self.model.with_geometry(params.geometry());
+        let x = self.requirement.stroke_mm;
+        // The drive was validated in `new`; resolving again only redoes the
+        // current split, which depends on Nn.
+        let phase = m
+            .phase(&self.requirement.drive)
+            .unwrap_or(crate::Phase::Fraction(1.0));
+        let p = m.point(x, &phase);
+        let c = &self.constraints;
+        let max_strain = c.max_fiber_strain.unwrap_or(self.model.max_fiber_strain);
+        let overall = m.overall_length_mm(x);
+        let fiber_d = self.model.alloy.diameter_mm;
+        Candidate {
+            value: params.get(var),
+            params,
+            force_n: p.force_n,
+            margin: p.force_n / self.requirement.force_n - 1.0,
+            fiber_strain: p.fiber_strain,
+            stress_mpa: p.stress_mpa,
+            rm: p.rm,
+            gain: m.geometry.gain(0.0),
+            overall_length_mm: overall,
+            strain_ok: p.fiber_strain <= max_strain,
+            stress_ok: c.max_stress_mpa.is_none_or(|s| p.stress_mpa <= s),
+            envelope_ok: c
+                .envelope_diameter_mm
+                .is_none_or(|e| params.disk_diameter_mm + fiber_d <= e * (1.0 + 1e-12))
+                && c.envelope_length_mm
+                    .is_none_or(|e| overall <= e * (1.0 + 1e-12)),
+        }
+    }
+
+    /// The range searched for `var` when none is given: integers from their
+    /// minimum to 400; `La` and `D` over a factor of 100 either side of the
+    /// base value, cut at the envelope; `beta` over (0, 360).
+    pub fn default_range(&self, var: DesignVariable) -> (f64, f64) {
+        let c = &self.constraints;
+        let base = self.params.get(var);
+        match var {
+            DesignVariable::Notches => (1.0, INTEGER_SCAN_MAX),
+            DesignVariable::Disks => (2.0, INTEGER_SCAN_MAX),
+            DesignVariable::Length => {
+                let hi = c
+                    .envelope_length_mm
+                    .map(|e| e - self.requirement.stroke_mm - self.model.disk_thickness_mm)
+                    .unwrap_or(f64::INFINITY)
+                    .min(base * 100.0);
+                (base / 100.0, hi)
+            }
+            DesignVariable::Diameter => {
+                let fd = self.model.alloy.diameter_mm;
+                let hi = c
+                    .envelope_diameter_mm
+                    .map(|e| e - fd)
+                    .unwrap_or(f64::INFINITY)
+                    .min(base * 100.0);
+                ((base / 100.0).max(2.0 * fd), hi)
+            }
+            DesignVariable::OffsetAngle => (0.1, 359.9),
+        }
+    }
+
+    fn check_range(
+        &self,
+        var: DesignVariable,
+        range: (f64, f64),
+    ) -> Result<(f64, f64), ActuatorError> {
+        let (lo, hi) = range;
+        DesignParams::check(var, lo)?;
+        DesignParams::check(var, hi)?;
+        if lo >= hi {
+            return Err(ActuatorError::invalid(
+                "range",
+                lo,
+                format!(
+                    "the lower end must be below the upper end ({hi}) for {}",
+                    var.key()
+                ),
+            ));
+        }
+        Ok(range)
+    }
+
+    /// Finds the free variable `var` that meets the requirement, in `range`
+    /// (or [`DesignProblem::default_range`]).
+    pub fn solve(
+        &self,
+        var: DesignVariable,
+        range: Option<(f64, f64)>,
+    ) -> Result<DesignSolution, ActuatorError> {
+        let range = match range {
+            Some(r) => r,
+            None => {
+                let r = self.default_range(var);
+                if r.0 >= r.1 {
+                    return Err(ActuatorError::Unreachable {
+                        what: format!("design of {}", var.key()),
+                        detail: format!(
+                            "the envelope leaves no room: the range would be [{}, {}]",
+                            r.0, r.1
+                        ),
+                    });
+                }
+                r
+            }
+        };
+        let (lo, hi) = self.check_range(var, range)?;
+        let f_req = self.requirement.force_n;
+        let (candidates, best) = if var.is_integer() {
+            let (lo_i, hi_i) = (lo.ceil() as u32, hi.floor() as u32);
+            let mut best: Option<Candidate> = None;
+            let mut found = Vec::new();
+            for n in lo_i..=hi_i {
+                let c = self.evaluate(var, n as f64);
+                if best.is_none_or(|b| c.force_n > b.force_n) {
+                    best = Some(c);
+                }
+                // A relative tolerance of 1e-12 keeps an exact design (margin 0
+                // up to rounding) among the solutions.
+                if c.force_n >= f_req * (1.0 - 1e-12) {
+                    found.push(c);
+                }
+            }
+            let best =
+                best.ok_or_else(|| ActuatorError::invalid("range", lo, "contains no integer"))?;
+            (found, best)
+        } else {
+            let (n, spacing) = match var {
+                DesignVariable::OffsetAngle => (ANGLE_GRID_POINTS, Spacing::Linear),
+                _ => (GRID_POINTS, Spacing::Log),
+            };
+            let mut roots = Vec::with_capacity(4);
+            let peak = all_roots(
+                |v| self.evaluate(var, v).force_n - f_req,
+                lo,
+                hi,
+                n,
+                spacing,
+                1e-12,
+                &mut roots,
+            );
+            let found: Vec<Candidate> = roots.iter().map(|&v| self.evaluate(var, v)).collect();
+            (found, self.evaluate(var, peak.x))
+        };
+        if candidates.is_empty() {
+            return Err(ActuatorError::NoSolution {
+                variable: var.key().into(),
+                force_n: f_req,
+                stroke_mm: self.requirement.stroke_mm,
+                range_lo: lo,
+                range_hi: hi,
+                best_force_n: best.force_n,
+                best_value: best.value,
+            });
+        }
+        let eq_4_10_notches = (var == DesignVariable::Notches
+            && !matches!(self.requirement.drive, Drive::SupplyCurrent(_)))
+        .then(|| {
+            // Eq. 4.10: Nn = (F + springs) / (2 sin(alpha) sigma s), from the
+            // fiber pull of one notch (two fibers) at the stroke.
+            let m1 = self
+                .model
+                .with_geometry(self.params.with(var, 1.0).geometry());
+            let phase = m1
+                .phase(&self.requirement.drive)
+                .unwrap_or(crate::Phase::Fraction(1.0));
+            let p = m1.point(self.requirement.stroke_mm, &phase);
+            (f_req + p.spring_force_n) / p.fiber_force_n
+        });
+        Ok(DesignSolution {
+            variable: var,
+            range: (lo, hi),
+            candidates,
+            best,
+            eq_4_10_notches,
+        })
+    }
+
+    /// The force (and strain, stress, gain) at the required stroke as `var`
+    /// takes each of `values` (Fig. 4.4, 4.5 and their like).
+    pub fn sweep(
+        &self,
+        var: DesignVariable,
+        values: &[f64],
+    ) -> Result<Vec<Candidate>, ActuatorError> {
+        values
+            .iter()
+            .map(|&v| {
+                DesignParams::check(var, v)?;
+                Ok(self.evaluate(var, v))
+            })
+            .collect()
+    }
+
+    /// Holding the required force, the values of `free` that meet it as
+    /// `var` takes each of `values`: the relation between two design
+    /// variables. A value of `var` for which no `free` exists gives an empty list.
+    pub fn sweep_solve(
+        &self,
+        var: DesignVariable,
+        values: &[f64],
+        free: DesignVariable,
+        range: Option<(f64, f64)>,
+    ) -> Result<Vec<(f64, Vec<Candidate>)>, ActuatorError> {
+        if var == free {
+            return Err(ActuatorError::invalid(
+                "sweep",
+                0.0,
+                format!(
+                    "the swept variable and the solved one must differ (both {})",
+                    var.key()
+                ),
+            ));
+        }
+        let mut out = Vec::with_capacity(values.len());
+        for &v in values {
+            DesignParams::check(var, v)?;
+            let mut p = self.clone();
+            p.params = p.params.with(var, v);
+            match p.solve(free, range) {
+                Ok(s) => out.push((v, s.candidates)),
+                Err(ActuatorError::NoSolution { .. }) => out.push((v, Vec::new())),
+                Err(e) => return Err(e),
+            }
+        }
+        Ok(out)
+    }
+}
