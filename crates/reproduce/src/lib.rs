@@ -1,0 +1,169 @@
+//! # smact-reproduce: every figure and number of the thesis, recomputed
+//!
+//! [`reproduce`] recomputes, with the smact physics crates, each figure of
+//! the thesis that shows a computed result (Fig. 3.2 to 5.5) as data and as a
+//! plot, and each quantitative claim of Chapters 3 to 5 as a [`Claim`]: the
+//! thesis's value, the model's value, the assumptions, the relative
+//! difference and a tolerance with its reason. [`markdown`] and [`html`]
+//! render the report; `docs/VALIDATION.md` is the Markdown report, committed,
+//! and a test recomputes it and fails when a number drifts beyond its row's
+//! tolerance.
+//!
+//! No I/O here: the CLI (`smact reproduce`) writes the files.
+
+mod fiber;
+mod report;
+
+pub use report::{html, markdown};
+
+use smact_plot::Figure;
+
+/// Errors while reproducing (a model refused its inputs).
+#[derive(Debug, thiserror::Error)]
+pub enum ReproduceError {
+    /// The fiber model refused an input.
+    #[error("fiber model: {0}")]
+    Fiber(#[from] smact::fiber::FiberError),
+    /// Another part of the model failed.
+    #[error("{0}")]
+    Other(String),
+}
+
+/// A table of numbers whose column names carry their units.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct DataTable {
+    /// Column names with units (`time_s`).
+    pub columns: Vec<String>,
+    /// Rows of numbers, each as long as `columns`.
+    pub rows: Vec<Vec<f64>>,
+}
+
+impl DataTable {
+    /// An empty table with these columns.
+    pub fn new(columns: &[&str]) -> Self {
+        DataTable {
+            columns: columns.iter().map(|c| c.to_string()).collect(),
+            rows: Vec::new(),
+        }
+    }
+    /// The table as CSV text.
+    pub fn to_csv(&self) -> String {
+        let mut s = self.columns.join(",");
+        s.push('\n');
+        for r in &self.rows {
+            let cells: Vec<String> = r.iter().map(|v| format!("{v}")).collect();
+            s += &cells.join(",");
+            s.push('\n');
+        }
+        s
+    }
+    /// A table from series sharing no x grid: long format `series, x, y`.
+    pub fn long(series_col: &str, x: &str, y: &str, fig: &Figure) -> Self {
+        let mut t = DataTable::new(&[series_col, x, y]);
+        let mut k = 0.0;
+        for p in &fig.panels {
+            for s in &p.series {
+                for &(a, b) in &s.points {
+                    t.rows.push(vec![k, a, b]);
+                }
+                k += 1.0;
+            }
+        }
+        t
+    }
+}
+
+/// One reproduced figure.
+#[derive(Clone, Debug)]
+pub struct FigureOut {
+    /// File stem, e.g. `fig-3.2`.
+    pub id: String,
+    /// The thesis's figure number, e.g. `3.2`.
+    pub number: String,
+    /// The thesis's caption.
+    pub caption: String,
+    /// What the thesis's text says the figure shows.
+    pub thesis_says: String,
+    /// What the model's figure shows, checked by [`FigureOut::checks`].
+    pub model_shows: String,
+    /// Machine-checked qualitative statements about the figure: (statement, holds).
+    pub checks: Vec<(String, bool)>,
+    /// The figure's data.
+    pub data: DataTable,
+    /// The plot.
+    pub figure: Figure,
+}
+
+/// How a claim's number is to be compared.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Relation {
+    /// "about x": within the tolerance of x.
+    About,
+    /// "greater than x": at least x (less the tolerance).
+    AtLeast,
+    /// "less than x": at most x (plus the tolerance).
+    AtMost,
+}
+
+/// One quantitative claim of the thesis beside the model's value.
+#[derive(Clone, Debug)]
+pub struct Claim {
+    /// Stable identifier (a row key in `docs/VALIDATION.md`).
+    pub id: String,
+    /// Where the thesis says it (`3.2`, `4.5.1`).
+    pub section: String,
+    /// What is claimed, with its unit.
+    pub quantity: String,
+    /// The thesis's number.
+    pub thesis: f64,
+    /// How the thesis words it ("about 4 N", "> 5 N").
+    pub thesis_text: String,
+    /// How to compare.
+    pub relation: Relation,
+    /// The model's number.
+    pub model: f64,
+    /// Relative tolerance.
+    pub tolerance: f64,
+    /// Why that tolerance.
+    pub tolerance_reason: String,
+    /// Assumptions made to compute the model's number.
+    pub assumptions: String,
+    /// Explanation when the model and the thesis differ (empty when they agree).
+    pub note: String,
+}
+
+impl Claim {
+    /// `(model - thesis)/|thesis|`.
+    pub fn relative_difference(&self) -> f64 {
+        (self.model - self.thesis) / self.thesis.abs()
+    }
+
+    /// Whether the model's number satisfies the thesis's claim within tolerance.
+    pub fn agrees(&self) -> bool {
+        let d = self.relative_difference();
+        match self.relation {
+            Relation::About => d.abs() <= self.tolerance,
+            Relation::AtLeast => d >= -self.tolerance,
+            Relation::AtMost => d <= self.tolerance,
+        }
+    }
+}
+
+/// Everything reproduced.
+#[derive(Clone, Debug)]
+pub struct Reproduction {
+    /// The figures, in thesis order.
+    pub figures: Vec<FigureOut>,
+    /// The claims, in thesis order.
+    pub claims: Vec<Claim>,
+}
+
+/// Recomputes every figure and claim.
+pub fn reproduce() -> Result<Reproduction, ReproduceError> {
+    let mut r = Reproduction {
+        figures: Vec::new(),
+        claims: Vec::new(),
+    };
+    fiber::add(&mut r)?;
+    Ok(r)
+}
