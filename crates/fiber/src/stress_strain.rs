@@ -158,6 +158,19 @@ impl StressStrain {
         if sigma >= sigma_turn || mem.eps_max <= 0.0 {
             return self.strain(sigma, rm);
         }
+        if self.et <= self.km && self.ed <= self.km {
+            // Usual case (the thesis's alloy): below the turning point the
+            // Martensite part is the spring line down to where it meets the
+            // elastic loading curve, and elastic below that. Both pieces are
+            // linear, so each inverts in closed form.
+            let top = self.martensite(mem.eps_max);
+            let on_line = (sigma - rm * (top - self.km * mem.eps_max))
+                / ((1.0 - rm) * self.ep + rm * self.km);
+            if on_line >= self.unloading_crossing(mem.eps_max) {
+                return on_line;
+            }
+            return sigma / ((1.0 - rm) * self.ep + rm * self.em);
+        }
         // Below the turning point the curve is linear between consecutive
         // breakpoints (and below the first one), so each piece inverts exactly.
         let crossing = self.unloading_crossing(mem.eps_max);
@@ -187,10 +200,10 @@ impl StressStrain {
         // The loading curve is steeper than km only on the elastic segment when
         // Em > km; on the others, the line stays below.
         if self.em > self.km {
+            // Below eps_y the loading curve is Em*e; the line meets it here
+            // (at eps_max itself when eps_max is still elastic).
             let e = (top - self.km * eps_max) / (self.em - self.km);
-            if e > 0.0 && e < self.eps_y.min(eps_max) {
-                return e;
-            }
+            return e.clamp(0.0, self.eps_y.min(eps_max));
         }
         0.0
     }

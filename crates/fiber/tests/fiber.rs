@@ -598,3 +598,16 @@ proptest! {
             "big {} small {}", big.rm, small.rm);
     }
 }
+
+#[test]
+fn regression_turning_point_inside_the_elastic_range_inverts_exactly() {
+    // Found by the round-trip property: with eps_max < eps_y the unloading is
+    // the elastic loading curve itself, sigma = ((1-Rm)*Ep + Rm*Em)*eps.
+    let ss = StressStrain::from_material(&niti());
+    let mem = MechMemory { eps_max: 0.00107 };
+    let rm = 0.776;
+    let eps = 0.00086;
+    let sigma = ((1.0 - rm) * 60000.0 + rm * 55784.0) * eps;
+    assert_relative_eq!(ss.stress_mem(eps, rm, mem), sigma, max_relative = 1e-12);
+    assert_relative_eq!(ss.strain_mem(sigma, rm, mem), eps, max_relative = 1e-12);
+}
