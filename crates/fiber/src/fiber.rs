@@ -209,6 +209,11 @@ impl FiberModel {
         let (mut lo, mut hi) = if a < b { (a, b) } else { (b, a) };
         let mut sigma = s.stress_mpa.clamp(lo, hi);
         let tol = 1e-9 * (1.0 + hi.abs());
+        // Length of the previous step: a Newton step is taken only if it is
+        // less than half of it (as in Numerical Recipes' rtsafe); otherwise
+        // bisect. Without this, Newton on the steep sigmoid of Rm(sigma) can
+        // jump between the two ends of the bracket without shrinking it.
+        let mut dx_old = hi - lo;
         for _ in 0..100 {
             let (h, ph, tg) = eval(sigma);
             if h.abs() <= tol || hi - lo <= tol {
@@ -226,11 +231,13 @@ impl FiberModel {
             let d_rm = self.phase.slope(&s.phase, tg);
             let dh = 1.0 + self.phase.cm_c_per_mpa * d_rm * (b - a);
             let newton = sigma - h / dh;
-            sigma = if newton > lo && newton < hi {
-                newton
+            if newton > lo && newton < hi && (newton - sigma).abs() < 0.5 * dx_old {
+                dx_old = (newton - sigma).abs();
+                sigma = newton;
             } else {
-                0.5 * (lo + hi)
-            };
+                dx_old = 0.5 * (hi - lo);
+                sigma = 0.5 * (lo + hi);
+            }
         }
         let (_, ph, _) = eval(sigma);
         StressSolution {
