@@ -1,0 +1,329 @@
+//! Force-stroke relations (Eq. 4.8-4.9) against hand calculations and their
+//! invariants: round trips, bounds between the phases, limits, recovery,
+//! spring effect and preloading springs.
+
+use approx::assert_relative_eq;
+use proptest::prelude::*;
+use smact_actuator::{ActuatorModel, ActuatorSpec, Drive, PRESET_NAMES, Phase, StrainModel};
+use smact_fiber::Branch;
+
+fn model(name: &str) -> ActuatorModel {
+    ActuatorModel::new(&ActuatorSpec::preset(name).unwrap()).unwrap()
+}
+
+/// Relative tolerance for 10+ digit hand-calculated literals.
+const HAND: f64 = 1e-9;
+
+#[test]
+fn prototype_force_at_2_5_mm_by_hand() {
+    // s = pi*0.05^2 = 0.007853981634 mm^2.
+    // Exact: d = 16.5/7 = 2.357142857, l = sqrt(d^2 + 192) = 14.05546, eps = l/14 - 1 = 0.003961851989,
+    //   sin(alpha) = d/l = 0.1677028; Austenite sigma = 60000 eps = 237.711 MPa,
+    //   F = 12 * 0.1677028 * 237.711 * s = 3.757173772 N.
+    //   Martensite sigma = 55784*0.001829 + 15600*(eps - 0.001829) = 135.296 MPa, F = 2.138524165 N.
+    // Eq. 4.8: eps = 2.5*(1/7)/(7*14) = 2.5/686 = 0.003644314869, sigma = 218.659 MPa,
+    //   F = (12/7) * 218.659 * s = 2.944016439 N.
+    let m = model("thesis-prototype");
+    let lin = m.with_strain_model(StrainModel::Linear);
+    let (a, mt) = (Phase::Fraction(0.0), Phase::Fraction(1.0));
+    assert_relative_eq!(m.strain(2.5), 0.003961851989, max_relative = HAND);
+    assert_relative_eq!(m.force_at(2.5, &a), 3.757173772, max_relative = HAND);
+    assert_relative_eq!(m.force_at(2.5, &mt), 2.138524165, max_relative = HAND);
+    assert_relative_eq!(lin.strain(2.5), 2.5 / 686.0, max_relative = 1e-12);
+    assert_relative_eq!(lin.force_at(2.5, &a), 2.944016439, max_relative = HAND);
+    // The thesis: "about 4 N" in Austenite at 2.5 mm. Exact is 6 % under it.
+    assert!((m.force_at(2.5, &a) - 4.0).abs() < 0.3);
+}
+
+#[test]
+fn hot_temperature_is_austenite_and_cold_is_martensite() {
+    // Far above Af even under stress (Tg = T - cm*sigma >> Af): Rm -> 0,
+    // exp(-0.62*(400 - 0.1*240 - 92.5)) ~ 1e-77. Far below Mf: Rm = 1 on the heating branch.
+    for name in PRESET_NAMES {
+        let m = model(name);
+        let x = 0.02 * m.geometry.length_mm;
+        let hot = m.phase(&Drive::heated_to(1000.0)).unwrap();
+        let cold = m.phase(&Drive::heated_to(-50.0)).unwrap();
+        // The fiber's stress solve stops at |h| <= 1e-9*(1 + sigma_A) MPa:
+        // a relative error of a few 1e-9 at these stresses.
+        assert_relative_eq!(
+            m.force_at(x, &hot),
+            m.force_at(x, &Phase::Fraction(0.0)),
+            max_relative = 1e-8
+        );
+        assert_relative_eq!(
+            m.force_at(x, &cold),
+            m.force_at(x, &Phase::Fraction(1.0)),
+            max_relative = 1e-8
+        );
+    }
+}
+
+#[test]
+fn rated_force_lies_between_martensite_and_austenite() {
+    for name in PRESET_NAMES {
+        let m = model(name);
+        let rated = m.phase(&Drive::RATED).unwrap();
+        for k in 1..=10 {
+            let x = 0.005 * k as f64 * m.geometry.length_mm;
+            let f = m.force_at(x, &rated);
+            let fa = m.force_at(x, &Phase::Fraction(0.0));
+            let fm = m.force_at(x, &Phase::Fraction(1.0));
+            assert!(
+                f >= fm * (1.0 - 1e-9) && f <= fa * (1.0 + 1e-9),
+                "{name} {x}: {fm} {f} {fa}"
+            );
+        }
+    }
+}
+
+#[test]
+fn rated_current_reaches_the_rated_temperature() {
+    // Steady state of Eq. 3.1: T = Tinf + C i^2 / a with i = I/(2 Nn).
+    let m = model("thesis-prototype");
+    let i = m.rated_current_a(10.0).unwrap();
+    // 25 + 2120*(i/12)^2/2 = 107.5  =>  i = 12*sqrt(82.5/1060) = 3.34780 A.
+    assert_relative_eq!(i, 12.0 * (82.5f64 / 1060.0).sqrt(), max_relative = 1e-12);
+    let by_current = m.phase(&Drive::SupplyCurrent(i)).unwrap();
+    let rated = m.phase(&Drive::RATED).unwrap();
+    assert_relative_eq!(
+        m.force_at(2.5, &by_current),
+        m.force_at(2.5, &rated),
+        max_relative = 1e-9
+    );
+}
+
+#[test]
+fn no_stroke_no_force_and_slack_fibers_pull_nothing() {
+    for name in PRESET_NAMES {
+        let m = model(name);
+        for drive in [Drive::AUSTENITE, Drive::MARTENSITE, Drive::RATED] {
+            let ph = m.phase(&drive).unwrap();
+            assert_eq!(m.force_at(0.0, &ph), 0.0);
+            assert_eq!(m.force_at(-0.5, &ph), 0.0);
+        }
+    }
+}
+
+#[test]
+fn linear_stroke_at_force_is_eq_4_9_in_closed_form() {
+    // Eq. 4.9 for the prototype in Austenite at 2.944016439 N (the Eq. 4.8
+    // force at 2.5 mm above): sigma = F/((12/7) s), eps = sigma/60000,
+    // dLa = 7*14*7*eps = 2.5 mm.
+    let lin = model("thesis-prototype").with_strain_model(StrainModel::Linear);
+    let x = lin
+        .stroke_at_force(2.944016439, &Phase::Fraction(0.0))
+        .unwrap();
+    assert_relative_eq!(x, 2.5, max_relative = 1e-9);
+}
+
+#[test]
+fn unreachable_and_invalid_inputs_are_errors_not_nan() {
+    let m = model("thesis-prototype");
+    assert!(m.stroke_at_force(-1.0, &Phase::Fraction(0.0)).is_err());
+    assert!(m.stroke_at_force(f64::NAN, &Phase::Fraction(0.0)).is_err());
+    // 1e6 N would need more than 50 % fiber strain.
+    let e = m
+        .stroke_at_force(1e6, &Phase::Fraction(1.0))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("50 %"), "{e}");
+    assert!(
+        m.phase(&Drive::Fraction(1.5))
+            .unwrap_err()
+            .to_string()
+            .contains("rm")
+    );
+    assert!(m.phase(&Drive::SupplyCurrent(-1.0)).is_err());
+    assert!(m.phase(&Drive::heated_to(f64::INFINITY)).is_err());
+}
+
+#[test]
+fn preloading_springs_subtract_their_push_by_hand() {
+    // 0.5 N/mm per gap, free gap 3 mm: at 2.5 mm the gap is 16.5/7 = 2.357143 mm,
+    // push = 0.5*(3 - 2.357143) = 0.3214286 N; at 7 mm the gap is 3 mm: no push.
+    let spec = ActuatorSpec {
+        spring_rate_n_per_mm: 0.5,
+        spring_free_gap_mm: 3.0,
+        ..ActuatorSpec::preset("thesis-prototype").unwrap()
+    };
+    let m = ActuatorModel::new(&spec).unwrap();
+    let a = Phase::Fraction(0.0);
+    assert_relative_eq!(
+        m.spring_force_n(2.5),
+        0.5 * (3.0 - 16.5 / 7.0),
+        max_relative = 1e-12
+    );
+    assert_relative_eq!(
+        m.force_at(2.5, &a),
+        3.757173772 - 0.5 * (3.0 - 16.5 / 7.0),
+        max_relative = HAND
+    );
+    assert_eq!(m.spring_force_n(7.0), 0.0);
+    assert_eq!(m.spring_force_n(9.0), 0.0);
+    // Preload at rest: 0.5*(3 - 2) = 0.5 N of push with the fibers slack.
+    assert_relative_eq!(m.force_at(0.0, &a), -0.5, max_relative = 1e-12);
+    // Stroke at zero external force: the fibers balance the preload.
+    let x0 = m.stroke_at_force(0.0, &a).unwrap();
+    let p = m.point(x0, &a);
+    assert!(x0 > 0.0 && (p.fiber_force_n - p.spring_force_n).abs() < 1e-9);
+}
+
+#[test]
+fn strain_recover_in_austenite_without_load_recovers_everything() {
+    // Pure Austenite at zero stress has zero strain (Eq. 3.10), so the
+    // stroke after heating with no load is 0 whatever the pre-stretch.
+    let m = model("thesis-prototype");
+    let r = m.strain_recover(6.0, 0.0, &Phase::Fraction(0.0)).unwrap();
+    assert!(r.hot_stroke_mm.abs() < 1e-9);
+    assert!((r.recovered_fraction - 1.0).abs() < 1e-9);
+    // Unloaded cold, the actuator springs back to the residual stroke of
+    // the spring effect (Eq. 3.15 from the turning point at 6 mm).
+    let sb = m.spring_back(6.0, 1.0).unwrap();
+    assert!(
+        (r.cold_stroke_mm - sb.residual_fiber_stroke_mm).abs() < 1e-6,
+        "{} vs {}",
+        r.cold_stroke_mm,
+        sb.residual_fiber_stroke_mm
+    );
+}
+
+#[test]
+fn strain_recover_under_load_ends_where_the_hot_curve_holds_the_load() {
+    // Heated fully under F, the stroke is Eq. 4.9's stroke at F in Austenite
+    // (an independent path: root of the force curve, not the fiber state machine).
+    let m = model("thesis-prototype");
+    for f in [0.5, 1.0, 2.0] {
+        let r = m.strain_recover(6.0, f, &Phase::Fraction(0.0)).unwrap();
+        let x = m.stroke_at_force(f, &Phase::Fraction(0.0)).unwrap();
+        assert!(
+            (r.hot_stroke_mm - x).abs() < 1e-7,
+            "{f}: {} vs {x}",
+            r.hot_stroke_mm
+        );
+        let hot = m.phase(&Drive::heated_to(1000.0)).unwrap();
+        let rt = m.strain_recover(6.0, f, &hot).unwrap();
+        assert!(
+            (rt.hot_stroke_mm - x).abs() < 1e-6,
+            "{f}: {} vs {x}",
+            rt.hot_stroke_mm
+        );
+        // A larger load recovers less.
+        assert!(r.recovered_mm > 0.0 && r.hot_rm == 0.0);
+    }
+    let light = m.strain_recover(6.0, 0.5, &Phase::Fraction(0.0)).unwrap();
+    let heavy = m.strain_recover(6.0, 2.0, &Phase::Fraction(0.0)).unwrap();
+    assert!(heavy.hot_stroke_mm > light.hot_stroke_mm);
+}
+
+#[test]
+fn spring_back_is_zero_in_austenite_and_partial_in_martensite() {
+    let m = model("thesis-prototype");
+    let a = m.spring_back(6.0, 0.0).unwrap();
+    assert!(a.residual_fiber_stroke_mm.abs() < 1e-9);
+    let mt = m.spring_back(6.0, 1.0).unwrap();
+    assert!(mt.residual_fiber_stroke_mm > 0.0 && mt.residual_fiber_stroke_mm < 6.0);
+    // The unloading line carries no force at the residual stroke and the
+    // loading force at the turning point.
+    assert!(
+        m.unloading_force_n(mt.residual_fiber_stroke_mm, 6.0, 1.0)
+            .abs()
+            < 1e-9
+    );
+    assert_relative_eq!(
+        m.unloading_force_n(6.0, 6.0, 1.0),
+        m.force_at(6.0, &Phase::Fraction(1.0)),
+        max_relative = 1e-12
+    );
+}
+
+#[test]
+fn heating_times_by_hand() {
+    // Prototype fiber: C = 2120, a = 2, Tinf = 25; 0.65 A per fiber (7.8 A supply):
+    // Tss = 25 + 2120*0.4225/2 = 472.85 C. Unstressed As = 87.5, Af = 97.5:
+    // t(As) = ln((472.85-25)/(472.85-87.5))/2 = 0.075116 s; t(Af) = ln(447.85/375.35)/2 = 0.088302 s.
+    let m = model("thesis-prototype");
+    let h = m.heating_times(7.8, 0.0).unwrap();
+    let tss: f64 = 25.0 + 2120.0 * 0.4225 / 2.0;
+    let t_as = ((tss - 25.0) / (tss - 87.5)).ln() / 2.0;
+    let t_af = ((tss - 25.0) / (tss - 97.5)).ln() / 2.0;
+    assert_relative_eq!(h.dead_time_s, t_as, max_relative = 1e-9);
+    assert_relative_eq!(h.total_s, t_af, max_relative = 1e-9);
+    // Under 100 MPa everything shifts up by cm*sigma = 10 C: longer.
+    assert!(m.heating_times(7.8, 100.0).unwrap().total_s > h.total_s);
+    // A current too small to reach Af is an error with numbers.
+    let e = m.heating_times(1.0, 0.0).unwrap_err().to_string();
+    assert!(e.contains("steady temperature"), "{e}");
+}
+
+fn drives() -> impl Strategy<Value = Drive> {
+    prop_oneof![
+        (0.0f64..=1.0).prop_map(Drive::Fraction),
+        (20.0f64..250.0).prop_map(Drive::heated_to),
+        (60.0f64..120.0).prop_map(|c| Drive::Temperature {
+            celsius: c,
+            branch: Branch::Cooling
+        }),
+        (0.0f64..30.0).prop_map(|m| Drive::Rated { margin_c: m }),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    #[test]
+    fn stroke_at_force_inverts_force_at(
+        preset in 0usize..5, frac in 0.001f64..0.1, drive in drives(), linear in any::<bool>(),
+    ) {
+        let m = model(PRESET_NAMES[preset]);
+        let m = if linear { m.with_strain_model(StrainModel::Linear) } else { m };
+        let ph = m.phase(&drive).unwrap();
+        let x = frac * m.geometry.length_mm;
+        let f = m.force_at(x, &ph);
+        prop_assume!(f > 0.0);
+        let back = m.stroke_at_force(f, &ph).unwrap();
+        // Brent to 1e-13 relative; the stress solve inside carries 1e-9
+        // relative error, which the stiff force curve turns into ~1e-9 of x.
+        prop_assert!((back - x).abs() <= 1e-7 * x, "{back} vs {x}");
+    }
+
+    #[test]
+    fn force_grows_with_stroke(preset in 0usize..5, drive in drives()) {
+        let m = model(PRESET_NAMES[preset]);
+        let ph = m.phase(&drive).unwrap();
+        let mut prev = 0.0;
+        for k in 1..=30 {
+            let x = 0.003 * k as f64 * m.geometry.length_mm;
+            let f = m.force_at(x, &ph);
+            prop_assert!(f >= prev, "at {x}: {f} < {prev}");
+            prev = f;
+        }
+    }
+}
+
+#[test]
+fn regression_stress_solve_does_not_stall_on_the_sigmoid() {
+    // Found by `force_grows_with_stroke`: at 116.53 C the fiber's Newton
+    // iteration jumped between the ends of its bracket and returned an
+    // unconverged stress (180.7 MPa instead of 249.65 MPa, found here by
+    // bisection of h(sigma) = sigma - stress(eps, Rm(T - cm*sigma))).
+    let m = model("microgripper-a");
+    let t = 97.5 + 19.031430074666975;
+    let x = 0.003 * 17.0 * m.geometry.length_mm;
+    let eps = m.strain(x);
+    let f = &m.fiber;
+    let h = |s: f64| {
+        s - f.mech.stress(
+            eps,
+            f.phase.major(Branch::Heating, t - f.phase.cm_c_per_mpa * s),
+        )
+    };
+    let (mut lo, mut hi) = (0.0, 2000.0);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if h(mid) > 0.0 { hi = mid } else { lo = mid }
+    }
+    let (sigma, _) = m.stress_rm(eps, &m.phase(&Drive::heated_to(t)).unwrap());
+    // Tolerance: the solver's 1e-9*(1 + sigma_A) MPa, sigma_A ~ 385 MPa.
+    assert!((sigma - lo).abs() < 1e-6, "{sigma} vs {lo}");
+}
