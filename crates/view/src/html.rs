@@ -1,0 +1,124 @@
+//! The self-contained HTML 3D view: page, embedded scene JSON and the
+//! bundled viewer (three.js, built from `js/` by `js/build.mjs`). Opens from
+//! disk with no network.
+
+use crate::scene::Scene;
+
+/// The bundled viewer script (three.js + `js/src/main.js`), MIT licensed.
+pub const VIEWER_JS: &str = include_str!("../js/dist/smact-view.js");
+
+/// Escape text for an HTML element or attribute.
+fn escape_html(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&#39;"),
+            _ => out.push(c),
+        }
+    }
+    out
+}
+
+/// JSON that is safe inside a `<script>` element: `<` (hence `</script>`
+/// and `<!--`) becomes `\u003c`; the line separators U+2028/9 are escaped
+/// for old JavaScript engines.
+fn script_safe_json(scene: &Scene) -> String {
+    serde_json::to_string(scene)
+        .expect("scene serialises (plain numbers and strings)")
+        .replace('<', "\\u003c")
+        .replace('\u{2028}', "\\u2028")
+        .replace('\u{2029}', "\\u2029")
+}
+
+const STYLE: &str = r#"
+html, body { margin: 0; height: 100%; overflow: hidden; background: #f4f5f7;
+  font: 14px/1.35 system-ui, -apple-system, "Segoe UI", sans-serif; color: #1f2933; }
+#view { position: absolute; inset: 0; width: 100%; height: 100%; display: block; }
+.panel { position: absolute; background: rgba(255,255,255,0.88); border-radius: 6px;
+  padding: 8px 12px; box-shadow: 0 1px 4px rgba(0,0,0,0.15); }
+#info { left: 12px; top: 12px; max-width: 46%; }
+#title { font-weight: 600; font-size: 15px; }
+#controls { margin-top: 6px; display: flex; gap: 8px; align-items: center; }
+#frame { width: 160px; }
+#legend { right: 12px; top: 12px; display: flex; gap: 8px; align-items: stretch; }
+#legend-bar { width: 18px; height: 180px; border: 1px solid #9aa5b1; }
+#legend-labels { display: flex; flex-direction: column; justify-content: space-between; }
+#help { left: 12px; bottom: 12px; font-size: 12px; color: #52606d; }
+#error { display: none; left: 12px; top: 120px; color: #b00020; font-weight: 600; }
+"#;
+
+/// The complete HTML page of `scene`.
+///
+/// ```
+/// use smact_bend::{Bend, BendAngle, Preset};
+/// use smact_view::{ViewOptions, build_scene, html_page};
+/// let act = Preset::OnePair.actuator();
+/// let bend = Bend::from_degrees(90.0, BendAngle::Total(30.0))?;
+/// let page = html_page(&build_scene(&act, &bend, &ViewOptions::default())?);
+/// assert!(page.starts_with("<!DOCTYPE html>") && page.contains("SMACT_SCENE"));
+/// assert!(!page.contains("src=\"http")); // nothing fetched from the network
+/// # Ok::<(), smact_view::ViewError>(())
+/// ```
+pub fn html_page(scene: &Scene) -> String {
+    let title = escape_html(&scene.title);
+    let json = script_safe_json(scene);
+    let mut page = String::with_capacity(VIEWER_JS.len() + json.len() + 4096);
+    page.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
+    page.push_str("<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n");
+    page.push_str(&format!(
+        "<title>{title}</title>\n<style>{STYLE}</style>\n</head>\n"
+    ));
+    page.push_str("<body data-smact-status=\"loading\">\n<canvas id=\"view\"></canvas>\n");
+    page.push_str(&format!(
+        "<div id=\"info\" class=\"panel\"><div id=\"title\">{title}</div>\
+         <div id=\"pose\"></div>\
+         <div id=\"controls\"><button id=\"play\" type=\"button\">Play bend</button>\
+         <input id=\"frame\" type=\"range\" min=\"0\" max=\"0\" step=\"1\" value=\"0\" \
+         aria-label=\"bend animation frame\"></div></div>\n"
+    ));
+    page.push_str(
+        "<div id=\"legend\" class=\"panel\"><div id=\"legend-bar\"></div>\
+         <div id=\"legend-labels\"><span id=\"legend-max\"></span><span id=\"legend-mid\"></span>\
+         <span id=\"legend-min\"></span></div></div>\n",
+    );
+    page.push_str(
+        "<div id=\"help\" class=\"panel\">Fiber segment strain change \
+         (l_bent - l_straight)/l_straight, negative = must contract. \
+         Drag to orbit, wheel to zoom, right-drag to pan. Axes: X red, Y green (bottom-disk normal), Z blue.</div>\n",
+    );
+    page.push_str("<div id=\"error\" class=\"panel\"></div>\n");
+    page.push_str("<script>window.SMACT_SCENE = ");
+    page.push_str(&json);
+    page.push_str(";</script>\n<script>\n");
+    page.push_str(VIEWER_JS);
+    page.push_str("\n</script>\n</body>\n</html>\n");
+    page
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bundle_cannot_close_its_script_element() {
+        // The page embeds the bundle verbatim: a "</script" inside it would
+        // end the element early.
+        assert!(!VIEWER_JS.to_ascii_lowercase().contains("</script"));
+        assert!(
+            VIEWER_JS.contains("Three.js Authors"),
+            "licence notice kept"
+        );
+    }
+
+    #[test]
+    fn html_escaping() {
+        assert_eq!(
+            escape_html("<a href=\"x\">&'"),
+            "&lt;a href=&quot;x&quot;&gt;&amp;&#39;"
+        );
+    }
+}

@@ -1,0 +1,337 @@
+//! A static picture of the bent actuator for reports (thesis Fig. 5.5,
+//! "Graphical Simulation of Bending Actuator"): an oblique 3D view and a side
+//! view looking along the bending axis, fibers coloured by segment strain,
+//! with a colour bar. Orthographic projection, drawn back to front, with
+//! plotters and the bundled DejaVu Sans font; returns SVG text or PNG bytes.
+
+use std::sync::Once;
+
+use nalgebra::{Point3, Vector3};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::FontStyle;
+use smact_bend::{Actuator, BendAngle, BentActuator};
+
+use crate::colour::strain_colour;
+use crate::error::{Result, ViewError};
+
+const FONT_BYTES: &[u8] = include_bytes!("../../../assets/fonts/DejaVuSans.ttf");
+const FONT: &str = "sans-serif";
+static FONT_ONCE: Once = Once::new();
+
+fn ensure_font() {
+    FONT_ONCE.call_once(|| {
+        // The bundled font is a valid TTF; failing here is a build defect.
+        plotters::style::register_font(FONT, FontStyle::Normal, FONT_BYTES)
+            .unwrap_or_else(|_| panic!("bundled font failed to load"));
+    });
+}
+
+/// Output format of [`picture`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PictureFormat {
+    /// SVG text (as UTF-8 bytes).
+    Svg,
+    /// PNG bytes.
+    Png,
+}
+
+impl PictureFormat {
+    /// The format of a file name by its extension (`.png` or `.svg`).
+    pub fn from_path(path: &str) -> Option<PictureFormat> {
+        let lower = path.to_ascii_lowercase();
+        if lower.ends_with(".png") {
+            Some(PictureFormat::Png)
+        } else if lower.ends_with(".svg") {
+            Some(PictureFormat::Svg)
+        } else {
+            None
+        }
+    }
+}
+
+/// Picture size, pixels.
+const SIZE: (u32, u32) = (1200, 640);
+
+/// An orthographic camera: screen right, screen up and the direction toward
+/// the viewer (depth grows toward the viewer).
+struct Camera {
+    right: Vector3<f64>,
+    up: Vector3<f64>,
+    toward_viewer: Vector3<f64>,
+}
+
+impl Camera {
+    /// Camera looking along `forward` with `world_up` kept vertical.
+    fn looking(forward: Vector3<f64>, world_up: Vector3<f64>) -> Camera {
+        let f = forward.normalize();
+        let right = f.cross(&world_up).normalize();
+        Camera {
+            up: right.cross(&f),
+            right,
+            toward_viewer: -f,
+        }
+    }
+    fn project(&self, p: &Point3<f64>) -> (f64, f64) {
+        (p.coords.dot(&self.right), p.coords.dot(&self.up))
+    }
+    fn depth(&self, p: &Point3<f64>) -> f64 {
+        p.coords.dot(&self.toward_viewer)
+    }
+}
+
+/// Something to draw, with its depth for back-to-front order.
+enum Item {
+    Disk(Vec<Point3<f64>>),
+    Segment(Point3<f64>, Point3<f64>, RGBColor),
+    Backbone(Point3<f64>, Point3<f64>),
+}
+
+fn items(actuator: &Actuator, bent: &BentActuator, range: f64) -> Vec<(Point3<f64>, Item)> {
+    let mut out = Vec::new();
+    for (disk, pose) in actuator.disks().iter().zip(bent.disk_poses()) {
+        let r = disk.diameter_mm / 2.0;
+        let rim: Vec<Point3<f64>> = (0..=48)
+            .map(|k| {
+                let a = std::f64::consts::TAU * k as f64 / 48.0;
+                pose * Point3::new(r * a.cos(), 0.0, -r * a.sin())
+            })
+            .collect();
+        out.push((Point3::from(pose.translation.vector), Item::Disk(rim)));
+    }
+    let backbone = bent.backbone_polyline(6);
+    for w in backbone.windows(2) {
+        out.push((nalgebra::center(&w[0], &w[1]), Item::Backbone(w[0], w[1])));
+    }
+    for (f, fiber) in actuator.weave().fibers().iter().enumerate() {
+        for j in 0..bent.segments_per_fiber() {
+            let a = bent.notch_position(j, fiber.notches[j]);
+            let b = bent.notch_position(j + 1, fiber.notches[j + 1]);
+            let [r, g, bl] = strain_colour(bent.segment_strain(f, j), range);
+            out.push((
+                nalgebra::center(&a, &b),
+                Item::Segment(a, b, RGBColor(r, g, bl)),
+            ));
+        }
+    }
+    out
+}
+
+fn draw_view<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    caption: &str,
+    camera: &Camera,
+    scene: &[(Point3<f64>, Item)],
+    axes_len: f64,
+) -> std::result::Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    // Equal scale on both screen axes: a square range around all points.
+    let mut lo = (f64::INFINITY, f64::INFINITY);
+    let mut hi = (f64::NEG_INFINITY, f64::NEG_INFINITY);
+    let mut grow = |p: &Point3<f64>| {
+        let (x, y) = camera.project(p);
+        lo = (lo.0.min(x), lo.1.min(y));
+        hi = (hi.0.max(x), hi.1.max(y));
+    };
+    for (_, item) in scene {
+        match item {
+            Item::Disk(rim) => rim.iter().for_each(&mut grow),
+            Item::Segment(a, b, _) | Item::Backbone(a, b) => {
+                grow(a);
+                grow(b);
+            }
+        }
+    }
+    grow(&Point3::new(axes_len, 0.0, 0.0));
+    grow(&Point3::new(0.0, 0.0, axes_len));
+    let (w, h) = area.dim_in_pixel();
+    let aspect = f64::from(w) / f64::from(h.max(1)).max(1.0);
+    let (cx, cy) = ((lo.0 + hi.0) / 2.0, (lo.1 + hi.1) / 2.0);
+    let mut half_h = 0.55 * (hi.1 - lo.1).max((hi.0 - lo.0) / aspect);
+    if !(half_h.is_finite() && half_h > 0.0) {
+        half_h = 1.0;
+    }
+    let half_w = half_h * aspect;
+    let mut chart = ChartBuilder::on(area)
+        .caption(caption, (FONT, 18))
+        .margin(6)
+        .build_cartesian_2d(cx - half_w..cx + half_w, cy - half_h..cy + half_h)?;
+    let to2 = |p: &Point3<f64>| camera.project(p);
+
+    // Axes triad at the origin (bottom-disk centre).
+    for (dir, name, colour) in [
+        (Vector3::x(), "X", RGBColor(200, 40, 40)),
+        (Vector3::y(), "Y", RGBColor(40, 150, 40)),
+        (Vector3::z(), "Z", RGBColor(40, 80, 200)),
+    ] {
+        let tip = Point3::from(dir * axes_len);
+        chart.draw_series(std::iter::once(PathElement::new(
+            vec![to2(&Point3::origin()), to2(&tip)],
+            colour.stroke_width(2),
+        )))?;
+        chart.draw_series(std::iter::once(Text::new(
+            name.to_string(),
+            to2(&Point3::from(dir * axes_len * 1.12)),
+            (FONT, 15).into_font().color(&colour),
+        )))?;
+    }
+
+    let mut order: Vec<usize> = (0..scene.len()).collect();
+    order.sort_by(|&a, &b| {
+        camera
+            .depth(&scene[a].0)
+            .total_cmp(&camera.depth(&scene[b].0))
+    });
+    for k in order {
+        match &scene[k].1 {
+            Item::Disk(rim) => {
+                let pts: Vec<(f64, f64)> = rim.iter().map(to2).collect();
+                chart.draw_series(std::iter::once(Polygon::new(
+                    pts.clone(),
+                    RGBColor(150, 160, 172).mix(0.35).filled(),
+                )))?;
+                chart.draw_series(std::iter::once(PathElement::new(
+                    pts,
+                    RGBColor(90, 100, 112).stroke_width(1),
+                )))?;
+            }
+            Item::Backbone(a, b) => {
+                chart.draw_series(std::iter::once(PathElement::new(
+                    vec![to2(a), to2(b)],
+                    RGBColor(40, 46, 54).stroke_width(4),
+                )))?;
+            }
+            Item::Segment(a, b, c) => {
+                chart.draw_series(std::iter::once(PathElement::new(
+                    vec![to2(a), to2(b)],
+                    c.stroke_width(3),
+                )))?;
+            }
+        }
+    }
+    Ok(())
+}
+
+fn draw_colour_bar<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    range: f64,
+) -> std::result::Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let pct = 100.0 * range;
+    let mut chart = ChartBuilder::on(area)
+        .margin_top(60)
+        .margin_bottom(60)
+        .margin_right(10)
+        .y_label_area_size(70)
+        .build_cartesian_2d(0.0..1.0, -pct..pct)?;
+    chart
+        .configure_mesh()
+        .disable_x_mesh()
+        .disable_x_axis()
+        .disable_y_mesh()
+        .y_desc("segment strain change (%)")
+        .y_labels(9)
+        .y_label_formatter(&|v| format!("{v:+.2}"))
+        .label_style((FONT, 13))
+        .axis_desc_style((FONT, 14))
+        .draw()?;
+    let steps = 100;
+    chart.draw_series((0..steps).map(|k| {
+        let y0 = -pct + 2.0 * pct * k as f64 / steps as f64;
+        let y1 = -pct + 2.0 * pct * (k + 1) as f64 / steps as f64;
+        let [r, g, b] = strain_colour(0.5 * (y0 + y1) / 100.0, range);
+        Rectangle::new([(0.0, y0), (1.0, y1)], RGBColor(r, g, b).filled())
+    }))?;
+    Ok(())
+}
+
+fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    actuator: &Actuator,
+    bent: &BentActuator,
+    title: &str,
+) -> std::result::Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let range = bent
+        .segment_strains()
+        .iter()
+        .fold(0.0f64, |m, s| m.max(s.abs()));
+    let range = if range > 0.0 { range } else { 1e-3 };
+    root.fill(&WHITE)?;
+    let bend = bent.bend();
+    let kind = match bend.angle {
+        BendAngle::Total(_) => "total",
+        BendAngle::PerSegment(_) => "per segment",
+    };
+    let heading = format!(
+        "{title}: psi = {:.1} deg, theta = {:.2} deg ({kind}), top disk turned {:.2} deg",
+        bend.axis_rad.to_degrees(),
+        bend.angle.value_rad().to_degrees(),
+        bent.total_angle_rad().to_degrees()
+    );
+    let (top, body) = root.split_vertically(40);
+    top.titled(&heading, (FONT, 20))?;
+    let (views, bar) = body.split_horizontally(SIZE.0 - 150);
+    let (left, right) = views.split_horizontally((SIZE.0 - 150) / 2);
+    let scene = items(actuator, bent, range);
+    let d_max = actuator
+        .disks()
+        .iter()
+        .map(|d| d.diameter_mm)
+        .fold(0.0, f64::max);
+    let axes = 0.6 * d_max;
+    let oblique = Camera::looking(-Vector3::new(1.0, 0.55, 1.3), Vector3::y());
+    draw_view(&left, "3D view", &oblique, &scene, axes)?;
+    let side = Camera::looking(bent.axis(), Vector3::y());
+    draw_view(
+        &right,
+        "side view along the bending axis",
+        &side,
+        &scene,
+        axes,
+    )?;
+    draw_colour_bar(&bar, range)
+}
+
+/// Draw the bent actuator as SVG text or PNG bytes.
+///
+/// ```
+/// use smact_bend::{Bend, BendAngle, Preset};
+/// use smact_view::{PictureFormat, picture};
+/// let act = Preset::OnePair.actuator();
+/// let bent = act.bend(&Bend::from_degrees(90.0, BendAngle::Total(25.0))?)?;
+/// let svg = picture(&act, &bent, "one-pair", PictureFormat::Svg).unwrap();
+/// assert!(String::from_utf8(svg).unwrap().contains("<svg"));
+/// # Ok::<(), smact_bend::BendError>(())
+/// ```
+pub fn picture(
+    actuator: &Actuator,
+    bent: &BentActuator,
+    title: &str,
+    format: PictureFormat,
+) -> Result<Vec<u8>> {
+    ensure_font();
+    let err = |e: String| ViewError::Draw(e);
+    match format {
+        PictureFormat::Svg => {
+            let mut text = String::new();
+            {
+                let root = SVGBackend::with_string(&mut text, SIZE).into_drawing_area();
+                draw(&root, actuator, bent, title).map_err(|e| err(e.to_string()))?;
+                root.present().map_err(|e| err(e.to_string()))?;
+            }
+            Ok(text.into_bytes())
+        }
+        PictureFormat::Png => {
+            let mut rgb = vec![0u8; (SIZE.0 * SIZE.1 * 3) as usize];
+            {
+                let root = BitMapBackend::with_buffer(&mut rgb, SIZE).into_drawing_area();
+                draw(&root, actuator, bent, title).map_err(|e| err(e.to_string()))?;
+                root.present().map_err(|e| err(e.to_string()))?;
+            }
+            let img = image::RgbImage::from_raw(SIZE.0, SIZE.1, rgb)
+                .ok_or_else(|| err("image buffer size mismatch".into()))?;
+            let mut out = std::io::Cursor::new(Vec::new());
+            img.write_to(&mut out, image::ImageOutputFormat::Png)
+                .map_err(|e| err(e.to_string()))?;
+            Ok(out.into_inner())
+        }
+    }
+}

@@ -1,0 +1,252 @@
+//! The HTML view in a real browser: headless Chromium (Debian's `chromium`,
+//! WebGL through SwiftShader) loads the page from disk, waits until it has
+//! drawn, and takes a screenshot; the test checks that the page reports
+//! "drawn" and no script error, and that the canvas is not blank: the
+//! actuator's fibers appear in the strain colours (blue = contracts, red =
+//! stretched).
+//!
+//! Without Chromium the test prints a notice and passes, unless
+//! `SMACT_REQUIRE_BROWSER=1`, when it fails. `SMACT_CHROMIUM` names the
+//! browser binary (default: `chromium`, then `chromium-browser`, on PATH).
+//! `SMACT_SCREENSHOT_DIR` keeps the screenshots for a person to look at.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+use smact_bend::{Bend, BendAngle, Preset};
+use smact_view::{ViewOptions, build_scene, html_page};
+
+/// Page background (#f4f5f7, html.rs STYLE and the WebGL clear colour).
+const BACKGROUND: [u8; 3] = [0xf4, 0xf5, 0xf7];
+const WINDOW: (u32, u32) = (1000, 700);
+/// Hard limit for one browser run; a normal run takes 2-5 s.
+const BROWSER_TIMEOUT: Duration = Duration::from_secs(90);
+
+fn find_chromium() -> Option<PathBuf> {
+    if let Some(p) = std::env::var_os("SMACT_CHROMIUM") {
+        return Some(PathBuf::from(p));
+    }
+    let path = std::env::var_os("PATH")?;
+    for name in ["chromium", "chromium-browser"] {
+        for dir in std::env::split_paths(&path) {
+            let candidate = dir.join(name);
+            if candidate.is_file() {
+                return Some(candidate);
+            }
+        }
+    }
+    None
+}
+
+fn browser_or_skip() -> Option<PathBuf> {
+    match find_chromium() {
+        Some(p) => Some(p),
+        None if std::env::var("SMACT_REQUIRE_BROWSER").as_deref() == Ok("1") => {
+            panic!(
+                "SMACT_REQUIRE_BROWSER=1 but no chromium found (set SMACT_CHROMIUM or install Debian's chromium)"
+            )
+        }
+        None => {
+            eprintln!(
+                "NOTICE: chromium not found; skipping the browser test of the HTML view \
+                 (set SMACT_REQUIRE_BROWSER=1 to make this a failure)"
+            );
+            None
+        }
+    }
+}
+
+/// Run chromium headless on `page` with `extra` arguments; returns (stdout, stderr).
+fn run_chromium(browser: &Path, page: &Path, profile: &Path, extra: &[&str]) -> (String, String) {
+    let mut cmd = Command::new(browser);
+    cmd.args([
+        "--headless",
+        "--no-sandbox",
+        "--disable-gpu",
+        "--disable-quic",
+        "--no-first-run",
+        "--disable-background-networking",
+        "--disable-component-update",
+        "--disable-sync",
+        "--disable-dev-shm-usage",
+        // WebGL on the CPU (no GPU on CI machines).
+        "--use-gl=angle",
+        "--use-angle=swiftshader",
+        "--enable-unsafe-swiftshader",
+        // Console messages (script errors) to stderr.
+        "--enable-logging=stderr",
+        "--v=0",
+        // Let the page load, draw its first frames and settle.
+        "--virtual-time-budget=4000",
+    ]);
+    cmd.arg(format!("--window-size={},{}", WINDOW.0, WINDOW.1));
+    cmd.arg(format!("--user-data-dir={}", profile.display()));
+    cmd.args(extra);
+    cmd.arg(format!("file://{}", page.display()));
+    let out_path = profile.join("stdout.txt");
+    let err_path = profile.join("stderr.txt");
+    cmd.stdin(Stdio::null())
+        .stdout(std::fs::File::create(&out_path).unwrap())
+        .stderr(std::fs::File::create(&err_path).unwrap());
+    let mut child = cmd.spawn().expect("chromium starts");
+    let start = Instant::now();
+    loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            let stdout = std::fs::read_to_string(&out_path).unwrap_or_default();
+            let stderr = std::fs::read_to_string(&err_path).unwrap_or_default();
+            assert!(status.success(), "chromium failed ({status}):\n{stderr}");
+            return (stdout, stderr);
+        }
+        if start.elapsed() > BROWSER_TIMEOUT {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("chromium did not finish within {BROWSER_TIMEOUT:?}");
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
+/// The `data-smact-status` attribute of `<body>` in the dumped DOM.
+fn body_status(dom: &str) -> Option<String> {
+    let body = &dom[dom.find("<body")?..];
+    let tag = &body[..body.find('>')?];
+    let key = "data-smact-status=\"";
+    let at = tag.find(key)? + key.len();
+    Some(tag[at..at + tag[at..].find('"')?].to_string())
+}
+
+/// Script errors Chromium logged from the page's console.
+fn script_errors(stderr: &str) -> Vec<String> {
+    stderr
+        .lines()
+        .filter(|l| l.contains("CONSOLE") && (l.contains("Uncaught") || l.contains("Error")))
+        .filter(|l| !l.contains("GL Driver Message"))
+        .map(String::from)
+        .collect()
+}
+
+struct Loaded {
+    status: Option<String>,
+    errors: Vec<String>,
+    screenshot: Option<image::RgbImage>,
+}
+
+/// Load `html` from a file: once dumping the DOM (status attribute), and,
+/// if asked, once more for a screenshot.
+fn load(browser: &Path, html: &str, name: &str, screenshot: bool) -> Loaded {
+    let dir = tempfile::tempdir().unwrap();
+    let page = dir.path().join(format!("{name}.html"));
+    std::fs::write(&page, html).unwrap();
+    let profile = tempfile::tempdir().unwrap();
+    let (dom, stderr) = run_chromium(browser, &page, profile.path(), &["--dump-dom"]);
+    let mut errors = script_errors(&stderr);
+    let status = body_status(&dom);
+    let shot = if screenshot {
+        let profile = tempfile::tempdir().unwrap();
+        let png = dir.path().join(format!("{name}.png"));
+        let arg = format!("--screenshot={}", png.display());
+        let (_, stderr) = run_chromium(browser, &page, profile.path(), &[&arg]);
+        errors.extend(script_errors(&stderr));
+        if let Some(keep) = std::env::var_os("SMACT_SCREENSHOT_DIR") {
+            std::fs::create_dir_all(&keep).unwrap();
+            std::fs::copy(&png, Path::new(&keep).join(format!("{name}.png"))).unwrap();
+        }
+        Some(image::open(&png).expect("screenshot is a PNG").to_rgb8())
+    } else {
+        None
+    };
+    Loaded {
+        status,
+        errors,
+        screenshot: shot,
+    }
+}
+
+/// Pixel counts in the central region (where the actuator is drawn, away
+/// from the overlay panels): (not background, reddish, bluish, total).
+fn census(img: &image::RgbImage) -> (usize, usize, usize, usize) {
+    let (w, h) = img.dimensions();
+    let (x0, x1, y0, y1) = (w / 4, 3 * w / 4, h / 6, 5 * h / 6);
+    let (mut other, mut red, mut blue, mut total) = (0, 0, 0, 0);
+    for y in y0..y1 {
+        for x in x0..x1 {
+            let [r, g, b] = img.get_pixel(x, y).0.map(i32::from);
+            total += 1;
+            let diff = BACKGROUND
+                .iter()
+                .zip([r, g, b])
+                .map(|(&a, c)| (i32::from(a) - c).abs())
+                .max()
+                .unwrap_or(0);
+            if diff > 12 {
+                other += 1;
+            }
+            // Strain colours: red end (178, 24, 43), blue end (33, 102, 172);
+            // shaded by the lights, so compare channels rather than values.
+            if r > g + 60 && r > b + 40 {
+                red += 1;
+            }
+            if b > r + 60 {
+                blue += 1;
+            }
+        }
+    }
+    (other, red, blue, total)
+}
+
+#[test]
+fn html_view_draws_in_a_real_browser() {
+    let Some(browser) = browser_or_skip() else {
+        return;
+    };
+    let act = Preset::ThreePair.actuator();
+    let bend = Bend::from_degrees(90.0, BendAngle::Total(30.0)).unwrap();
+    let scene = build_scene(&act, &bend, &ViewOptions::default()).unwrap();
+    let loaded = load(&browser, &html_page(&scene), "three-pair", true);
+    assert!(
+        loaded.errors.is_empty(),
+        "script errors: {:#?}",
+        loaded.errors
+    );
+    assert_eq!(
+        loaded.status.as_deref(),
+        Some("drawn"),
+        "the page did not report drawing"
+    );
+    let img = loaded.screenshot.unwrap();
+    assert_eq!(img.dimensions(), WINDOW);
+    let (other, red, blue, total) = census(&img);
+    eprintln!("centre pixels: {other} of {total} drawn, {red} red, {blue} blue");
+    // The actuator fills a good part of the centre: disks, backbone and
+    // fibers together cover well over 5 % of it (about 25 % when drawn); a
+    // blank or failed canvas leaves only the background and the grid lines.
+    assert!(
+        other * 20 > total,
+        "canvas looks blank: {other} of {total} pixels drawn"
+    );
+    // Stretched (red) and contracting (blue) fibers are both visible: at
+    // least 200 pixels each (one fiber segment alone covers ~100 pixels).
+    assert!(
+        red > 200 && blue > 200,
+        "strain colours missing: red {red}, blue {blue}"
+    );
+}
+
+#[test]
+fn a_broken_page_is_reported_as_an_error() {
+    // Negative control: the same page without its scene data must not
+    // report "drawn", so the check above can fail.
+    let Some(browser) = browser_or_skip() else {
+        return;
+    };
+    let act = Preset::OnePair.actuator();
+    let bend = Bend::from_degrees(0.0, BendAngle::Total(10.0)).unwrap();
+    let page = html_page(&build_scene(&act, &bend, &ViewOptions::default()).unwrap());
+    let key = "window.SMACT_SCENE = ";
+    let at = page.find(key).unwrap() + key.len();
+    let end = at + page[at..].find(";</script>").unwrap();
+    let broken = format!("{}null{}", &page[..at], &page[end..]);
+    let loaded = load(&browser, &broken, "broken", false);
+    assert_eq!(loaded.status.as_deref(), Some("error"));
+}
