@@ -1,0 +1,250 @@
+//! Design solvers: recover the parameters of known designs, find both
+//! roots where two exist, fail clearly where none exists.
+
+use smact_actuator::compare::{ForceTable, McKibben};
+use smact_actuator::design::{Constraints, DesignProblem, DesignVariable, Requirement};
+use smact_actuator::{
+    ActuatorError, ActuatorModel, ActuatorSpec, Drive, PRESET_NAMES, StrainModel,
+};
+
+fn problem(name: &str, drive: Drive, force_n: Option<f64>, stroke_frac: f64) -> DesignProblem {
+    let spec = ActuatorSpec::preset(name).unwrap();
+    let m = ActuatorModel::new(&spec).unwrap();
+    let stroke = stroke_frac * spec.length_mm;
+    let f = force_n.unwrap_or_else(|| m.force_at(stroke, &m.phase(&drive).unwrap()));
+    DesignProblem::new(
+        &spec,
+        StrainModel::Exact,
+        Requirement {
+            force_n: f,
+            stroke_mm: stroke,
+            drive,
+        },
+        Constraints::default(),
+    )
+    .unwrap()
+}
+
+#[test]
+fn solvers_recover_every_parameter_of_every_preset() {
+    // The force of a known design at its stroke, then each of Nn, Ns, La, D
+    // solved in turn with the others held: the original comes back.
+    for name in PRESET_NAMES {
+        for drive in [Drive::AUSTENITE, Drive::MARTENSITE, Drive::RATED] {
+            let p = problem(name, drive, None, 0.05);
+            let orig = p.params;
+            // Integers: the least integer reaching the force is the original
+            // (Nn: force is proportional to Nn), and the original is among the
+            // feasible ones with zero margin (Ns).
+            let nn = p.solve(DesignVariable::Notches, None).unwrap();
+            assert_eq!(
+                nn.candidates[0].params.notches, orig.notches,
+                "{name} {drive:?}"
+            );
+            assert!(nn.candidates[0].margin.abs() < 1e-9);
+            // Eq. 4.10 gives the real-valued Nn: the original, exactly.
+            assert!((nn.eq_4_10_notches.unwrap() - orig.notches as f64).abs() < 1e-9);
+            let ns = p.solve(DesignVariable::Disks, None).unwrap();
+            let c = ns
+                .candidates
+                .iter()
+                .find(|c| c.params.disks == orig.disks)
+                .expect("original Ns is feasible");
+            assert!(c.margin.abs() < 1e-9);
+            // Reals: the original is one of the roots, to the solver's tolerance
+            // (Brent to 1e-12 relative; 1e-8 allows for the stress solve of the rated drive).
+            for (var, want) in [
+                (DesignVariable::Length, orig.length_mm),
+                (DesignVariable::Diameter, orig.disk_diameter_mm),
+            ] {
+                let s = p.solve(var, None).unwrap();
+                assert!(
+                    s.candidates
+                        .iter()
+                        .any(|c| (c.value - want).abs() <= 1e-8 * want),
+                    "{name} {drive:?} {var:?}: {:?} vs {want}",
+                    s.candidates.iter().map(|c| c.value).collect::<Vec<_>>()
+                );
+                for c in &s.candidates {
+                    assert!(c.margin.abs() < 1e-8, "root with margin {}", c.margin);
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn length_solve_finds_both_roots_of_fig_4_4() {
+    // Prototype at 2.5 mm in Austenite: force against La rises to a peak and
+    // falls (Fig. 4.4). 40 N is under the peak: two lengths, with more force
+    // than 40 N between them and less outside.
+    let p = problem("thesis-prototype", Drive::AUSTENITE, Some(40.0), 2.5 / 14.0);
+    let s = p.solve(DesignVariable::Length, None).unwrap();
+    assert_eq!(s.candidates.len(), 2, "{:?}", s.candidates);
+    let (a, b) = (s.candidates[0].value, s.candidates[1].value);
+    assert!(a < s.best.value && s.best.value < b);
+    let f = |v: f64| p.evaluate(DesignVariable::Length, v).force_n;
+    assert!(f(0.5 * (a + b)) > 40.0 && f(0.9 * a) < 40.0 && f(1.1 * b) < 40.0);
+    // The same two lengths for the offset angle: L = D sin(beta/2) is
+    // symmetric about 180 deg, so beta and 360 - beta both solve.
+    let spec = ActuatorSpec::preset("thesis-prototype").unwrap();
+    let m = ActuatorModel::new(&spec).unwrap();
+    let req = Requirement {
+        force_n: m.force_at(2.5, &m.phase(&Drive::AUSTENITE).unwrap()),
+        stroke_mm: 2.5,
+        drive: Drive::AUSTENITE,
+    };
+    let pb = DesignProblem::new(&spec, StrainModel::Exact, req, Constraints::default()).unwrap();
+    let sb = pb.solve(DesignVariable::OffsetAngle, None).unwrap();
+    let betas: Vec<f64> = sb.candidates.iter().map(|c| c.value).collect();
+    assert_eq!(betas.len(), 2);
+    assert!(
+        (betas[0] - 120.0).abs() < 1e-8 && (betas[1] - 240.0).abs() < 1e-8,
+        "{betas:?}"
+    );
+}
+
+#[test]
+fn no_solution_is_a_clear_error_with_the_best_reachable_force() {
+    // 100 N at 2.5 mm is above the peak of Fig. 4.4 (about 57 N).
+    let p = problem(
+        "thesis-prototype",
+        Drive::AUSTENITE,
+        Some(100.0),
+        2.5 / 14.0,
+    );
+    match p.solve(DesignVariable::Length, None) {
+        Err(ActuatorError::NoSolution {
+            variable,
+            best_force_n,
+            best_value,
+            range_lo,
+            range_hi,
+            ..
+        }) => {
+            assert_eq!(variable, "length_mm");
+            assert!(best_force_n < 100.0 && best_force_n > 40.0);
+            assert!(best_value > range_lo && best_value < range_hi);
+            // The best reachable is a maximum: its neighbours pull less.
+            let f = |v: f64| p.evaluate(DesignVariable::Length, v).force_n;
+            assert!(f(best_value * 1.01) <= best_force_n && f(best_value * 0.99) <= best_force_n);
+        }
+        other => panic!("expected NoSolution, got {other:?}"),
+    }
+    let msg = p
+        .solve(DesignVariable::Length, None)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        msg.contains("no length_mm") && msg.contains("most force reachable"),
+        "{msg}"
+    );
+    // Integers too: 3 notches at most cannot give 100 N.
+    let e = p
+        .solve(DesignVariable::Notches, Some((1.0, 3.0)))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("notches"), "{e}");
+}
+
+#[test]
+fn constraints_flag_and_cut() {
+    // An envelope length cuts the length range: La + stroke <= 10 mm.
+    let spec = ActuatorSpec::preset("thesis-prototype").unwrap();
+    let c = Constraints {
+        envelope_length_mm: Some(10.0),
+        max_fiber_strain: Some(0.001),
+        ..Constraints::default()
+    };
+    let req = Requirement {
+        force_n: 1.0,
+        stroke_mm: 2.5,
+        drive: Drive::AUSTENITE,
+    };
+    let p = DesignProblem::new(&spec, StrainModel::Exact, req, c).unwrap();
+    assert_eq!(p.default_range(DesignVariable::Length).1, 7.5);
+    let s = p.solve(DesignVariable::Length, None).unwrap();
+    for cand in &s.candidates {
+        assert!(cand.value <= 7.5 && cand.envelope_ok);
+        // 1 N at 2.5 mm needs more than 0.1 % strain here: flagged.
+        assert!(!cand.strain_ok && !cand.feasible());
+    }
+    // Bad constraints and requirements name their field.
+    let bad = Constraints {
+        max_stress_mpa: Some(-5.0),
+        ..Constraints::default()
+    };
+    let e = DesignProblem::new(&spec, StrainModel::Exact, req, bad)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("max_stress_mpa"), "{e}");
+    let e = DesignProblem::new(
+        &spec,
+        StrainModel::Exact,
+        Requirement {
+            force_n: 0.0,
+            ..req
+        },
+        Constraints::default(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("force_n"), "{e}");
+}
+
+#[test]
+fn sweep_solve_traces_the_relation_between_two_variables() {
+    // Holding the prototype's Austenite force at 2.5 mm, the length that
+    // meets it for D = 16 mm includes 14 mm (the prototype itself).
+    let p = problem("thesis-prototype", Drive::AUSTENITE, None, 2.5 / 14.0);
+    let rel = p
+        .sweep_solve(
+            DesignVariable::Diameter,
+            &[12.0, 16.0, 20.0],
+            DesignVariable::Length,
+            None,
+        )
+        .unwrap();
+    assert_eq!(rel.len(), 3);
+    assert!(rel[1].1.iter().any(|c| (c.value - 14.0).abs() < 1e-8));
+    assert!(
+        p.sweep_solve(DesignVariable::Length, &[1.0], DesignVariable::Length, None)
+            .is_err()
+    );
+}
+
+#[test]
+fn mckibben_model_by_hand() {
+    // Chou-Hannaford with D0 = 15 mm, theta0 = 20 deg, L = 147 mm, 4 bar:
+    // at rest pi*225/4*0.4*(3 cos^2 20 - 1) = 70.686*1.64907 = 116.5657 N.
+    // At 25 mm: eps = 25/147, cos = (1 - eps)*0.939693 = 0.779881, 3c^2 - 1 = 0.824643, F = 58.2906 N.
+    let m = McKibben::bridgestone();
+    assert!((m.force_n(0.4, 0.0) - 116.5657).abs() < 1e-3);
+    assert!((m.force_n(0.4, 25.0) - 58.2906).abs() < 1e-3);
+    // No force at the largest contraction (3 cos^2 = 1), none beyond.
+    assert!(m.force_n(0.4, m.max_contraction_mm()).abs() < 1e-9);
+    assert_eq!(m.force_n(0.4, m.max_contraction_mm() + 1.0), 0.0);
+    assert!(
+        McKibben {
+            theta0_deg: 60.0,
+            ..m
+        }
+        .validate()
+        .is_err()
+    );
+}
+
+#[test]
+fn force_table_interpolates_and_validates() {
+    let t = ForceTable::new("t", vec![(0.0, 2.0), (1.0, 1.0), (2.0, 0.0)]).unwrap();
+    assert_eq!(t.force_n(0.5), Some(1.5));
+    assert_eq!(t.force_n(2.0), Some(0.0));
+    assert_eq!(t.force_n(2.5), None);
+    let e = ForceTable::new("t", vec![(0.0, 1.0), (0.0, 2.0)])
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("row 2"), "{e}");
+    assert!(ForceTable::new("t", vec![(0.0, -1.0), (1.0, 0.0)]).is_err());
+    // The built-in solenoid passes the thesis's only number: 1 N at 0.3 mm.
+    assert!((ForceTable::ku_solenoid().force_n(0.3).unwrap() - 1.0).abs() < 1e-12);
+}
