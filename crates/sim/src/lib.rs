@@ -1,1 +1,58 @@
-//! placeholder
+//! # smact-sim: SMA actuators in time
+//!
+//! Thesis Section 4.4 (Fig. 4.7-4.9) and the future work of Chapter 6: how a
+//! woven tension actuator moves when driven by current, against the load it
+//! really meets.
+//!
+//! * [`CurrentInput`]: supply-current waveforms (steps, pulses, pulse
+//!   trains, PWM, piecewise-linear, tables), divided among parallel fibers.
+//! * Loads ([`LoadConfig`]): a constant force, a linear spring with preload
+//!   (the disks' preloading springs), an antagonistic second actuator
+//!   (Fig. 4.7), optionally with a mass and damper ([`DynamicsConfig`]).
+//! * [`Scenario`] (plain configuration, TOML) -> [`Simulator`] (compiled,
+//!   immutable) which steps a [`SimState`] (plain `Copy` data) and writes
+//!   [`Sample`]s into a caller's [`Sink`]; a run returns a [`RunSummary`]
+//!   (lag, rise time, peak, settling, energy, work, efficiency).
+//! * [`thesis`]: the prototype pair's open-loop pulse experiments.
+//!
+//! Units: mm, N, MPa, s, A, degC, J. Forces pull (positive magnitudes).
+//!
+//! ```
+//! use smact_sim::{Recorder, Scenario, Simulator};
+//! let scenario = Scenario::from_toml_str(r#"
+//!     [actuator]
+//!     preset = "thesis-prototype"
+//!     [load]
+//!     kind = "constant-force"
+//!     force_n = 3.0
+//!     [input]
+//!     kind = "step"
+//!     amplitude_a = 6.0
+//!     [time]
+//!     duration_s = 1.0
+//!     step_s = 1e-3
+//! "#)?;
+//! let sim = Simulator::new(&scenario)?;
+//! let mut rec = Recorder::new(10, sim.steps());
+//! let summary = sim.run(&mut rec)?;
+//! // 0.5 A per fiber heats past As: after a lag the 3 N weight is lifted.
+//! assert!(summary.lag_s.unwrap() > 0.0 && summary.peak_contraction_mm > 0.5);
+//! # Ok::<(), smact_sim::SimError>(())
+//! ```
+
+mod engine;
+mod error;
+mod input;
+mod record;
+mod root;
+mod scenario;
+pub mod thesis;
+
+pub use engine::{ActuatorState, FORCE_TOL, PAIR_TOL, PAIR_X_TOL, SimState, Simulator};
+pub use error::SimError;
+pub use input::{CurrentInput, MAX_SEGMENTS, Schedule, Segment, ThermalStep};
+pub use record::{ActuatorSample, NullSink, Recorder, RunSummary, Sample, Sink};
+pub use scenario::{
+    ActuatorConfig, DynamicsConfig, LoadConfig, MAX_STEPS, OutputConfig, ResolvedActuator,
+    Scenario, ScenarioDoc, SweepConfig, TimeConfig,
+};

@@ -1,0 +1,934 @@
+//! The stepper: plain state ([`SimState`], `Copy`) advanced by an immutable
+//! [`Simulator`] built from a [`Scenario`].
+//!
+//! Each step does, for every actuator, the exact thermal update of Eq. 3.2
+//! over the step (split at current switches, see [`crate::input`]), then
+//! finds the mechanical equilibrium at the new temperatures:
+//!
+//! * **Force load, no mass.** The unknown is the fiber stress `sigma`. For a
+//!   trial `sigma` the fiber settles (phase at `T - cm*sigma`, Eq. 3.9;
+//!   strain with memory, Eq. 3.14-3.15), which gives the strain and so the
+//!   stroke `x` (exact geometry); the residual is
+//!   `g(sigma) = 2*Nn*sin(alpha(x))*sigma*s - F_load(x)` (Eq. 4.8). `g` is
+//!   continuous and increasing in `sigma`, so the root is unique; it is
+//!   bracketed with steps whose sign change is guaranteed by that
+//!   monotonicity and refined by Illinois regula falsi.
+//! * **Antagonistic pair, no mass.** The unknown is the driven actuator's
+//!   stroke `x`, the bias one's is `X - x` with `X` fixed (Fig. 4.7). Each
+//!   fiber's stress at its imposed strain is solved with stress-induced
+//!   Martensite by the fiber model; the residual `F_a(x) - F_b(X - x)` is
+//!   increasing in `x` and bracketed by `[0, X]`.
+//! * **With a mass.** `m*x'' = F_load(x) - F_act(x) - c*x'` is integrated by
+//!   semi-implicit (symplectic) Euler with the damping taken implicitly, in
+//!   sub-steps no longer than `0.1/omega_max`, where `omega_max` bounds the
+//!   natural frequency from the stiffest the actuator can be (Austenite
+//!   modulus at the largest allowed strain). The thermal update stays exact
+//!   on each sub-step.
+//!
+//! Trial evaluations use the fiber model's pure functions on copies of the
+//! state; only the converged state is committed. Nothing allocates in the
+//! stepping loop.
+
+use smact_actuator::{ActuatorModel, Geometry};
+use smact_fiber::FiberState;
+
+use crate::error::SimError;
+use crate::input::Schedule;
+use crate::record::{ActuatorSample, RunSummary, Sample, Sink, SummaryTracker};
+use crate::root::{Point, illinois};
+use crate::scenario::{LoadConfig, ResolvedActuator, Scenario};
+
+/// The state of one actuator. Plain data.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ActuatorState {
+    /// State of its fibers (all `2*Nn` are alike): thermal, phase and mechanical memory.
+    pub fiber: FiberState,
+    /// Stroke, mm (extension from the fully contracted length).
+    pub stroke_mm: f64,
+    /// Pulling force, N.
+    pub force_n: f64,
+    /// Supply current at the state's time, A.
+    pub supply_current_a: f64,
+    /// Electrical energy delivered so far to all its fibers, J.
+    pub energy_j: f64,
+    /// Stroke at t = 0, mm.
+    pub start_stroke_mm: f64,
+}
+
+/// The state of a whole simulation. Plain data, `Copy`: save it, restore
+/// it, step copies of it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SimState {
+    /// Time, s.
+    pub time_s: f64,
+    /// Steps taken.
+    pub step: u64,
+    /// The actuators: `[driven, bias]` (the second is unused for a single actuator).
+    pub actuators: [ActuatorState; 2],
+    /// Velocity of the moving end, mm/s (zero when quasi-static).
+    pub velocity_mm_s: f64,
+    /// Mechanical work done by the driven actuator on its load so far, J.
+    pub work_j: f64,
+    /// Schedule cursor (search hint).
+    cursor: usize,
+    /// Last secant slope of the equilibrium residual (solver hint).
+    slope: f64,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Load {
+    /// `F(x) = f0 + max(0, p - k*x)`.
+    Force { f0: f64, p: f64, k: f64 },
+    /// Antagonistic pair: strokes sum to `total`; the bias actuator is
+    /// assembled at stroke `bias0`.
+    Pair { total: f64, bias0: f64 },
+}
+
+impl Load {
+    #[inline]
+    fn force(&self, x: f64) -> f64 {
+        match *self {
+            Load::Force { f0, p, k } => f0 + (p - k * x).max(0.0),
+            Load::Pair { .. } => 0.0,
+        }
+    }
+}
+
+/// What the stepping loop needs of one actuator, precomputed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Hot {
+    model: ActuatorModel,
+    fiber_per_supply: f64,
+    fibers: f64,
+    resistance_ohm: f64,
+    max_strain: f64,
+    decay: f64,
+    decay_sub: f64,
+    factor_min: f64,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Dynamics {
+    /// 1/m in (mm/s^2) per N: 1e6/mass_g.
+    inv_mass: f64,
+    /// Damping, N s/mm.
+    damping: f64,
+    /// Sub-steps per step.
+    substeps: u32,
+}
+
+/// A compiled scenario: immutable, shared by any number of runs.
+#[derive(Clone, Debug)]
+pub struct Simulator {
+    actuators: Vec<ResolvedActuator>,
+    hot: [Hot; 2],
+    load: Load,
+    load_field: &'static str,
+    schedule: Schedule,
+    dt: f64,
+    duration: f64,
+    steps: u64,
+    dynamics: Option<Dynamics>,
+    every: u64,
+    motion_threshold_mm: f64,
+    settling_band: f64,
+}
+
+/// Force-residual tolerance of the force equilibrium, relative to the load.
+pub const FORCE_TOL: f64 = 1e-10;
+/// Force-residual tolerance of the pair equilibrium, relative to the force
+/// (above the 1e-9 relative accuracy of the fiber model's own stress solve).
+pub const PAIR_TOL: f64 = 1e-8;
+/// Stroke bracket at which the pair equilibrium stops, mm.
+pub const PAIR_X_TOL: f64 = 1e-10;
+const MAX_EVALS: u32 = 200;
+
+#[inline]
+fn stroke_of(g: &Geometry, strain: f64) -> f64 {
+    // Strains below -(1 - L/l0) would make a segment shorter than its chord;
+    // a fiber in tension never gets there.
+    g.stroke_for_strain(strain).unwrap_or(-g.length_mm)
+}
+
+/// An upper bound of the actuator's stiffness dF/dx over its allowed range,
+/// N/mm: `F = s*sigma*factor(x)` with `dsigma/deps <= max(Ep, Em)`, the
+/// largest factor and strain rate at the largest stroke, the largest
+/// `dfactor/dx = 2*Nn*L^2/(l^3*(Ns-1))` at stroke 0.
+fn stiffness_bound_n_per_mm(a: &ResolvedActuator) -> f64 {
+    let g = &a.model.geometry;
+    let m = &a.model.fiber;
+    let x_max = g.stroke_for_strain(a.max_strain).unwrap_or(0.0).max(0.0);
+    let e = m.mech.ep.max(m.mech.em);
+    let sigma_max = e * a.max_strain;
+    let l0 = g.segment0_mm;
+    let dfactor = 2.0 * g.notches as f64 * g.chord_mm * g.chord_mm / (l0 * l0 * l0 * g.gaps());
+    m.area_mm2 * (g.factor(x_max) * e * g.strain_rate(x_max) + dfactor * sigma_max)
+}
+
+impl Simulator {
+    /// Validates the scenario and compiles it. Fails if the actuator cannot
+    /// hold the load even at t = 0.
+    pub fn new(scenario: &Scenario) -> Result<Self, SimError> {
+        scenario.validate()?;
+        let driven = scenario.actuator.resolve("actuator")?;
+        let mut actuators = vec![driven];
+        let (load, load_field) = match &scenario.load {
+            LoadConfig::None => (
+                Load::Force {
+                    f0: 0.0,
+                    p: 0.0,
+                    k: 0.0,
+                },
+                "load",
+            ),
+            LoadConfig::ConstantForce { force_n } => (
+                Load::Force {
+                    f0: *force_n,
+                    p: 0.0,
+                    k: 0.0,
+                },
+                "load.force_n",
+            ),
+            LoadConfig::Spring {
+                stiffness_n_per_mm,
+                preload_n,
+                force_n,
+            } => (
+                Load::Force {
+                    f0: *force_n,
+                    p: *preload_n,
+                    k: *stiffness_n_per_mm,
+                },
+                "load.preload_n",
+            ),
+            LoadConfig::Antagonist {
+                actuator,
+                prestretch_mm,
+                bias_stroke_mm,
+            } => {
+                let bias = actuator.resolve("load.actuator")?;
+                for (a, x, field) in [
+                    (&actuators[0], *prestretch_mm, "load.prestretch_mm"),
+                    (&bias, *bias_stroke_mm, "load.bias_stroke_mm"),
+                ] {
+                    let eps = a.model.geometry.strain(x);
+                    if eps > a.max_strain {
+                        return Err(SimError::invalid(
+                            field,
+                            x,
+                            format!(
+                                "stretches the fibers of {} to a strain of {eps:.4}, beyond its max_fiber_strain {}",
+                                a.field, a.max_strain
+                            ),
+                        ));
+                    }
+                }
+                actuators.push(bias);
+                (
+                    Load::Pair {
+                        total: prestretch_mm + bias_stroke_mm,
+                        bias0: *bias_stroke_mm,
+                    },
+                    "load.prestretch_mm",
+                )
+            }
+        };
+        let dt = scenario.time.step_s;
+        let make_hot = |a: &ResolvedActuator| {
+            let m = a.model;
+            Hot {
+                model: m,
+                fiber_per_supply: m.fiber_current_a(1.0),
+                fibers: m.geometry.fibers() as f64,
+                resistance_ohm: a.fiber_resistance_ohm,
+                max_strain: a.max_strain,
+                decay: m.fiber.thermal.decay(dt),
+                decay_sub: m.fiber.thermal.decay(dt),
+                factor_min: m.geometry.factor(0.0),
+            }
+        };
+        let mut hot = [
+            make_hot(&actuators[0]),
+            make_hot(actuators.last().expect("one actuator")),
+        ];
+        let dynamics = match scenario.dynamics {
+            None => None,
+            Some(d) => {
+                let k_max: f64 = actuators.iter().map(stiffness_bound_n_per_mm).sum::<f64>()
+                    + match load {
+                        Load::Force { k, .. } => k,
+                        Load::Pair { .. } => 0.0,
+                    };
+                let inv_mass = 1e6 / d.mass_g;
+                let omega = (k_max * inv_mass).sqrt(); // rad/s
+                let substeps = (dt * omega / 0.1).ceil().max(1.0);
+                if substeps > 100_000.0 {
+                    return Err(SimError::invalid(
+                        "dynamics.mass_g",
+                        d.mass_g,
+                        format!(
+                            "with a stiffness up to {k_max:.3} N/mm the oscillation period can be as short as \
+                             {:.3e} s, which would need {substeps:.0} sub-steps per time.step_s ({dt} s): \
+                             use a smaller step, a larger mass, or no [dynamics] (quasi-static)",
+                            std::f64::consts::TAU / omega
+                        ),
+                    ));
+                }
+                let substeps = substeps as u32;
+                for h in hot.iter_mut() {
+                    h.decay_sub = h.model.fiber.thermal.decay(dt / substeps as f64);
+                }
+                Some(Dynamics {
+                    inv_mass,
+                    damping: d.damping_n_s_per_mm,
+                    substeps,
+                })
+            }
+        };
+        let sim = Simulator {
+            actuators,
+            hot,
+            load,
+            load_field,
+            schedule: scenario.input.schedule(scenario.time.duration_s),
+            dt,
+            duration: scenario.time.duration_s,
+            steps: scenario.steps(),
+            dynamics,
+            every: scenario.output.every,
+            motion_threshold_mm: scenario.output.motion_threshold_mm,
+            settling_band: scenario.output.settling_band,
+        };
+        sim.initial_state()?;
+        Ok(sim)
+    }
+
+    /// Number of actuators (1, or 2 for an antagonistic pair).
+    pub fn actuator_count(&self) -> usize {
+        self.actuators.len()
+    }
+
+    /// The resolved actuators, driven first.
+    pub fn actuators(&self) -> &[ResolvedActuator] {
+        &self.actuators
+    }
+
+    /// Number of steps of a full run.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// Time step, s.
+    pub fn step_s(&self) -> f64 {
+        self.dt
+    }
+
+    /// Length of a run, s.
+    pub fn duration_s(&self) -> f64 {
+        self.duration
+    }
+
+    /// Decimation of the time series asked for by the scenario.
+    pub fn every(&self) -> u64 {
+        self.every
+    }
+
+    /// Sub-steps per step of the mass-damper integration (1 when quasi-static).
+    pub fn substeps(&self) -> u32 {
+        self.dynamics.map_or(1, |d| d.substeps)
+    }
+
+    /// The compiled current input.
+    pub fn schedule(&self) -> &Schedule {
+        &self.schedule
+    }
+
+    /// Contraction that counts as motion, mm, and the settling band (fraction).
+    pub fn summary_thresholds(&self) -> (f64, f64) {
+        (self.motion_threshold_mm, self.settling_band)
+    }
+
+    /// The state at t = 0: fibers at their initial temperature, loaded, in
+    /// equilibrium, at rest.
+    pub fn initial_state(&self) -> Result<SimState, SimError> {
+        let blank = |h: &Hot, t0: f64| ActuatorState {
+            fiber: h
+                .model
+                .fiber
+                .state_on_major(t0, smact_fiber::Branch::Heating),
+            stroke_mm: 0.0,
+            force_n: 0.0,
+            supply_current_a: 0.0,
+            energy_j: 0.0,
+            start_stroke_mm: 0.0,
+        };
+        let last = self.actuators.len() - 1;
+        let mut s = SimState {
+            time_s: 0.0,
+            step: 0,
+            actuators: [
+                blank(&self.hot[0], self.actuators[0].initial_temperature_c),
+                blank(&self.hot[1], self.actuators[last].initial_temperature_c),
+            ],
+            velocity_mm_s: 0.0,
+            work_j: 0.0,
+            cursor: 0,
+            slope: 0.0,
+        };
+        match self.load {
+            Load::Force { .. } => {
+                let base = s.actuators[0].fiber;
+                let (fiber, x) = self.force_equilibrium(&base, 0.0, &mut s.slope, 0.0)?;
+                self.commit_force(&mut s.actuators[0], fiber, x);
+            }
+            Load::Pair { total, bias0 } => {
+                // The driven actuator was stretched to the pre-stretch in cold
+                // Martensite (its fibers remember it); the bias one is at its
+                // assembly stroke; then both let go into equilibrium.
+                let x0 = total - bias0;
+                for (a, x) in [(0, x0), (1, bias0)] {
+                    let h = &self.hot[a];
+                    let st = &mut s.actuators[a];
+                    h.model
+                        .fiber
+                        .settle_strain(&mut st.fiber, h.model.geometry.strain(x));
+                }
+                let (a, b) = (s.actuators[0].fiber, s.actuators[1].fiber);
+                let x = self.pair_equilibrium(&a, &b, total, x0, &mut s.slope, 0.0)?;
+                self.commit_pair(&mut s, x, total);
+            }
+        }
+        let mut cursor = 0;
+        s.actuators[0].supply_current_a = self.schedule.current_at(&mut cursor, 0.0);
+        for a in s.actuators.iter_mut() {
+            a.start_stroke_mm = a.stroke_mm;
+        }
+        Ok(s)
+    }
+
+    /// Equilibrium of the driven actuator with a force load, from the fiber
+    /// state `base` (new temperature, old phase and memory). Returns the
+    /// committed fiber state and the stroke.
+    #[inline]
+    fn force_equilibrium(
+        &self,
+        base: &FiberState,
+        sigma_guess: f64,
+        slope: &mut f64,
+        time_s: f64,
+    ) -> Result<(FiberState, f64), SimError> {
+        let h = &self.hot[0];
+        let fm = &h.model.fiber;
+        let g = &h.model.geometry;
+        let area = fm.area_mm2;
+        let load = self.load;
+        let eval = |sigma: f64| {
+            let mut s = *base;
+            fm.settle_stress(&mut s, sigma);
+            let x = stroke_of(g, s.strain);
+            (area * g.factor(x) * sigma - load.force(x), s, x)
+        };
+        let sigma0 = sigma_guess.max(0.0);
+        let (g0, s0, x0) = eval(sigma0);
+        let f_tol = FORCE_TOL * (1.0 + load.force(x0));
+        if g0.abs() <= f_tol {
+            return self.check_force(s0, x0, time_s);
+        }
+        // A Newton-like step with the slope remembered from the last step (or
+        // the lower bound s*factor(x0) of dg/dsigma).
+        let k = if slope.is_finite() && *slope > 0.0 {
+            *slope
+        } else {
+            area * g.factor(x0)
+        };
+        let sigma1 = (sigma0 - g0 / k).max(0.0);
+        let (g1, s1, x1) = eval(sigma1);
+        if sigma1 != sigma0 {
+            let secant = (g1 - g0) / (sigma1 - sigma0);
+            if secant.is_finite() && secant > 0.0 {
+                *slope = secant;
+            }
+        }
+        if g1.abs() <= f_tol {
+            return self.check_force(s1, x1, time_s);
+        }
+        let mut lo: Option<Point> = None;
+        let mut hi: Option<Point> = None;
+        let note = |p: Point, lo: &mut Option<Point>, hi: &mut Option<Point>| {
+            if p.f < 0.0 {
+                if lo.is_none_or(|l| p.x > l.x) {
+                    *lo = Some(p);
+                }
+            } else if hi.is_none_or(|u| p.x < u.x) {
+                *hi = Some(p);
+            }
+        };
+        note(Point { x: sigma0, f: g0 }, &mut lo, &mut hi);
+        note(Point { x: sigma1, f: g1 }, &mut lo, &mut hi);
+        // Bracket by steps whose sign change monotonicity guarantees:
+        // dg/dsigma >= s*factor(x(sigma)), and factor(x) >= factor(0).
+        let (mut cur_x, mut cur_f, mut cur_stroke) = (sigma1, g1, x1);
+        let mut guard = 0;
+        while lo.is_none() || hi.is_none() {
+            let next = if cur_f < 0.0 {
+                cur_x - cur_f / (area * g.factor(cur_stroke))
+            } else {
+                (cur_x - cur_f / (area * h.factor_min)).max(0.0)
+            };
+            let (gn, sn, xn) = eval(next);
+            if gn.abs() <= f_tol {
+                return self.check_force(sn, xn, time_s);
+            }
+            note(Point { x: next, f: gn }, &mut lo, &mut hi);
+            (cur_x, cur_f, cur_stroke) = (next, gn, xn);
+            guard += 1;
+            if guard > 60 {
+                return Err(SimError::NoConvergence {
+                    time_s,
+                    residual_n: gn,
+                    iterations: guard,
+                });
+            }
+        }
+        let (lo, hi) = (lo.expect("bracketed"), hi.expect("bracketed"));
+        let mut last = (f64::NAN, *base, 0.0);
+        let solved = illinois(
+            |sigma| {
+                let (gv, s, x) = eval(sigma);
+                last = (sigma, s, x);
+                Ok::<f64, SimError>(gv)
+            },
+            lo,
+            hi,
+            f_tol,
+            1e-13 * (1.0 + hi.x),
+            MAX_EVALS,
+        )?;
+        if !solved.converged {
+            return Err(SimError::NoConvergence {
+                time_s,
+                residual_n: solved.best.f,
+                iterations: solved.evals,
+            });
+        }
+        let (s, x) = if last.0 == solved.best.x {
+            (last.1, last.2)
+        } else {
+            let (_, s, x) = eval(solved.best.x);
+            (s, x)
+        };
+        self.check_force(s, x, time_s)
+    }
+
+    #[inline]
+    fn check_force(
+        &self,
+        s: FiberState,
+        x: f64,
+        time_s: f64,
+    ) -> Result<(FiberState, f64), SimError> {
+        let h = &self.hot[0];
+        if s.strain > h.max_strain || !s.strain.is_finite() {
+            return Err(SimError::LoadTooLarge {
+                field: self.load_field.to_string(),
+                time_s,
+                load_n: self.load.force(x),
+                strain: s.strain,
+                max_strain: h.max_strain,
+                actuator: "actuator".into(),
+            });
+        }
+        Ok((s, x))
+    }
+
+    #[inline]
+    fn commit_force(&self, a: &mut ActuatorState, fiber: FiberState, x: f64) {
+        a.fiber = fiber;
+        a.stroke_mm = x;
+        a.force_n = self.hot[0].model.force_n(x, fiber.stress_mpa);
+    }
+
+    /// Equilibrium stroke of the driven actuator in the pair, from the fiber
+    /// states `base_a`, `base_b` (new temperatures, old phase and memory).
+    fn pair_equilibrium(
+        &self,
+        base_a: &FiberState,
+        base_b: &FiberState,
+        total: f64,
+        x_guess: f64,
+        slope: &mut f64,
+        time_s: f64,
+    ) -> Result<f64, SimError> {
+        let (ha, hb) = (&self.hot[0], &self.hot[1]);
+        let (ga, gb) = (&ha.model.geometry, &hb.model.geometry);
+        let eval = |x: f64| -> (f64, f64) {
+            let sa = ha
+                .model
+                .fiber
+                .solve_stress(base_a, base_a.temperature_c, ga.strain(x));
+            let sb =
+                hb.model
+                    .fiber
+                    .solve_stress(base_b, base_b.temperature_c, gb.strain(total - x));
+            let fa = ha.model.force_n(x, sa.stress_mpa);
+            (fa - hb.model.force_n(total - x, sb.stress_mpa), fa)
+        };
+        let x0 = x_guess.clamp(0.0, total);
+        let (h0, fa0) = eval(x0);
+        let f_tol = PAIR_TOL * (1.0 + fa0.abs());
+        let done = |x: f64| self.check_pair(x, total, time_s);
+        if h0.abs() <= f_tol {
+            return done(x0);
+        }
+        let k = if slope.is_finite() && *slope > 0.0 {
+            *slope
+        } else {
+            // Stiffness of both in Austenite, a fair first guess of dh/dx.
+            let kx = |h: &Hot, x: f64| {
+                h.model.fiber.area_mm2
+                    * h.model.geometry.factor(x)
+                    * h.model.fiber.mech.ep
+                    * h.model.geometry.strain_rate(x)
+            };
+            kx(ha, x0) + kx(hb, total - x0)
+        };
+        let x1 = (x0 - h0 / k).clamp(0.0, total);
+        let (h1, _) = eval(x1);
+        if x1 != x0 {
+            let secant = (h1 - h0) / (x1 - x0);
+            if secant.is_finite() && secant > 0.0 {
+                *slope = secant;
+            }
+        }
+        if h1.abs() <= f_tol {
+            return done(x1);
+        }
+        let mut lo: Option<Point> = None;
+        let mut hi: Option<Point> = None;
+        let note = |p: Point, lo: &mut Option<Point>, hi: &mut Option<Point>| {
+            if p.f < 0.0 {
+                if lo.is_none_or(|l| p.x > l.x) {
+                    *lo = Some(p);
+                }
+            } else if hi.is_none_or(|u| p.x < u.x) {
+                *hi = Some(p);
+            }
+        };
+        note(Point { x: x0, f: h0 }, &mut lo, &mut hi);
+        note(Point { x: x1, f: h1 }, &mut lo, &mut hi);
+        // Expand geometrically towards the missing side; the ends of [0, X]
+        // always bracket (h(0) <= 0 <= h(X)).
+        let mut step = (x1 - x0).abs().max(1e-9);
+        let mut guard = 0;
+        while lo.is_none() || hi.is_none() {
+            step *= 2.0;
+            let next = match (lo, hi) {
+                (Some(l), _) => (l.x + step).min(total),
+                (None, Some(u)) => (u.x - step).max(0.0),
+                (None, None) => unreachable!("x0 and x1 were noted"),
+            };
+            let (hn, _) = eval(next);
+            if hn.abs() <= f_tol {
+                return done(next);
+            }
+            let mut p = Point { x: next, f: hn };
+            // At the ends the sign is known even if rounding says otherwise.
+            if next == 0.0 && p.f > 0.0 {
+                p.f = 0.0;
+            }
+            if next == total && p.f < 0.0 {
+                p.f = 0.0;
+            }
+            if p.f == 0.0 {
+                return done(next);
+            }
+            note(p, &mut lo, &mut hi);
+            guard += 1;
+            if guard > 200 {
+                return Err(SimError::NoConvergence {
+                    time_s,
+                    residual_n: hn,
+                    iterations: guard,
+                });
+            }
+        }
+        let solved = illinois(
+            |x| Ok::<f64, SimError>(eval(x).0),
+            lo.expect("lo"),
+            hi.expect("hi"),
+            f_tol,
+            PAIR_X_TOL,
+            MAX_EVALS,
+        )?;
+        if !solved.converged {
+            return Err(SimError::NoConvergence {
+                time_s,
+                residual_n: solved.best.f,
+                iterations: solved.evals,
+            });
+        }
+        done(solved.best.x)
+    }
+
+    fn check_pair(&self, x: f64, total: f64, time_s: f64) -> Result<f64, SimError> {
+        for (i, xi) in [(0, x), (1, total - x)] {
+            let h = &self.hot[i];
+            let eps = h.model.geometry.strain(xi);
+            if eps > h.max_strain || !eps.is_finite() {
+                return Err(SimError::LoadTooLarge {
+                    field: self.load_field.to_string(),
+                    time_s,
+                    load_n: f64::NAN,
+                    strain: eps,
+                    max_strain: h.max_strain,
+                    actuator: self.actuators[i].field.clone(),
+                });
+            }
+        }
+        Ok(x)
+    }
+
+    /// Settles both actuators of the pair at driven stroke `x`.
+    #[inline]
+    fn commit_pair(&self, s: &mut SimState, x: f64, total: f64) {
+        for (i, xi) in [(0, x), (1, total - x)] {
+            let h = &self.hot[i];
+            let a = &mut s.actuators[i];
+            h.model
+                .fiber
+                .settle_strain(&mut a.fiber, h.model.geometry.strain(xi));
+            a.stroke_mm = xi;
+            a.force_n = h.model.force_n(xi, a.fiber.stress_mpa);
+        }
+    }
+
+    /// Exact thermal update of every actuator over `[ta, tb]`.
+    #[inline]
+    fn heat(&self, s: &mut SimState, ta: f64, tb: f64, decay: [f64; 2]) {
+        let h = &self.hot[0];
+        let a = &mut s.actuators[0];
+        let r = self.schedule.integrate(
+            &mut s.cursor,
+            ta,
+            tb,
+            a.fiber.temperature_c,
+            &h.model.fiber.thermal,
+            h.fiber_per_supply,
+            decay[0],
+        );
+        a.fiber.temperature_c = r.temperature_c;
+        a.energy_j += h.fibers * h.resistance_ohm * r.i2_dt;
+        if let Load::Pair { .. } = self.load {
+            let b = &mut s.actuators[1];
+            b.fiber.temperature_c = self.hot[1].model.fiber.thermal.step_with_decay(
+                b.fiber.temperature_c,
+                0.0,
+                decay[1],
+            );
+        }
+    }
+
+    /// Advances the state by one time step.
+    #[inline]
+    pub fn step(&self, s: &mut SimState) -> Result<(), SimError> {
+        let k = s.step + 1;
+        let t0 = s.time_s;
+        let last = k >= self.steps;
+        let t1 = if last {
+            self.duration
+        } else {
+            k as f64 * self.dt
+        };
+        match self.dynamics {
+            None => {
+                let decay = if last {
+                    [
+                        self.hot[0].model.fiber.thermal.decay(t1 - t0),
+                        self.hot[1].model.fiber.thermal.decay(t1 - t0),
+                    ]
+                } else {
+                    [self.hot[0].decay, self.hot[1].decay]
+                };
+                self.heat(s, t0, t1, decay);
+                let (x_old, f_old) = (s.actuators[0].stroke_mm, s.actuators[0].force_n);
+                match self.load {
+                    Load::Force { .. } => {
+                        let base = s.actuators[0].fiber;
+                        let (fiber, x) =
+                            self.force_equilibrium(&base, base.stress_mpa, &mut s.slope, t1)?;
+                        self.commit_force(&mut s.actuators[0], fiber, x);
+                    }
+                    Load::Pair { total, .. } => {
+                        let (a, b) = (s.actuators[0].fiber, s.actuators[1].fiber);
+                        let x = self.pair_equilibrium(&a, &b, total, x_old, &mut s.slope, t1)?;
+                        self.commit_pair(s, x, total);
+                    }
+                }
+                let a = &s.actuators[0];
+                // Work on the load: pulling force times contraction (trapezoid), N mm -> J.
+                s.work_j += 0.5 * (f_old + a.force_n) * (x_old - a.stroke_mm) * 1e-3;
+            }
+            Some(d) => self.step_dynamic(s, t0, t1, last, d)?,
+        }
+        s.time_s = t1;
+        s.step = k;
+        s.actuators[0].supply_current_a = self.schedule.current_at(&mut s.cursor, t1);
+        let a = &s.actuators[0];
+        if !(a.stroke_mm.is_finite() && a.fiber.temperature_c.is_finite() && a.force_n.is_finite())
+        {
+            let (what, value) = if !a.fiber.temperature_c.is_finite() {
+                ("temperature_c", a.fiber.temperature_c)
+            } else if !a.stroke_mm.is_finite() {
+                ("stroke_mm", a.stroke_mm)
+            } else {
+                ("force_n", a.force_n)
+            };
+            return Err(SimError::NonFinite {
+                what,
+                value,
+                time_s: t1,
+            });
+        }
+        Ok(())
+    }
+
+    fn step_dynamic(
+        &self,
+        s: &mut SimState,
+        t0: f64,
+        t1: f64,
+        last: bool,
+        d: Dynamics,
+    ) -> Result<(), SimError> {
+        let n = d.substeps;
+        let h = (t1 - t0) / n as f64;
+        let decay = if last {
+            [
+                self.hot[0].model.fiber.thermal.decay(h),
+                self.hot[1].model.fiber.thermal.decay(h),
+            ]
+        } else {
+            [self.hot[0].decay_sub, self.hot[1].decay_sub]
+        };
+        for j in 0..n {
+            let ta = t0 + j as f64 * h;
+            let tb = if j + 1 == n {
+                t1
+            } else {
+                t0 + (j + 1) as f64 * h
+            };
+            self.heat(s, ta, tb, decay);
+            let x = s.actuators[0].stroke_mm;
+            let f_net = self.settle_at(s, x);
+            let f_act = s.actuators[0].force_n;
+            let v = (s.velocity_mm_s + h * f_net * d.inv_mass) / (1.0 + h * d.damping * d.inv_mass);
+            let x_new = x + h * v;
+            s.velocity_mm_s = v;
+            s.work_j += f_act * (x - x_new) * 1e-3;
+            s.actuators[0].stroke_mm = x_new;
+        }
+        let x = s.actuators[0].stroke_mm;
+        self.settle_at(s, x);
+        self.check_dynamic(s, t1)
+    }
+
+    /// Settles the fibers at driven stroke `x` (no time passes) and returns
+    /// the net force extending the driven actuator, N.
+    #[inline]
+    fn settle_at(&self, s: &mut SimState, x: f64) -> f64 {
+        match self.load {
+            Load::Force { .. } => {
+                let h = &self.hot[0];
+                let a = &mut s.actuators[0];
+                h.model
+                    .fiber
+                    .settle_strain(&mut a.fiber, h.model.geometry.strain(x));
+                a.stroke_mm = x;
+                a.force_n = h.model.force_n(x, a.fiber.stress_mpa);
+                self.load.force(x) - a.force_n
+            }
+            Load::Pair { total, .. } => {
+                self.commit_pair(s, x, total);
+                s.actuators[1].force_n - s.actuators[0].force_n
+            }
+        }
+    }
+
+    fn check_dynamic(&self, s: &SimState, time_s: f64) -> Result<(), SimError> {
+        for i in 0..self.actuators.len() {
+            let h = &self.hot[i];
+            let eps = s.actuators[i].fiber.strain;
+            if eps > h.max_strain || !eps.is_finite() {
+                return Err(SimError::LoadTooLarge {
+                    field: self.load_field.to_string(),
+                    time_s,
+                    load_n: self.load.force(s.actuators[0].stroke_mm),
+                    strain: eps,
+                    max_strain: h.max_strain,
+                    actuator: self.actuators[i].field.clone(),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// The observable quantities of a state.
+    pub fn sample(&self, s: &SimState) -> Sample {
+        let mut out = Sample {
+            time_s: s.time_s,
+            velocity_mm_s: s.velocity_mm_s,
+            work_j: s.work_j,
+            count: self.actuators.len(),
+            actuators: [ActuatorSample::default(); 2],
+        };
+        for i in 0..self.actuators.len() {
+            let h = &self.hot[i];
+            let a = &s.actuators[i];
+            out.actuators[i] = ActuatorSample {
+                supply_current_a: a.supply_current_a,
+                fiber_current_a: a.supply_current_a * h.fiber_per_supply,
+                temperature_c: a.fiber.temperature_c,
+                rm: a.fiber.rm(),
+                stress_mpa: a.fiber.stress_mpa,
+                strain: a.fiber.strain,
+                force_n: a.force_n,
+                stroke_mm: a.stroke_mm,
+                length_mm: h.model.geometry.length_mm + a.stroke_mm,
+                contraction_mm: a.start_stroke_mm - a.stroke_mm,
+                energy_j: a.energy_j,
+            };
+        }
+        out
+    }
+
+    /// Runs from the initial state to the end, feeding `sink` and returning
+    /// the summary figures (computed from every step, whatever the sink keeps).
+    pub fn run<S: Sink>(&self, sink: &mut S) -> Result<RunSummary, SimError> {
+        self.run_with_progress(sink, &mut |_, _| {})
+    }
+
+    /// [`Simulator::run`] calling `progress(done, total)` every 65536 steps and at the end.
+    pub fn run_with_progress<S: Sink>(
+        &self,
+        sink: &mut S,
+        progress: &mut dyn FnMut(u64, u64),
+    ) -> Result<RunSummary, SimError> {
+        let mut s = self.initial_state()?;
+        let mut tracker = SummaryTracker::new(self, &s);
+        if sink.wants(0, self.steps) {
+            sink.record(&self.sample(&s));
+        }
+        for k in 1..=self.steps {
+            self.step(&mut s)?;
+            tracker.observe(&s);
+            if sink.wants(k, self.steps) {
+                sink.record(&self.sample(&s));
+            }
+            if k & 0xFFFF == 0 {
+                progress(k, self.steps);
+            }
+        }
+        progress(self.steps, self.steps);
+        Ok(tracker.finish(self, &s))
+    }
+}

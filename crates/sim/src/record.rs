@@ -1,0 +1,330 @@
+//! Outputs of a run: the observable [`Sample`] of each kept step, the
+//! [`Sink`] that receives them (decimation is the sink's choice), and the
+//! summary figures of the response ([`RunSummary`]).
+//!
+//! Summary definitions (all for the driven actuator; contraction is its
+//! shortening since t = 0, positive when it pulls in):
+//! * **lag**: from the moment the supply current first becomes non-zero until
+//!   the contraction first reaches `motion_threshold_mm` (0.01 mm by
+//!   default), interpolated between steps. The thesis explains it as the time
+//!   to reach As (Section 4.4).
+//! * **peak contraction** and its time.
+//! * **rise time**: between the first crossings of 10 % and 90 % of the peak.
+//! * **settling time**: from current on until the contraction stays within
+//!   `settling_band` (2 %) of the peak of its final value.
+//! * **energy**: electrical, `sum over fibers of R*int(i^2 dt)`, J.
+//! * **work**: `int F d(contraction)` done by the driven actuator, J;
+//!   **efficiency** = work / energy.
+
+use serde::Serialize;
+
+use crate::engine::{SimState, Simulator};
+
+/// The observables of one actuator at one time.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct ActuatorSample {
+    /// Supply current into the actuator, A.
+    pub supply_current_a: f64,
+    /// Current in one fiber, A.
+    pub fiber_current_a: f64,
+    /// Fiber temperature, degC.
+    pub temperature_c: f64,
+    /// Martensite fraction.
+    pub rm: f64,
+    /// Fiber stress, MPa.
+    pub stress_mpa: f64,
+    /// Fiber strain (from the memorised length).
+    pub strain: f64,
+    /// Pulling force of the actuator, N.
+    pub force_n: f64,
+    /// Stroke: extension from the fully contracted length, mm.
+    pub stroke_mm: f64,
+    /// Length of the actuator (position of its moving end from its fixed end), mm.
+    pub length_mm: f64,
+    /// Contraction since t = 0, mm (positive when shorter).
+    pub contraction_mm: f64,
+    /// Electrical energy delivered so far, J.
+    pub energy_j: f64,
+}
+
+/// The observables of the whole system at one time.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Sample {
+    /// Time, s.
+    pub time_s: f64,
+    /// Velocity of the moving end (extension rate of the driven actuator), mm/s.
+    pub velocity_mm_s: f64,
+    /// Work done by the driven actuator so far, J.
+    pub work_j: f64,
+    /// Number of actuators in `actuators` that are in use.
+    pub count: usize,
+    /// `[driven, bias]`.
+    pub actuators: [ActuatorSample; 2],
+}
+
+impl Sample {
+    /// The actuators in use.
+    pub fn actuators(&self) -> &[ActuatorSample] {
+        &self.actuators[..self.count]
+    }
+}
+
+/// Receives the samples of a run. `wants` is asked before a sample is built,
+/// so a decimating sink costs nothing on the steps it skips.
+pub trait Sink {
+    /// Whether the sample of step `step` (0 is the initial state, `total` the last) is wanted.
+    #[inline]
+    fn wants(&self, _step: u64, _total: u64) -> bool {
+        true
+    }
+    /// Takes one sample.
+    fn record(&mut self, sample: &Sample);
+}
+
+/// Keeps nothing (for benchmarks and summary-only runs).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct NullSink;
+
+impl Sink for NullSink {
+    #[inline]
+    fn wants(&self, _step: u64, _total: u64) -> bool {
+        false
+    }
+    fn record(&mut self, _sample: &Sample) {}
+}
+
+/// Keeps every `every`-th sample, and always the first and the last.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Recorder {
+    /// Decimation.
+    pub every: u64,
+    /// The samples kept.
+    pub samples: Vec<Sample>,
+}
+
+impl Recorder {
+    /// A recorder for a run of `steps` steps, with its memory reserved up front.
+    pub fn new(every: u64, steps: u64) -> Self {
+        let every = every.max(1);
+        let n = (steps / every + 2).min(50_000_000) as usize;
+        Recorder {
+            every,
+            samples: Vec::with_capacity(n),
+        }
+    }
+}
+
+impl Sink for Recorder {
+    #[inline]
+    fn wants(&self, step: u64, total: u64) -> bool {
+        step % self.every == 0 || step == total
+    }
+    fn record(&mut self, sample: &Sample) {
+        self.samples.push(*sample);
+    }
+}
+
+impl<S: Sink + ?Sized> Sink for &mut S {
+    #[inline]
+    fn wants(&self, step: u64, total: u64) -> bool {
+        (**self).wants(step, total)
+    }
+    fn record(&mut self, sample: &Sample) {
+        (**self).record(sample)
+    }
+}
+
+/// Summary figures of a run (see the module docs for the definitions).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RunSummary {
+    /// Steps taken.
+    pub steps: u64,
+    /// Time step, s.
+    pub step_s: f64,
+    /// Length of the run, s.
+    pub duration_s: f64,
+    /// When the supply current first became non-zero, s.
+    pub current_on_s: Option<f64>,
+    /// Lag before motion, s.
+    pub lag_s: Option<f64>,
+    /// Rise time, 10 % to 90 % of the peak contraction, s.
+    pub rise_time_s: Option<f64>,
+    /// Largest contraction (signed: negative if the actuator only extended), mm.
+    pub peak_contraction_mm: f64,
+    /// Time of the peak, s.
+    pub peak_time_s: f64,
+    /// Contraction at the end, mm.
+    pub final_contraction_mm: f64,
+    /// Settling time from current on, s.
+    pub settling_time_s: Option<f64>,
+    /// Highest fiber temperature of the driven actuator, degC.
+    pub peak_temperature_c: f64,
+    /// Lowest Martensite fraction of the driven actuator.
+    pub min_rm: f64,
+    /// Electrical energy delivered to all fibers, J.
+    pub energy_j: f64,
+    /// Mechanical work done by the driven actuator, J.
+    pub work_j: f64,
+    /// work / energy.
+    pub efficiency: Option<f64>,
+    /// Contraction that counted as motion, mm.
+    pub motion_threshold_mm: f64,
+    /// Settling band, fraction of the peak.
+    pub settling_band: f64,
+}
+
+/// Streams the summary figures during a run. The lag and the peak are
+/// tracked at every step; rise and settling use a trace of the contraction
+/// kept at a stride that holds it under 200 000 points (every step for runs
+/// of that length or shorter).
+pub(crate) struct SummaryTracker {
+    t_on: Option<f64>,
+    threshold: f64,
+    band: f64,
+    start: f64,
+    prev: (f64, f64),
+    lag: Option<f64>,
+    peak: (f64, f64),
+    peak_temp: f64,
+    min_rm: f64,
+    stride: u64,
+    trace: Vec<(f64, f64)>,
+}
+
+const TRACE_POINTS: u64 = 200_000;
+
+impl SummaryTracker {
+    pub(crate) fn new(sim: &Simulator, s: &SimState) -> Self {
+        let (threshold, band) = sim.summary_thresholds();
+        let stride = sim.steps().div_ceil(TRACE_POINTS).max(1);
+        let mut trace = Vec::with_capacity((sim.steps() / stride + 2) as usize);
+        trace.push((s.time_s, 0.0));
+        let a = &s.actuators[0];
+        SummaryTracker {
+            t_on: sim.schedule().first_on_s(),
+            threshold,
+            band,
+            start: a.start_stroke_mm,
+            prev: (s.time_s, 0.0),
+            lag: None,
+            peak: (0.0, s.time_s),
+            peak_temp: a.fiber.temperature_c,
+            min_rm: a.fiber.rm(),
+            stride,
+            trace,
+        }
+    }
+
+    #[inline]
+    pub(crate) fn observe(&mut self, s: &SimState) {
+        let a = &s.actuators[0];
+        let c = self.start - a.stroke_mm;
+        let t = s.time_s;
+        if self.lag.is_none()
+            && let Some(t_on) = self.t_on
+            && t > t_on
+            && c.abs() >= self.threshold
+        {
+            let (tp, cp) = self.prev;
+            let frac = ((self.threshold - cp.abs()) / (c.abs() - cp.abs())).clamp(0.0, 1.0);
+            let t_cross = (tp + frac * (t - tp)).max(t_on);
+            self.lag = Some(t_cross - t_on);
+        }
+        if c.abs() > self.peak.0.abs() {
+            self.peak = (c, t);
+        }
+        self.peak_temp = self.peak_temp.max(a.fiber.temperature_c);
+        self.min_rm = self.min_rm.min(a.fiber.rm());
+        if s.step % self.stride == 0 && self.trace.len() < self.trace.capacity() {
+            self.trace.push((t, c));
+        }
+        self.prev = (t, c);
+    }
+
+    pub(crate) fn finish(mut self, sim: &Simulator, s: &SimState) -> RunSummary {
+        if self.trace.last().is_none_or(|&(t, _)| t < s.time_s) {
+            self.trace.push(self.prev);
+        }
+        let (peak, peak_t) = self.peak;
+        let final_c = self.prev.1;
+        let moved = self.lag.is_some() && peak != 0.0;
+        let t_on = self.t_on.unwrap_or(0.0);
+        let crossing = |level: f64| -> Option<f64> {
+            // First time sign(peak)*c reaches level*|peak|, interpolated.
+            let sign = peak.signum();
+            let target = level * peak.abs();
+            let mut prev: Option<(f64, f64)> = None;
+            for &(t, c) in &self.trace {
+                let y = sign * c;
+                if y >= target {
+                    return Some(match prev {
+                        Some((tp, yp)) if y > yp => tp + (target - yp) / (y - yp) * (t - tp),
+                        _ => t,
+                    });
+                }
+                prev = Some((t, y));
+            }
+            None
+        };
+        let rise = if moved {
+            match (crossing(0.1), crossing(0.9)) {
+                (Some(a), Some(b)) => Some(b - a),
+                _ => None,
+            }
+        } else {
+            None
+        };
+        let settling = if moved {
+            let band = self.band * peak.abs();
+            let outside = self
+                .trace
+                .iter()
+                .rposition(|&(_, c)| (c - final_c).abs() > band);
+            match outside {
+                None => Some(0.0),
+                Some(j) if j + 1 < self.trace.len() => {
+                    // Interpolate where the trace enters the band for good.
+                    let (t0, c0) = self.trace[j];
+                    let (t1, c1) = self.trace[j + 1];
+                    let (d0, d1) = ((c0 - final_c).abs(), (c1 - final_c).abs());
+                    let frac = if d0 > d1 {
+                        ((d0 - band) / (d0 - d1)).clamp(0.0, 1.0)
+                    } else {
+                        1.0
+                    };
+                    Some((t0 + frac * (t1 - t0) - t_on).max(0.0))
+                }
+                Some(_) => None,
+            }
+        } else {
+            None
+        };
+        let energy: f64 = s.actuators[..sim.actuator_count()]
+            .iter()
+            .map(|a| a.energy_j)
+            .sum();
+        RunSummary {
+            steps: s.step,
+            step_s: sim.step_s(),
+            duration_s: s.time_s,
+            current_on_s: self.t_on,
+            lag_s: self.lag,
+            rise_time_s: rise,
+            peak_contraction_mm: peak,
+            peak_time_s: peak_t,
+            final_contraction_mm: final_c,
+            settling_time_s: settling,
+            peak_temperature_c: self.peak_temp,
+            min_rm: self.min_rm,
+            energy_j: energy,
+            work_j: s.work_j,
+            efficiency: if energy > 0.0 {
+                Some(s.work_j / energy)
+            } else {
+                None
+            },
+            motion_threshold_mm: self.threshold,
+            settling_band: self.band,
+        }
+    }
+}
