@@ -198,3 +198,44 @@ fn main_job_runs_with_no_arguments() {
         .success()
         .stdout(predicate::str::contains("thesis"));
 }
+
+#[test]
+fn calibrate_recovers_the_fitted_constants_from_the_example_record() {
+    // examples/fiber-thermal-record.csv was made with C = 2120, a = 2.0, ambient 25 C
+    // and +-0.5 C uniform noise (see its header): the fit must land within 1 %.
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/fiber-thermal-record.csv"
+    );
+    let v = json(&["fiber", "calibrate", "--data", path, "--fit-ambient"]);
+    let c = v["summary"]["thermal_c_c_per_a2s"].as_f64().unwrap();
+    let a = v["summary"]["thermal_a_per_s"].as_f64().unwrap();
+    assert!(
+        (c / 2120.0 - 1.0).abs() < 0.01 && (a / 2.0 - 1.0).abs() < 0.01,
+        "C = {c}, a = {a}"
+    );
+}
+
+#[test]
+fn calibrate_refuses_a_record_with_a_bad_row() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("bad.csv");
+    std::fs::write(
+        &path,
+        "time_s,current_a,temperature_c\n0,0.1,25\n0.1,abc,26\n0.2,0.1,27\n",
+    )
+    .unwrap();
+    smact()
+        .args(["fiber", "calibrate", "--data"])
+        .arg(&path)
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("row 2 current_a"));
+    std::fs::write(&path, "time,current_a,temperature_c\n0,0.1,25\n").unwrap();
+    smact()
+        .args(["fiber", "calibrate", "--data"])
+        .arg(&path)
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("no column 'time_s'"));
+}

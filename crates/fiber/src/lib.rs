@@ -49,6 +49,7 @@
 //! # Ok::<(), smact_fiber::FiberError>(())
 //! ```
 
+pub mod calibrate;
 pub mod design;
 mod error;
 mod fiber;

@@ -3,7 +3,8 @@
 //! (Fig. 3.4-3.6), stress-strain curves (Fig. 3.10) and strain versus
 //! Martensite fraction (Fig. 3.9).
 
-use anyhow::{Result, bail};
+use anyhow::{Context, Result, bail};
+use smact::fiber::calibrate::ThermalSample;
 use smact::fiber::{Branch, FiberModel, Material};
 use smact_plot::{Figure, Panel, Series};
 
@@ -21,6 +22,28 @@ pub enum Command {
     StressStrain(StressStrainArgs),
     /// Strain versus Martensite fraction at fixed loads (Fig. 3.9).
     StrainFraction(StrainFractionArgs),
+    /// Fit the thermal constants C and a to a measured temperature record (CSV).
+    Calibrate(CalibrateArgs),
+}
+
+/// Arguments of `smact fiber calibrate`.
+#[derive(Debug, Clone, clap::Args)]
+#[command(allow_negative_numbers = true)]
+pub struct CalibrateArgs {
+    /// CSV with columns time_s, current_a (in one fiber, held until the next row), temperature_c.
+    #[arg(long, value_name = "FILE.csv")]
+    pub data: std::path::PathBuf,
+    /// Material whose constants start the fit (and are replaced in --write-material).
+    #[arg(long, default_value = "thesis-niti")]
+    pub material: String,
+    /// Fit the ambient temperature too (otherwise the material's is used).
+    #[arg(long)]
+    pub fit_ambient: bool,
+    /// Write the material with the fitted constants to this TOML file.
+    #[arg(long, value_name = "FILE.toml")]
+    pub write_material: Option<std::path::PathBuf>,
+    #[command(flatten)]
+    pub out: OutputArgs,
 }
 
 /// Arguments of `smact fiber heat`.
@@ -138,6 +161,11 @@ pub fn run(cmd: &Command) -> Result<()> {
         Command::StrainFraction(a) => {
             a.out.validate()?;
             let (r, f) = strain_fraction(a)?;
+            emit(&r, &a.out, Some(&f))
+        }
+        Command::Calibrate(a) => {
+            a.out.validate()?;
+            let (r, f) = calibrate(a)?;
             emit(&r, &a.out, Some(&f))
         }
     }
@@ -508,5 +536,101 @@ pub fn strain_fraction(a: &StrainFractionArgs) -> Result<(Report, Figure)> {
         .kv("eps_yield", m.eps_yield)
         .kv("eps_detwin", m.eps_detwin);
     r.tables.push(t);
+    Ok((r, Figure::single(panel)))
+}
+
+/// Reads a temperature record: header `time_s,current_a,temperature_c`.
+fn read_record(path: &std::path::Path) -> Result<Vec<ThermalSample>> {
+    let mut rdr = csv::ReaderBuilder::new()
+        .comment(Some(b'#'))
+        .trim(csv::Trim::All)
+        .from_path(path)
+        .with_context(|| format!("reading {}", path.display()))?;
+    let headers = rdr.headers()?.clone();
+    let col = |name: &str| {
+        headers.iter().position(|h| h == name).with_context(|| {
+            format!(
+                "{}: no column '{name}' (need time_s, current_a, temperature_c)",
+                path.display()
+            )
+        })
+    };
+    let (ct, ci, cx) = (col("time_s")?, col("current_a")?, col("temperature_c")?);
+    let mut out = Vec::new();
+    for (k, rec) in rdr.records().enumerate() {
+        let rec = rec.with_context(|| format!("{}: row {}", path.display(), k + 1))?;
+        let num = |c: usize, name: &str| -> Result<f64> {
+            let cell = rec.get(c).unwrap_or("");
+            cell.parse::<f64>().with_context(|| {
+                format!(
+                    "{}: row {} {name}: '{cell}' is not a number",
+                    path.display(),
+                    k + 1
+                )
+            })
+        };
+        out.push(ThermalSample {
+            time_s: num(ct, "time_s")?,
+            current_a: num(ci, "current_a")?,
+            temperature_c: num(cx, "temperature_c")?,
+        });
+    }
+    smact::fiber::calibrate::validate_record(&out).with_context(|| path.display().to_string())?;
+    Ok(out)
+}
+
+/// Fits the thermal constants to a record.
+pub fn calibrate(a: &CalibrateArgs) -> Result<(Report, Figure)> {
+    let (m, f) = model(&a.material)?;
+    let rec = read_record(&a.data)?;
+    let fit = smact::fiber::calibrate::fit_thermal(&rec, f.thermal, a.fit_ambient)?;
+    let sim = smact::fiber::calibrate::simulate_record(&fit.model, &rec);
+    let mut r = Report::new(format!("Thermal calibration from {}", a.data.display()));
+    r.kv("samples", rec.len())
+        .kv("thermal_c_c_per_a2s", fit.model.c)
+        .kv("thermal_a_per_s", fit.model.a)
+        .kv("ambient_c", fit.model.ambient_c)
+        .kv("time_constant_s", 1.0 / fit.model.a)
+        .kv("rms_residual_c", fit.rms_residual_c)
+        .kv("start_thermal_c_c_per_a2s", f.thermal.c)
+        .kv("start_thermal_a_per_s", f.thermal.a);
+    let mut t = Table::new(
+        "fit",
+        &["time_s", "current_a", "measured_c", "model_c", "residual_c"],
+    );
+    for (s, &mc) in rec.iter().zip(&sim) {
+        t.push(vec![
+            s.time_s.into(),
+            s.current_a.into(),
+            s.temperature_c.into(),
+            mc.into(),
+            (mc - s.temperature_c).into(),
+        ]);
+    }
+    r.tables.push(t);
+    if let Some(path) = &a.write_material {
+        let fitted = Material {
+            name: format!("{}-calibrated", m.name),
+            thermal_c_c_per_a2s: Some(fit.model.c),
+            thermal_a_per_s: Some(fit.model.a),
+            ambient_c: fit.model.ambient_c,
+            ..m.clone()
+        };
+        crate::output::write_atomic(path, fitted.to_toml_string().as_bytes())?;
+        r.kv("material_written", path.display().to_string());
+    }
+    let panel = Panel::new(
+        "Thermal calibration: measured and fitted temperature",
+        "time_s",
+        "temperature_C",
+    )
+    .with(Series::points(
+        "measured",
+        rec.iter().map(|s| (s.time_s, s.temperature_c)).collect(),
+    ))
+    .with(Series::line(
+        "fitted model",
+        rec.iter().zip(&sim).map(|(s, &t)| (s.time_s, t)).collect(),
+    ));
     Ok((r, Figure::single(panel)))
 }
