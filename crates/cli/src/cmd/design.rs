@@ -1,10 +1,305 @@
-//! `smact design` (being built).
+//! `smact design`: size a woven tension actuator for a force and a stroke
+//! (thesis Section 4.3, Eq. 4.10): solve for one of notches, disks, length,
+//! disk diameter or offset angle with the others held, or sweep one design
+//! variable (Fig. 4.4, 4.5) and optionally solve another at each value.
+
+use anyhow::{Result, bail};
+use smact::actuator::ActuatorError;
+use smact::actuator::design::{Candidate, Constraints, DesignProblem, DesignVariable, Requirement};
+use smact_plot::{Figure, Panel, Series};
+
+use super::actuator::{ActuatorSource, DriveArgs};
+use super::common::{linspace, points, positive};
+use crate::output::{OutputArgs, Report, Table, Value, emit};
 
 /// Arguments of `smact design`.
-#[derive(Debug, clap::Args)]
-pub struct Args {}
+#[derive(Debug, Clone, clap::Args)]
+#[command(allow_negative_numbers = true)]
+pub struct Args {
+    /// The base design (its other variables are held).
+    #[command(flatten)]
+    pub actuator: ActuatorSource,
+    /// Required pulling force at the stroke, N.
+    #[arg(long = "force-n")]
+    pub force_n: Option<f64>,
+    /// Stroke at which the force is required, mm.
+    #[arg(long = "stroke-mm")]
+    pub stroke_mm: f64,
+    /// Variable to solve for: notches, disks, length_mm, disk_diameter_mm, offset_angle_deg
+    /// (short: nn, ns, la, d, beta).
+    #[arg(long)]
+    pub solve: Option<String>,
+    /// Search range of the solved variable (default: see the docs), two numbers.
+    #[arg(long, num_args = 2, value_names = ["LO", "HI"])]
+    pub range: Option<Vec<f64>>,
+    /// Sweep this variable (same names as --solve) from --from to --to.
+    #[arg(long)]
+    pub sweep: Option<String>,
+    /// Start of the sweep.
+    #[arg(long)]
+    pub from: Option<f64>,
+    /// End of the sweep.
+    #[arg(long)]
+    pub to: Option<f64>,
+    /// Points of the sweep (integers are swept one by one).
+    #[arg(long, default_value_t = 60)]
+    pub points: usize,
+    /// Thermal state in which the force is required (default: Austenite, Rm = 0).
+    #[command(flatten)]
+    pub drive: DriveArgs,
+    /// Largest fiber strain at the stroke (default: the actuator's max_fiber_strain).
+    #[arg(long = "max-strain")]
+    pub max_strain: Option<f64>,
+    /// Largest fiber stress at the stroke, MPa.
+    #[arg(long = "max-stress-mpa")]
+    pub max_stress_mpa: Option<f64>,
+    /// Envelope diameter, mm (the disk diameter plus a fiber must fit).
+    #[arg(long = "envelope-diameter-mm")]
+    pub envelope_diameter_mm: Option<f64>,
+    /// Envelope length, mm (La + stroke + disk thickness must fit).
+    #[arg(long = "envelope-length-mm")]
+    pub envelope_length_mm: Option<f64>,
+    /// Rows of feasible integers to list.
+    #[arg(long, default_value_t = 10)]
+    pub list: usize,
+    #[command(flatten)]
+    pub out: OutputArgs,
+}
+
+const CANDIDATE_COLUMNS: [&str; 15] = [
+    "notches",
+    "disks",
+    "length_mm",
+    "disk_diameter_mm",
+    "offset_angle_deg",
+    "force_n",
+    "margin",
+    "fiber_strain",
+    "stress_mpa",
+    "rm",
+    "gain",
+    "overall_length_mm",
+    "strain_ok",
+    "stress_ok",
+    "envelope_ok",
+];
+
+fn candidate_row(c: &Candidate) -> Vec<Value> {
+    let p = &c.params;
+    vec![
+        p.notches.into(),
+        p.disks.into(),
+        p.length_mm.into(),
+        p.disk_diameter_mm.into(),
+        p.offset_angle_deg.into(),
+        c.force_n.into(),
+        c.margin.into(),
+        c.fiber_strain.into(),
+        c.stress_mpa.into(),
+        c.rm.into(),
+        c.gain.into(),
+        c.overall_length_mm.into(),
+        c.strain_ok.into(),
+        c.stress_ok.into(),
+        c.envelope_ok.into(),
+    ]
+}
+
+fn variable(flag: &str, name: &str) -> Result<DesignVariable> {
+    DesignVariable::parse(name).map_err(|e| anyhow::anyhow!("{flag} {name}: {e}"))
+}
 
 /// Runs `smact design`.
-pub fn run(_args: &Args) -> anyhow::Result<()> {
-    anyhow::bail!("`smact design` is not available yet")
+pub fn run(a: &Args) -> Result<()> {
+    a.out.validate()?;
+    let (r, fig) = report(a)?;
+    emit(&r, &a.out, fig.as_ref())
+}
+
+/// The report (and figure of a sweep) of `smact design`.
+pub fn report(a: &Args) -> Result<(Report, Option<Figure>)> {
+    let spec = a.actuator.spec()?;
+    let stroke = positive("--stroke-mm", a.stroke_mm)?;
+    let drive = a.drive.single()?;
+    let opt_pos = |flag: &str, v: Option<f64>| v.map(|x| positive(flag, x)).transpose();
+    let constraints = Constraints {
+        max_fiber_strain: opt_pos("--max-strain", a.max_strain)?,
+        max_stress_mpa: opt_pos("--max-stress-mpa", a.max_stress_mpa)?,
+        envelope_diameter_mm: opt_pos("--envelope-diameter-mm", a.envelope_diameter_mm)?,
+        envelope_length_mm: opt_pos("--envelope-length-mm", a.envelope_length_mm)?,
+    };
+    let solve = a
+        .solve
+        .as_deref()
+        .map(|s| variable("--solve", s))
+        .transpose()?;
+    let sweep = a
+        .sweep
+        .as_deref()
+        .map(|s| variable("--sweep", s))
+        .transpose()?;
+    if solve.is_none() && sweep.is_none() {
+        bail!("give --solve VARIABLE (with --force-n), --sweep VARIABLE --from A --to B, or both");
+    }
+    let force = match (a.force_n, solve) {
+        (Some(f), _) => positive("--force-n", f)?,
+        (None, Some(_)) => bail!("--solve needs the required force --force-n"),
+        // A sweep without a solve reports forces; the requirement's force is unused.
+        (None, None) => 1.0,
+    };
+    let range = match &a.range {
+        Some(r) => {
+            if !(r[0].is_finite() && r[1].is_finite() && r[0] < r[1]) {
+                bail!(
+                    "--range {} {}: needs two finite numbers, the first below the second",
+                    r[0],
+                    r[1]
+                );
+            }
+            Some((r[0], r[1]))
+        }
+        None => None,
+    };
+    let req = Requirement {
+        force_n: force,
+        stroke_mm: stroke,
+        drive,
+    };
+    let p = DesignProblem::new(&spec, a.actuator.strain.into(), req, constraints)?;
+    let mut r = Report::new(format!("Design from {}", spec.name));
+    r.kv("stroke_mm", stroke).kv("drive", drive.label());
+    if a.force_n.is_some() {
+        r.kv("required_force_n", force);
+    }
+    match (sweep, solve) {
+        (None, Some(var)) => {
+            let s = match p.solve(var, range) {
+                Ok(s) => s,
+                Err(e @ ActuatorError::NoSolution { .. }) => bail!("{e}"),
+                Err(e) => return Err(e.into()),
+            };
+            r.kv("solved", var.key())
+                .kv("range_lo", s.range.0)
+                .kv("range_hi", s.range.1);
+            r.kv("solutions", s.candidates.len())
+                .kv("feasible", s.feasible().count());
+            if let Some(nn) = s.eq_4_10_notches {
+                r.kv("notches_eq_4_10", nn);
+            }
+            r.kv("best_force_in_range_n", s.best.force_n)
+                .kv(&format!("best_{}", var.key()), s.best.value);
+            let mut t = Table::new("solutions", &CANDIDATE_COLUMNS);
+            let shown = if var.is_integer() {
+                a.list.max(1)
+            } else {
+                usize::MAX
+            };
+            for c in s.candidates.iter().take(shown) {
+                t.push(candidate_row(c));
+            }
+            if var.is_integer() && s.candidates.len() > shown {
+                r.note(format!(
+                    "{} more integers reach the force (use --list)",
+                    s.candidates.len() - shown
+                ));
+            }
+            r.tables.push(t);
+            if s.feasible().count() == 0 {
+                r.note("no solution meets every constraint: see strain_ok, stress_ok, envelope_ok");
+            }
+            Ok((r, None))
+        }
+        (Some(var), solve) => {
+            let (from, to) = match (a.from, a.to) {
+                (Some(f), Some(t)) => (f, t),
+                _ => bail!("--sweep needs --from and --to"),
+            };
+            let values: Vec<f64> = if var.is_integer() {
+                let (lo, hi) = (from.min(to).ceil(), from.max(to).floor());
+                if !(lo.is_finite() && hi.is_finite() && hi >= lo) {
+                    bail!(
+                        "--from {from} --to {to}: no integer {} in between",
+                        var.key()
+                    );
+                }
+                if hi - lo > 10_000.0 {
+                    bail!("--from {from} --to {to}: more than 10000 integers");
+                }
+                (lo as i64..=hi as i64).map(|v| v as f64).collect()
+            } else {
+                linspace(from, to, points("--points", a.points)?).collect()
+            };
+            match solve {
+                None => {
+                    let pts = p.sweep(var, &values)?;
+                    let mut t = Table::new("sweep", &CANDIDATE_COLUMNS);
+                    for c in &pts {
+                        t.push(candidate_row(c));
+                    }
+                    r.kv("swept", var.key());
+                    r.tables.push(t);
+                    let series: Vec<(f64, f64)> =
+                        pts.iter().map(|c| (c.value, c.force_n)).collect();
+                    let panel = Panel::new(
+                        format!(
+                            "Force at {stroke} mm against {} ({})",
+                            var.key(),
+                            drive.label()
+                        ),
+                        var.key(),
+                        "force_n",
+                    )
+                    .with(Series::line(spec.name.clone(), series));
+                    Ok((r, Some(Figure::single(panel))))
+                }
+                Some(free) => {
+                    let rel = p.sweep_solve(var, &values, free, range)?;
+                    let x_col = format!("swept_{}", var.key());
+                    let mut cols = vec![x_col.as_str(), "root"];
+                    cols.extend(CANDIDATE_COLUMNS);
+                    let mut t = Table::new("relation", &cols);
+                    let mut by_root: Vec<Vec<(f64, f64)>> = Vec::new();
+                    for (x, cands) in &rel {
+                        for (k, c) in cands.iter().enumerate() {
+                            let mut row = vec![Value::from(*x), Value::from(k)];
+                            row.extend(candidate_row(c));
+                            t.push(row);
+                            if !free.is_integer() {
+                                if by_root.len() <= k {
+                                    by_root.resize(k + 1, Vec::new());
+                                }
+                                by_root[k].push((*x, c.value));
+                            }
+                        }
+                        if free.is_integer()
+                            && let Some(c) = cands.first()
+                        {
+                            if by_root.is_empty() {
+                                by_root.push(Vec::new());
+                            }
+                            by_root[0].push((*x, c.value));
+                        }
+                    }
+                    r.kv("swept", var.key()).kv("solved", free.key());
+                    r.tables.push(t);
+                    r.note(format!(
+                        "each row: a value of {} that gives {force} N at {stroke} mm for the swept {}; \
+                         integers: every feasible one is listed, the plot shows the least",
+                        free.key(),
+                        var.key()
+                    ));
+                    let mut panel = Panel::new(
+                        format!("{} giving {force} N at {stroke} mm", free.key()),
+                        var.key(),
+                        free.key(),
+                    );
+                    for (k, pts) in by_root.into_iter().enumerate() {
+                        panel = panel.with(Series::points(format!("solution {}", k + 1), pts));
+                    }
+                    Ok((r, Some(Figure::single(panel))))
+                }
+            }
+        }
+        (None, None) => unreachable!("checked above"),
+    }
 }
