@@ -1,21 +1,154 @@
-//! The main job (`smact` with no arguments): a summary of the built-in
-//! thesis fiber and its figures.
+//! The main job (`smact` with no arguments): the built-in thesis designs at a
+//! glance. The fiber (Chapter 3), the prototype woven actuator with its
+//! Austenite and Martensite force-stroke curves (Chapter 4), and the
+//! prototype pair's response to a current pulse (Section 4.4), each as a
+//! short report and a figure written to a directory.
 
-use anyhow::Result;
+use std::path::PathBuf;
 
-use crate::output::Format;
+use anyhow::{Context, Result};
+use smact::fiber::{Branch, FiberModel, Material, ThermalModel};
+use smact_plot::{Figure, Panel, Series};
+
+use crate::output::{Format, Report, save_figure};
 
 /// Arguments of the main job.
-#[derive(Debug, Default, clap::Args)]
+#[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Directory to write the figures to (created if missing); none to skip figures.
-    #[arg(long, value_name = "DIR")]
-    pub figures: Option<std::path::PathBuf>,
+    /// Directory for the figures (created if missing).
+    #[arg(long, value_name = "DIR", default_value = "smact-out")]
+    pub figures: PathBuf,
+    /// Do not write any figure.
+    #[arg(long)]
+    pub no_figures: bool,
+    /// Output format of the reports.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+}
+
+impl Default for Args {
+    fn default() -> Self {
+        Args {
+            figures: PathBuf::from("smact-out"),
+            no_figures: false,
+            format: Format::Table,
+        }
+    }
+}
+
+/// The fiber part: key constants, and heating plus the major loop as a figure.
+fn fiber_summary() -> Result<(Report, Figure)> {
+    let m = Material::thesis_niti();
+    let f = FiberModel::new(&m)?;
+    let fitted = ThermalModel::from_material(&Material::thesis_niti_fitted());
+    let mut r = Report::new("Thesis NiTi fiber, 100 um (Chapter 3, Appendix A)");
+    r.kv(
+        "ms_mf_as_af_c",
+        format!("{} / {} / {} / {}", m.ms_c, m.mf_c, m.as_c, m.af_c),
+    )
+    .kv(
+        "ep_em_et_ed_mpa",
+        format!("{} / {} / {} / {}", m.ep_mpa, m.em_mpa, m.et_mpa, m.ed_mpa),
+    )
+    .kv("cm_c_per_mpa", m.cm_c_per_mpa)
+    .kv("thermal_c_eq_3_3_c_per_a2s", f.thermal.c)
+    .kv("thermal_a_eq_3_3_per_s", f.thermal.a)
+    .kv("thermal_c_fitted_c_per_a2s", fitted.c)
+    .kv("thermal_a_fitted_per_s", fitted.a)
+    .kv(
+        "temperature_after_50ms_at_1_1a_c",
+        f.thermal.step(m.ambient_c, 1.1, 0.05),
+    )
+    .kv("current_holding_af_a", f.thermal.current_for_c(m.af_c)?)
+    .kv(
+        "martensite_yield_stress_mpa",
+        f.mech.martensite(m.eps_yield),
+    )
+    .kv(
+        "residual_strain_after_4pct_in_martensite",
+        f.mech.residual_strain(0.04, 1.0),
+    );
+    let heat: Vec<(f64, f64)> = (0..=300)
+        .map(|k| {
+            let t = k as f64 * 1e-3;
+            let on = t.min(0.05);
+            (
+                t,
+                f.thermal
+                    .step(f.thermal.step(m.ambient_c, 1.1, on), 0.0, t - on),
+            )
+        })
+        .collect();
+    let ts: Vec<f64> = (0..=400).map(|k| 40.0 + k as f64 * 0.2).collect();
+    let loop_panel = Panel::new(
+        "Major hysteresis loop (Eq. 3.9, 0 MPa)",
+        "temperature_C",
+        "Rm (Martensite fraction)",
+    )
+    .with(
+        Series::line(
+            "heating",
+            ts.iter()
+                .map(|&t| (t, f.rm_at_temperature_stress(t, 0.0, Branch::Heating)))
+                .collect(),
+        )
+        .color(214, 39, 40),
+    )
+    .with(
+        Series::dashed(
+            "cooling",
+            ts.iter()
+                .map(|&t| (t, f.rm_at_temperature_stress(t, 0.0, Branch::Cooling)))
+                .collect(),
+        )
+        .color(31, 119, 180),
+    );
+    let heat_panel = Panel::new("50 ms pulse of 1.1 A (Eq. 3.2)", "time_s", "temperature_C")
+        .with(Series::line("1.1 A", heat));
+    Ok((
+        r,
+        Figure::row("Thesis NiTi fiber", vec![heat_panel, loop_panel]),
+    ))
 }
 
 /// Runs the main job.
-pub fn run(_args: &Args) -> Result<()> {
-    let m = smact::fiber::Material::thesis_niti();
-    print!("{}", super::material::describe(&m)?.render(Format::Table)?);
+pub fn run(args: &Args) -> Result<()> {
+    let mut parts: Vec<(&str, Report, Figure)> = Vec::new();
+    let (r, f) = fiber_summary()?;
+    parts.push(("fiber", r, f));
+    let (r, f) = super::actuator::prototype_summary().context("prototype actuator")?;
+    parts.push(("prototype-force-stroke", r, f));
+    let mut written = Vec::new();
+    if !args.no_figures {
+        std::fs::create_dir_all(&args.figures)
+            .with_context(|| format!("creating {}", args.figures.display()))?;
+        for (name, _, fig) in &parts {
+            let path = args.figures.join(format!("{name}.png"));
+            save_figure(fig, &path)?;
+            written.push(path);
+        }
+    }
+    for (i, (_, report, _)) in parts.iter().enumerate() {
+        if args.format == Format::Table {
+            if i > 0 {
+                println!();
+            }
+            // A summary: the curves are in the figures and in the commands that make them.
+            let mut short = report.clone();
+            short.tables.clear();
+            print!("{}", short.render(args.format)?);
+        } else {
+            print!("{}", report.render(args.format)?);
+        }
+    }
+    if args.format == Format::Table {
+        println!();
+        for p in &written {
+            println!("figure: {}", p.display());
+        }
+        println!(
+            "more: `smact --help`, `smact reproduce` (every thesis figure and number), docs/VALIDATION.md"
+        );
+    }
     Ok(())
 }
