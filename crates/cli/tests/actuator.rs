@@ -1,0 +1,285 @@
+//! CLI tests of `smact actuator`, `smact design` and `smact compare`: the
+//! outputs parse and carry their keys; bad input exits non-zero with a
+//! message naming the field; no half-written output on failure.
+
+use assert_cmd::Command;
+use serde_json::Value;
+
+fn smact() -> Command {
+    Command::cargo_bin("smact").unwrap()
+}
+
+fn json(args: &[&str]) -> Value {
+    let out = smact()
+        .args(args)
+        .args(["--format", "json"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+fn fails_with(args: &[&str], needle: &str) {
+    let out = smact().args(args).output().unwrap();
+    assert!(!out.status.success(), "{args:?} should fail");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains(needle),
+        "{args:?}: stderr lacks '{needle}': {err}"
+    );
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+fn examples_dir() -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/actuators")
+}
+
+#[test]
+fn info_of_the_prototype_has_its_geometry() {
+    let j = json(&["actuator", "info", "--preset", "thesis-prototype"]);
+    let s = &j["summary"];
+    // Hand values (see crates/actuator/tests/geometry.rs): d0 = 2, l0 = 14, gain 7, 12 fibers.
+    assert_eq!(s["disks"], 8);
+    assert_eq!(s["fibers"], 12);
+    assert!((s["displacement_gain"].as_f64().unwrap() - 7.0).abs() < 1e-9);
+    assert!((s["segment_length_mm"].as_f64().unwrap() - 14.0).abs() < 1e-9);
+    for key in [
+        "wire_length_mm",
+        "resistance_ohm",
+        "mass_g",
+        "rated_current_a",
+        "current_per_fiber_a",
+    ] {
+        assert!(s[key].is_number(), "{key}");
+    }
+    assert!(j["tables"]["geometry_vs_stroke"].as_array().unwrap().len() > 2);
+}
+
+#[test]
+fn every_example_actuator_file_loads() {
+    for entry in std::fs::read_dir(examples_dir()).unwrap() {
+        let p = entry.unwrap().path();
+        if p.extension().is_some_and(|e| e == "toml") {
+            let j = json(&["actuator", "info", p.to_str().unwrap()]);
+            assert!(
+                j["summary"]["mass_g"].as_f64().unwrap() > 0.0,
+                "{}",
+                p.display()
+            );
+        }
+    }
+}
+
+#[test]
+fn force_stroke_csv_and_stroke_at_force_round_trip() {
+    let j = json(&[
+        "actuator",
+        "force-stroke",
+        "--preset",
+        "thesis-prototype",
+        "--rm",
+        "0",
+        "--max-stroke-mm",
+        "2.5",
+        "--points",
+        "2",
+    ]);
+    let rows = j["tables"]["force_stroke"].as_array().unwrap();
+    let last = rows.last().unwrap();
+    // Austenite at 2.5 mm: 3.757 N by hand (crates/actuator/tests/force_stroke.rs).
+    assert!((last["force_n"].as_f64().unwrap() - 3.757173772).abs() < 1e-6);
+    let j = json(&[
+        "actuator",
+        "force-stroke",
+        "--rm",
+        "0",
+        "--force-n",
+        "3.757173772",
+    ]);
+    let x = j["tables"]["stroke_at_force"][0]["stroke_mm"]
+        .as_f64()
+        .unwrap();
+    assert!((x - 2.5).abs() < 1e-6, "{x}");
+    let out = smact()
+        .args([
+            "actuator",
+            "force-stroke",
+            "--format",
+            "csv",
+            "--points",
+            "3",
+        ])
+        .output()
+        .unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.lines()
+            .any(|l| l.starts_with("drive,stroke_mm,force_n")),
+        "{text}"
+    );
+}
+
+#[test]
+fn bad_actuator_input_names_the_field() {
+    fails_with(&["actuator", "info", "--preset", "nope"], "nope");
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("one-disk.toml");
+    let text = std::fs::read_to_string(examples_dir().join("thesis-prototype.toml"))
+        .unwrap()
+        .replace("disks = 8", "disks = 1");
+    std::fs::write(&bad, text).unwrap();
+    fails_with(&["actuator", "info", bad.to_str().unwrap()], "disks");
+    fails_with(
+        &["actuator", "info", "/no/such/file.toml"],
+        "/no/such/file.toml",
+    );
+    fails_with(&["actuator", "force-stroke", "--rm", "1.5"], "--rm");
+    fails_with(
+        &["actuator", "force-stroke", "--max-stroke-mm", "-1"],
+        "--max-stroke-mm",
+    );
+    // A failed command with --out leaves no file behind.
+    let out = dir.path().join("report.json");
+    fails_with(
+        &[
+            "actuator",
+            "force-stroke",
+            "--rm",
+            "2",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        "--rm",
+    );
+    assert!(!out.exists());
+    fails_with(&["actuator", "info", "--plot", "x.gif"], "--plot");
+}
+
+#[test]
+fn design_solves_and_fails_clearly() {
+    let j = json(&[
+        "design",
+        "--preset",
+        "thesis-prototype",
+        "--force-n",
+        "40",
+        "--stroke-mm",
+        "2.5",
+        "--solve",
+        "la",
+    ]);
+    assert_eq!(j["summary"]["solutions"], 2);
+    fails_with(
+        &[
+            "design",
+            "--force-n",
+            "100",
+            "--stroke-mm",
+            "2.5",
+            "--solve",
+            "la",
+        ],
+        "most force reachable",
+    );
+    fails_with(
+        &[
+            "design",
+            "--force-n",
+            "1",
+            "--stroke-mm",
+            "2.5",
+            "--solve",
+            "bogus",
+        ],
+        "bogus",
+    );
+    fails_with(
+        &["design", "--stroke-mm", "2.5", "--solve", "nn"],
+        "--force-n",
+    );
+    fails_with(
+        &[
+            "design",
+            "--force-n",
+            "-3",
+            "--stroke-mm",
+            "2.5",
+            "--solve",
+            "nn",
+        ],
+        "--force-n",
+    );
+    let j = json(&[
+        "design",
+        "--stroke-mm",
+        "2.5",
+        "--sweep",
+        "ns",
+        "--from",
+        "2",
+        "--to",
+        "12",
+    ]);
+    assert_eq!(j["tables"]["sweep"].as_array().unwrap().len(), 11);
+}
+
+#[test]
+fn design_plot_is_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("sweep.svg");
+    let out = smact()
+        .args([
+            "design",
+            "--stroke-mm",
+            "2.5",
+            "--sweep",
+            "la",
+            "--from",
+            "2",
+            "--to",
+            "60",
+            "--points",
+            "20",
+        ])
+        .args(["--plot", svg.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
+}
+
+#[test]
+fn compare_reports_both_studies_with_thesis_numbers() {
+    let j = json(&["compare"]);
+    let t = &j["tables"];
+    assert_eq!(t["microgripper_designs"].as_array().unwrap().len(), 2);
+    assert_eq!(t["muscle_designs"].as_array().unwrap().len(), 2);
+    assert!(
+        t["muscle_thesis"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|r| r["thesis"] == "38 N")
+    );
+    fails_with(&["compare", "--mckibben-theta0-deg", "70"], "theta0");
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("s.csv");
+    std::fs::write(&csv, "stroke_mm,force_n\n0,1\n0.2,x\n").unwrap();
+    fails_with(
+        &[
+            "compare",
+            "microgripper",
+            "--solenoid",
+            csv.to_str().unwrap(),
+        ],
+        "row 2",
+    );
+}
