@@ -172,6 +172,22 @@ impl BentActuator {
         &self.disk_poses
     }
 
+    /// Centre of disk `disk`, mm.
+    pub fn disk_centre(&self, disk: usize) -> Point3<f64> {
+        Point3::from(self.disk_poses[disk].translation.vector)
+    }
+
+    /// Unit normal of disk `disk` (the backbone's tangent there).
+    pub fn disk_normal(&self, disk: usize) -> Vector3<f64> {
+        self.disk_poses[disk].rotation * Vector3::y()
+    }
+
+    /// Angle disk `disk`'s normal has turned from +Y, rad (sum of the
+    /// segment angles below it).
+    pub fn disk_turned_rad(&self, disk: usize) -> f64 {
+        self.segment_angles_rad[..disk].iter().sum()
+    }
+
     /// Every notch's position, mm, all disks flattened bottom to top
     /// (index with [`Actuator::flat_notch_index`]).
     pub fn notch_positions(&self) -> &[Point3<f64>] {

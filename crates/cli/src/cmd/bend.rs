@@ -1,10 +1,612 @@
-//! `smact bend` (being built).
+//! `smact bend`: the bending actuator (thesis Chapter 5). The pose of every
+//! disk and the strain of every fiber for a bending axis psi and angle theta
+//! (Eq. 5.1-5.9), sweeps over theta or psi, the reachable angle in every
+//! direction within strain limits, and 3D output: a self-contained HTML view,
+//! glTF, and a static picture (Fig. 5.5).
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, bail};
+use smact::bend::{
+    Actuator, Bend, BendAngle, BendConfig, BentActuator, Limit, LimitBasis, Preset, StrainLimits,
+    reachable_directions,
+};
+use smact_plot::{Figure, Panel, Series};
+use smact_view::{PictureFormat, ViewOptions, build_scene, gltf_json, html_page, picture};
+
+use super::common::{finite, positive};
+use crate::output::{
+    OutputArgs, Report, Table, Value, emit, figure_format, save_figure, write_atomic,
+};
+
+/// How the angle given by `--angle-deg` is shared by the segments.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum AngleKind {
+    /// The top disk's normal turns by theta (constant curvature).
+    Total,
+    /// Every segment bends by theta.
+    PerSegment,
+}
+
+/// What a sweep varies.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum SweepOver {
+    /// The bend angle theta (psi fixed at --axis-deg).
+    Angle,
+    /// The bending axis psi (theta fixed at --angle-deg).
+    Axis,
+}
+
+/// Which strains the reach limits apply to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Basis {
+    /// Whole-fiber strain (the wire slides through its notches).
+    Fiber,
+    /// Every segment's strain (fibers fixed at every notch).
+    Segment,
+}
 
 /// Arguments of `smact bend`.
-#[derive(Debug, clap::Args)]
-pub struct Args {}
+#[derive(Debug, Clone, clap::Args)]
+#[command(allow_negative_numbers = true)]
+pub struct Args {
+    /// Actuator description (TOML: [disks] and [weave]; see docs/MODEL-bend.md).
+    #[arg(value_name = "CONFIG.toml", conflicts_with = "preset")]
+    pub config: Option<PathBuf>,
+    /// A thesis design instead of a file: one-pair, two-pair, three-pair.
+    #[arg(long)]
+    pub preset: Option<String>,
+    /// Print the actuator's configuration as TOML and stop (start a custom design from a preset).
+    #[arg(long)]
+    pub print_config: bool,
+    /// Bending-axis angle psi in the bottom disk's plane, deg from +X
+    /// (counter-clockwise seen from the top); the actuator bends toward psi - 90 deg.
+    #[arg(long = "axis-deg", default_value_t = 90.0)]
+    pub axis_deg: f64,
+    /// Bend angle theta, deg (positive: counter-clockwise about the axis).
+    #[arg(long = "angle-deg")]
+    pub angle_deg: Option<f64>,
+    /// Whether theta is the total bend or each segment's.
+    #[arg(long = "angle-kind", value_enum, default_value_t = AngleKind::Total)]
+    pub angle_kind: AngleKind,
+    /// Sweep theta or psi and tabulate every fiber's strain.
+    #[arg(long, value_enum, conflicts_with = "reach")]
+    pub sweep: Option<SweepOver>,
+    /// Sweep start, deg (default 0).
+    #[arg(long = "sweep-from-deg")]
+    pub sweep_from_deg: Option<f64>,
+    /// Sweep end, deg (default: --angle-deg for an angle sweep, 360 for an axis sweep).
+    #[arg(long = "sweep-to-deg")]
+    pub sweep_to_deg: Option<f64>,
+    /// Sweep points, including both ends.
+    #[arg(long = "sweep-steps", default_value_t = 31)]
+    pub sweep_steps: usize,
+    /// Reachable bend angle in every direction within the strain limits.
+    #[arg(long)]
+    pub reach: bool,
+    /// Directions (psi values over a full turn) for --reach.
+    #[arg(long, default_value_t = 36)]
+    pub directions: usize,
+    /// Largest contraction of an active fiber (recoverable strain), e.g. 0.04.
+    #[arg(long = "max-contraction", default_value_t = 0.04)]
+    pub max_contraction: f64,
+    /// Largest stretch of an inactive fiber, e.g. 0.04.
+    #[arg(long = "max-stretch", default_value_t = 0.04)]
+    pub max_stretch: f64,
+    /// Whether the limits apply to whole fibers or every segment.
+    #[arg(long = "limit-basis", value_enum, default_value_t = Basis::Fiber)]
+    pub limit_basis: Basis,
+    /// Largest angle searched by --reach, deg (of --angle-kind; default 180 total).
+    #[arg(long = "reach-cap-deg")]
+    pub reach_cap_deg: Option<f64>,
+    /// Write the pose as a self-contained 3D HTML view (opens from disk, no network).
+    #[arg(long, value_name = "FILE.html")]
+    pub view: Option<PathBuf>,
+    /// Animation frames from straight to theta in the HTML view.
+    #[arg(long, default_value_t = 31)]
+    pub frames: usize,
+    /// Write the pose as glTF 2.0 (for Blender or CAD).
+    #[arg(long, value_name = "FILE.gltf")]
+    pub gltf: Option<PathBuf>,
+    #[command(flatten)]
+    pub out: OutputArgs,
+}
+
+fn load(args: &Args) -> Result<(Actuator, BendConfig, String)> {
+    match (&args.config, &args.preset) {
+        (Some(path), None) => {
+            let text = std::fs::read_to_string(path)
+                .with_context(|| format!("reading bending-actuator config {}", path.display()))?;
+            let cfg = BendConfig::from_toml_str(&text)
+                .with_context(|| format!("config {}", path.display()))?;
+            let act = cfg
+                .build()
+                .with_context(|| format!("config {}", path.display()))?;
+            let name = path
+                .file_stem()
+                .map_or_else(|| "config".into(), |s| s.to_string_lossy().into_owned());
+            Ok((act, cfg, name))
+        }
+        (None, Some(name)) => {
+            let preset = Preset::from_name(name).context("--preset")?;
+            Ok((preset.actuator(), preset.config(), format!("{name} preset")))
+        }
+        (None, None) => bail!(
+            "give a CONFIG.toml or --preset (one of: {})",
+            Preset::ALL.map(|p| p.name()).join(", ")
+        ),
+        (Some(_), Some(_)) => bail!("give either a CONFIG.toml or --preset, not both"),
+    }
+}
+
+fn angle(kind: AngleKind, theta_deg: f64) -> BendAngle {
+    match kind {
+        AngleKind::Total => BendAngle::Total(theta_deg.to_radians()),
+        AngleKind::PerSegment => BendAngle::PerSegment(theta_deg.to_radians()),
+    }
+}
+
+fn kind_name(kind: AngleKind) -> &'static str {
+    match kind {
+        AngleKind::Total => "total",
+        AngleKind::PerSegment => "per segment",
+    }
+}
+
+fn check_extension(flag: &str, path: &Path, ext: &str) -> Result<()> {
+    let ok = path
+        .extension()
+        .is_some_and(|e| e.to_string_lossy().eq_ignore_ascii_case(ext));
+    if !ok {
+        bail!(
+            "{flag} {}: the file name must end in .{ext}",
+            path.display()
+        );
+    }
+    Ok(())
+}
+
+fn check_folder(flag: &str, path: &Path) -> Result<()> {
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    if !dir.is_dir() {
+        bail!(
+            "{flag} {}: folder {} does not exist",
+            path.display(),
+            dir.display()
+        );
+    }
+    Ok(())
+}
 
 /// Runs `smact bend`.
-pub fn run(_args: &Args) -> anyhow::Result<()> {
-    anyhow::bail!("`smact bend` is not available yet")
+pub fn run(args: &Args) -> Result<()> {
+    // Validate every option before any work or output.
+    args.out.validate()?;
+    let (act, cfg, name) = load(args)?;
+    if args.print_config {
+        print!("{}", cfg.to_toml_string());
+        return Ok(());
+    }
+    finite("--axis-deg", args.axis_deg)?;
+    if let Some(t) = args.angle_deg {
+        finite("--angle-deg", t)?;
+    }
+    if let Some(p) = &args.view {
+        check_extension("--view", p, "html")?;
+        if args.frames == 0 {
+            bail!("--frames (0) must be at least 1");
+        }
+    }
+    if let Some(p) = &args.gltf {
+        check_extension("--gltf", p, "gltf")?;
+    }
+    // Every output's folder must exist before anything is written, so a
+    // bad path never leaves some outputs written and others not.
+    for (flag, p) in [
+        ("--view", &args.view),
+        ("--gltf", &args.gltf),
+        ("--plot", &args.out.plot),
+        ("--out", &args.out.out),
+    ] {
+        if let Some(p) = p {
+            check_folder(flag, p)?;
+        }
+    }
+    let needs_pose =
+        args.view.is_some() || args.gltf.is_some() || (!args.reach && args.sweep.is_none());
+    let pose_bend = match args.angle_deg {
+        Some(t) => Some(Bend::new(
+            args.axis_deg.to_radians(),
+            angle(args.angle_kind, t),
+        )?),
+        None if needs_pose || args.sweep == Some(SweepOver::Axis) => {
+            bail!("--angle-deg is required (the bend angle theta, deg)")
+        }
+        None => None,
+    };
+    if let Some(b) = &pose_bend {
+        // Checks the per-segment limit once, with its message.
+        act.bend(b).with_context(|| {
+            format!(
+                "--angle-deg {} ({}, {} segments)",
+                args.angle_deg.unwrap_or_default(),
+                kind_name(args.angle_kind),
+                act.segment_count()
+            )
+        })?;
+    }
+
+    let title_pose = |b: &Bend| {
+        format!(
+            "{name}: psi = {} deg, theta = {} deg ({})",
+            crate::output::format_num(b.axis_rad.to_degrees()),
+            crate::output::format_num(b.angle.value_rad().to_degrees()),
+            kind_name(args.angle_kind)
+        )
+    };
+
+    let (report, figure): (Report, Option<Figure>) = if args.reach {
+        reach(args, &act, &name)?
+    } else if let Some(over) = args.sweep {
+        sweep(args, &act, &name, over)?
+    } else {
+        let b = pose_bend.expect("checked above");
+        (pose_report(&act, &act.bend(&b)?, &title_pose(&b)), None)
+    };
+
+    // 3D outputs of the pose, then the report (and a chart, for sweeps and reach).
+    if let Some(b) = &pose_bend {
+        let bent = act.bend(b)?;
+        if let Some(path) = &args.view {
+            let opts = ViewOptions {
+                title: name.clone(),
+                frames: args.frames,
+                ..ViewOptions::default()
+            };
+            let scene = build_scene(&act, b, &opts)?;
+            write_atomic(path, html_page(&scene).as_bytes())?;
+        }
+        if let Some(path) = &args.gltf {
+            write_atomic(path, gltf_json(&act, &bent, &name).as_bytes())?;
+        }
+        if figure.is_none()
+            && let Some(path) = &args.out.plot
+        {
+            figure_format(path)?;
+            let format = PictureFormat::from_path(&path.to_string_lossy())
+                .context("--plot: the file name must end in .svg or .png")?;
+            let bytes = picture(&act, &bent, &name, format)?;
+            write_atomic(path, &bytes)?;
+        }
+    }
+    let mut out = args.out.clone();
+    if let (Some(fig), Some(path)) = (&figure, &args.out.plot) {
+        save_figure(fig, path)?;
+    }
+    out.plot = None;
+    emit(&report, &out, None)
+}
+
+fn pose_report(act: &Actuator, bent: &BentActuator, title: &str) -> Report {
+    let mut r = Report::new(title);
+    let b = bent.bend();
+    r.kv("psi_deg", b.axis_rad.to_degrees());
+    r.kv("theta_deg", b.angle.value_rad().to_degrees());
+    r.kv(
+        "angle_kind",
+        match b.angle {
+            BendAngle::Total(_) => "total",
+            BendAngle::PerSegment(_) => "per segment",
+        },
+    );
+    r.kv("total_angle_deg", bent.total_angle_rad().to_degrees());
+    r.kv("disks", act.disks().len());
+    r.kv("fibers", act.weave().fibers().len());
+    r.kv("backbone_length_mm", act.length_mm());
+    let dir = bent.bend_direction();
+    r.kv(
+        "bend_toward_deg",
+        (-dir.z).atan2(dir.x).to_degrees().rem_euclid(360.0),
+    );
+    let top = bent.disk_centre(act.disks().len() - 1);
+    r.kv("tip_x_mm", top.x);
+    r.kv("tip_y_mm", top.y);
+    r.kv("tip_z_mm", top.z);
+
+    let mut disks = Table::new(
+        "disks",
+        &[
+            "disk",
+            "height_mm",
+            "x_mm",
+            "y_mm",
+            "z_mm",
+            "normal_x",
+            "normal_y",
+            "normal_z",
+            "turned_deg",
+        ],
+    );
+    for (i, d) in act.disks().iter().enumerate() {
+        let n = bent.disk_normal(i);
+        let c = bent.disk_centre(i);
+        disks.push(vec![
+            i.into(),
+            d.height_mm.into(),
+            c.x.into(),
+            c.y.into(),
+            c.z.into(),
+            n.x.into(),
+            n.y.into(),
+            n.z.into(),
+            bent.disk_turned_rad(i).to_degrees().into(),
+        ]);
+    }
+    r.tables.push(disks);
+
+    let weave = act.weave();
+    let mut fibers = Table::new(
+        "fibers",
+        &[
+            "fiber",
+            "partner",
+            "straight_length_mm",
+            "bent_length_mm",
+            "strain",
+            "action",
+            "min_segment_strain",
+            "max_segment_strain",
+        ],
+    );
+    let n = bent.segments_per_fiber();
+    for (f, fiber) in weave.fibers().iter().enumerate() {
+        let segs = &bent.segment_strains()[f * n..(f + 1) * n];
+        fibers.push(vec![
+            fiber.name.clone().into(),
+            weave
+                .partner(f)
+                .map_or_else(|| "-".to_string(), |p| weave.fibers()[p].name.clone())
+                .into(),
+            act.straight_fiber_mm(f).into(),
+            bent.fiber_length_mm(f).into(),
+            bent.fiber_strain(f).into(),
+            bent.fiber_action(f).as_str().into(),
+            segs.iter().copied().fold(f64::INFINITY, f64::min).into(),
+            segs.iter()
+                .copied()
+                .fold(f64::NEG_INFINITY, f64::max)
+                .into(),
+        ]);
+    }
+    r.tables.push(fibers);
+
+    let mut segments = Table::new(
+        "segments",
+        &[
+            "fiber",
+            "segment",
+            "from_notch",
+            "to_notch",
+            "straight_length_mm",
+            "bent_length_mm",
+            "strain",
+            "action",
+        ],
+    );
+    for (f, fiber) in weave.fibers().iter().enumerate() {
+        for j in 0..n {
+            let s = bent.segment_strain(f, j);
+            segments.push(vec![
+                fiber.name.clone().into(),
+                j.into(),
+                fiber.notches[j].into(),
+                fiber.notches[j + 1].into(),
+                act.straight_segment_mm(f, j).into(),
+                bent.segment_length_mm(f, j).into(),
+                s.into(),
+                smact::bend::FiberAction::of_strain(s).as_str().into(),
+            ]);
+        }
+    }
+    r.tables.push(segments);
+    r.note("strain = (l_bent - l_straight)/l_straight; negative = the fiber must contract, positive = it is stretched");
+    r.note("fiber strain = total length change over total straight length; segment strain per disk-to-disk piece");
+    r
+}
+
+fn sweep(
+    args: &Args,
+    act: &Actuator,
+    name: &str,
+    over: SweepOver,
+) -> Result<(Report, Option<Figure>)> {
+    if args.sweep_steps < 2 || args.sweep_steps > 100_000 {
+        bail!(
+            "--sweep-steps ({}) must be between 2 and 100000",
+            args.sweep_steps
+        );
+    }
+    let from = finite("--sweep-from-deg", args.sweep_from_deg.unwrap_or(0.0))?;
+    let to = match (over, args.sweep_to_deg, args.angle_deg) {
+        (_, Some(t), _) => finite("--sweep-to-deg", t)?,
+        (SweepOver::Axis, None, _) => 360.0,
+        (SweepOver::Angle, None, Some(t)) => t,
+        (SweepOver::Angle, None, None) => {
+            bail!("an angle sweep needs --sweep-to-deg or --angle-deg (its end, deg)")
+        }
+    };
+    let fibers: Vec<String> = act
+        .weave()
+        .fibers()
+        .iter()
+        .map(|f| f.name.clone())
+        .collect();
+    let mut columns = vec![
+        "psi_deg".to_string(),
+        "theta_deg".into(),
+        "total_angle_deg".into(),
+    ];
+    columns.extend(fibers.iter().map(|f| format!("strain@{f}")));
+    columns.extend(["tip_x_mm".into(), "tip_y_mm".into(), "tip_z_mm".into()]);
+    let mut table = Table {
+        name: "sweep".into(),
+        columns,
+        rows: Vec::new(),
+    };
+    let mut work = BentActuator::default();
+    let mut series: Vec<Vec<(f64, f64)>> = vec![Vec::new(); fibers.len()];
+    for value in super::common::linspace(from, to, args.sweep_steps) {
+        let (psi, theta) = match over {
+            SweepOver::Angle => (args.axis_deg, value),
+            SweepOver::Axis => (
+                args.axis_deg_for_sweep(value),
+                args.angle_deg.unwrap_or(0.0),
+            ),
+        };
+        let b = Bend::new(psi.to_radians(), angle(args.angle_kind, theta))?;
+        act.bend_into(&b, &mut work)
+            .with_context(|| format!("sweep at {} = {value} deg", sweep_name(over)))?;
+        let top = work.disk_centre(act.disks().len() - 1);
+        let mut row: Vec<Value> = vec![
+            psi.into(),
+            theta.into(),
+            work.total_angle_rad().to_degrees().into(),
+        ];
+        for (f, s) in series.iter_mut().enumerate() {
+            row.push(work.fiber_strain(f).into());
+            s.push((value, 100.0 * work.fiber_strain(f)));
+        }
+        row.extend([top.x.into(), top.y.into(), top.z.into()]);
+        table.push(row);
+    }
+    let mut r = Report::new(format!(
+        "{name}: sweep of {} from {} to {} deg ({})",
+        sweep_name(over),
+        crate::output::format_num(from),
+        crate::output::format_num(to),
+        kind_name(args.angle_kind)
+    ));
+    r.kv("points", args.sweep_steps);
+    r.tables.push(table);
+    r.note("strain@FIBER = whole-fiber strain change; negative = must contract");
+    let x_label = match over {
+        SweepOver::Angle => "theta_deg",
+        SweepOver::Axis => "psi_deg",
+    };
+    let mut panel = Panel::new("Fiber strain change", x_label, "fiber_strain_percent");
+    for (f, pts) in series.into_iter().enumerate() {
+        panel = panel.with(Series::line(fibers[f].clone(), pts));
+    }
+    Ok((r, Some(Figure::single(panel))))
+}
+
+fn sweep_name(over: SweepOver) -> &'static str {
+    match over {
+        SweepOver::Angle => "theta",
+        SweepOver::Axis => "psi",
+    }
+}
+
+impl Args {
+    /// In an axis sweep the swept value is psi itself.
+    fn axis_deg_for_sweep(&self, value: f64) -> f64 {
+        value
+    }
+}
+
+fn reach(args: &Args, act: &Actuator, name: &str) -> Result<(Report, Option<Figure>)> {
+    for (flag, v) in [
+        ("--max-contraction", args.max_contraction),
+        ("--max-stretch", args.max_stretch),
+    ] {
+        if !(v.is_finite() && v > 0.0 && v <= 1.0) {
+            bail!("{flag} ({v}) must be a strain above 0 and at most 1 (e.g. 0.04 for 4 %)");
+        }
+    }
+    if args.directions == 0 || args.directions > 100_000 {
+        bail!(
+            "--directions ({}) must be between 1 and 100000",
+            args.directions
+        );
+    }
+    let limits = StrainLimits {
+        max_contraction: args.max_contraction,
+        max_stretch: args.max_stretch,
+        basis: match args.limit_basis {
+            Basis::Fiber => LimitBasis::WholeFiber,
+            Basis::Segment => LimitBasis::EverySegment,
+        },
+    };
+    let cap_deg = match (args.reach_cap_deg, args.angle_kind) {
+        (Some(c), _) => positive("--reach-cap-deg", c)?,
+        (None, AngleKind::Total) => 180.0,
+        (None, AngleKind::PerSegment) => 180.0 / act.segment_count() as f64,
+    };
+    let cap = angle(args.angle_kind, cap_deg);
+    let reaches = reachable_directions(act, args.directions, &limits, cap).context("--reach")?;
+    let mut table = Table::new(
+        "reach",
+        &[
+            "psi_deg",
+            "bend_toward_deg",
+            "max_theta_deg",
+            "max_total_angle_deg",
+            "limited_by",
+            "fiber",
+            "strain_at_limit",
+        ],
+    );
+    let weave = act.weave();
+    let mut pts = Vec::with_capacity(reaches.len());
+    for r in &reaches {
+        let psi = r.axis_rad.to_degrees();
+        let (what, fiber, strain) = match r.limited_by {
+            Limit::Contraction { fiber, strain } => {
+                ("contraction", weave.fibers()[fiber].name.clone(), strain)
+            }
+            Limit::Stretch { fiber, strain } => {
+                ("stretch", weave.fibers()[fiber].name.clone(), strain)
+            }
+            Limit::Cap => ("cap", "-".to_string(), f64::NAN),
+        };
+        table.push(vec![
+            psi.into(),
+            (psi - 90.0).rem_euclid(360.0).into(),
+            r.max_angle.value_rad().to_degrees().into(),
+            r.max_total_rad.to_degrees().into(),
+            what.into(),
+            fiber.into(),
+            strain.into(),
+        ]);
+        pts.push((psi, r.max_total_rad.to_degrees()));
+    }
+    let mut rep = Report::new(format!(
+        "{name}: reachable bend per direction (contraction <= {}, stretch <= {}, {})",
+        crate::output::format_num(args.max_contraction),
+        crate::output::format_num(args.max_stretch),
+        match args.limit_basis {
+            Basis::Fiber => "whole-fiber strain",
+            Basis::Segment => "every segment",
+        }
+    ));
+    let totals: Vec<f64> = pts.iter().map(|p| p.1).collect();
+    rep.kv("directions", reaches.len());
+    rep.kv(
+        "min_total_angle_deg",
+        totals.iter().copied().fold(f64::INFINITY, f64::min),
+    );
+    rep.kv(
+        "max_total_angle_deg",
+        totals.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+    );
+    rep.kv("cap_deg", cap_deg);
+    rep.tables.push(table);
+    rep.note("a fiber that shortens must contract (at most --max-contraction); one that lengthens is stretched (at most --max-stretch); theta >= 0, psi over a full turn covers every direction");
+    let panel = Panel::new("Reachable bend", "psi_deg", "max_total_angle_deg")
+        .with(Series::line("reach", pts))
+        .x_range(0.0, 360.0);
+    Ok((rep, Some(Figure::single(panel))))
 }
