@@ -372,6 +372,19 @@ impl DesignProblem {
         }
     }
 
+    /// Net force at the required stroke with one variable set to `v`: the
+    /// lean function the root finder scans (no constraint checks).
+    #[inline]
+    pub fn force_n(&self, var: DesignVariable, v: f64) -> f64 {
+        let m = self
+            .model
+            .with_geometry(self.params.with(var, v).geometry());
+        match m.phase(&self.requirement.drive) {
+            Ok(phase) => m.force_at(self.requirement.stroke_mm, &phase),
+            Err(_) => f64::NAN,
+        }
+    }
+
     /// The range searched for `var` when none is given: integers from their
     /// minimum to 400; `La` and `D` over a factor of 100 either side of the
     /// base value, cut at the envelope; `beta` over (0, 360).

@@ -63,8 +63,8 @@ impl Drive {
     /// A short label for tables and legends (`Rm=1`, `T=120C`, `I=3A`, `rated`).
     pub fn label(&self) -> String {
         match *self {
-            Drive::Fraction(rm) if rm == 1.0 => "Martensite (Rm=1)".into(),
-            Drive::Fraction(rm) if rm == 0.0 => "Austenite (Rm=0)".into(),
+            Drive::Fraction(1.0) => "Martensite (Rm=1)".into(),
+            Drive::Fraction(0.0) => "Austenite (Rm=0)".into(),
             Drive::Fraction(rm) => format!("Rm={rm}"),
             Drive::Temperature {
                 celsius,
