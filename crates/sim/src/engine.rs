@@ -170,6 +170,16 @@ impl Simulator {
     /// hold the load even at t = 0.
     pub fn new(scenario: &Scenario) -> Result<Self, SimError> {
         scenario.validate()?;
+        if let crate::input::CurrentInput::Table { file: Some(f), .. } = &scenario.input
+            && !scenario.input.is_loaded()
+        {
+            return Err(SimError::invalid(
+                "input.file",
+                f,
+                "the table file must be read into input.time_s and input.current_a by the caller \
+                 (the `smact simulate` command does this)",
+            ));
+        }
         let driven = scenario.actuator.resolve("actuator")?;
         let mut actuators = vec![driven];
         let (load, load_field) = match &scenario.load {

@@ -344,18 +344,15 @@ impl CurrentInput {
                 ..
             } => {
                 if time_s.is_empty() && current_a.is_empty() {
-                    let allowed = match file {
-                        Some(_) => {
-                            "the table file must be read into time_s and current_a by the caller \
-                                    (the `smact simulate` command does this)"
-                                .to_string()
-                        }
-                        None => "give a file, or time_s and current_a arrays".to_string(),
-                    };
+                    // A named file is read by the caller after parsing; the
+                    // simulator checks that it was (see `is_loaded`).
+                    if file.is_some() {
+                        return Ok(());
+                    }
                     return Err(SimError::invalid(
                         f("file"),
-                        file.clone().unwrap_or_default(),
-                        allowed,
+                        "(missing)",
+                        "give a file, or time_s and current_a arrays",
                     ));
                 }
                 if time_s.len() != current_a.len() {
@@ -381,6 +378,11 @@ impl CurrentInput {
             }
         }
         Ok(())
+    }
+
+    /// False for a table input whose file has not been read into its arrays yet.
+    pub fn is_loaded(&self) -> bool {
+        !matches!(self, CurrentInput::Table { file: Some(_), time_s, .. } if time_s.is_empty())
     }
 
     /// The schedule of this input over a run of `duration_s` (validate first).
@@ -858,8 +860,15 @@ mod tests {
             bad.validate("input", 1.0).unwrap_err().field(),
             Some("input.points[1].time_s")
         );
-        let bad = CurrentInput::Table {
+        let pending = CurrentInput::Table {
             file: Some("x.csv".into()),
+            time_s: vec![],
+            current_a: vec![],
+            hold: false,
+        };
+        assert!(pending.validate("input", 1.0).is_ok() && !pending.is_loaded());
+        let bad = CurrentInput::Table {
+            file: None,
             time_s: vec![],
             current_a: vec![],
             hold: false,

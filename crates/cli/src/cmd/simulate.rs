@@ -1,10 +1,529 @@
-//! `smact simulate` (being built).
+//! `smact simulate SCENARIO.toml`: runs a time-domain scenario (thesis
+//! Section 4.4) and reports its time series and summary figures; a scenario
+//! with a `[sweep]` runs once per value (in parallel) and reports a family.
+//! `--set KEY=VALUE` overrides any field. Also the prototype pair's pulse
+//! response for the main job ([`prototype_pulse_summary`]).
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, bail};
+use rayon::prelude::*;
+use smact::sim::thesis::{self, Family, ThermalReading};
+use smact::sim::{CurrentInput, Recorder, RunSummary, Sample, Scenario, ScenarioDoc, Simulator};
+use smact_plot::{Figure, Panel, Series};
+
+use crate::output::{OutputArgs, Report, Table, Value, emit};
 
 /// Arguments of `smact simulate`.
 #[derive(Debug, clap::Args)]
-pub struct Args {}
+pub struct Args {
+    /// Scenario file (TOML). See examples/*.toml.
+    #[arg(required_unless_present = "prototype_pulse")]
+    pub scenario: Option<PathBuf>,
+    /// Instead of a scenario: the prototype pair's pulse families of thesis
+    /// Fig. 4.8-4.9 (the amplitude and width sweeps), summarised.
+    #[arg(long, conflicts_with_all = ["scenario", "set", "every", "summary_only"])]
+    pub prototype_pulse: bool,
+    /// Override a scenario field, e.g. `--set input.amplitude_a=6.0` (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+    /// Keep every n-th step in the time series (overrides output.every).
+    #[arg(long, value_name = "N")]
+    pub every: Option<u64>,
+    /// Report only the summary figures, not the time series.
+    #[arg(long)]
+    pub summary_only: bool,
+    /// Never show a progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+/// A run that is ready: its label (sweep value) and its simulator.
+struct Prepared {
+    value: Option<f64>,
+    scenario: Scenario,
+    sim: Simulator,
+}
+
+struct Done {
+    value: Option<f64>,
+    scenario: Scenario,
+    sim: Simulator,
+    samples: Vec<Sample>,
+    summary: RunSummary,
+}
 
 /// Runs `smact simulate`.
-pub fn run(_args: &Args) -> anyhow::Result<()> {
-    anyhow::bail!("`smact simulate` is not available yet")
+pub fn run(args: &Args) -> Result<()> {
+    args.output.validate()?;
+    let Some(path) = &args.scenario else {
+        let (report, figure) = prototype_pulse_summary()?;
+        return emit(&report, &args.output, Some(&figure));
+    };
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("reading scenario {}", path.display()))?;
+    let mut doc =
+        ScenarioDoc::parse(&text).with_context(|| format!("scenario {}", path.display()))?;
+    for s in &args.set {
+        doc.set_assignment(s)
+            .with_context(|| format!("--set {s}"))?;
+    }
+    if let Some(n) = args.every {
+        doc.set(
+            "output.every",
+            toml::Value::Integer(n.min(i64::MAX as u64) as i64),
+        )?;
+    }
+    let sweep_key = doc
+        .scenario()
+        .with_context(|| format!("scenario {}", path.display()))?
+        .sweep
+        .map(|s| s.key);
+    let runs = doc
+        .expand_sweep()
+        .with_context(|| format!("scenario {}", path.display()))?;
+    let base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+    // Validate and compile every run before running any.
+    let mut prepared = Vec::new();
+    for (value, mut scenario) in runs {
+        load_table(&mut scenario, &base_dir)?;
+        let sim = Simulator::new(&scenario).with_context(|| {
+            format!(
+                "scenario {}{}",
+                path.display(),
+                sweep_label(&scenario, value)
+            )
+        })?;
+        prepared.push(Prepared {
+            value,
+            scenario,
+            sim,
+        });
+    }
+    let done = execute(prepared, args.quiet)?;
+    let (report, figure) = build_report(&done, path, sweep_key.as_deref(), args.summary_only);
+    emit(&report, &args.output, Some(&figure))
+}
+
+fn sweep_label(s: &Scenario, value: Option<f64>) -> String {
+    match (value, &s.sweep) {
+        (Some(v), _) => format!(" (sweep value {v})"),
+        _ => String::new(),
+    }
+}
+
+/// Reads a `kind = "table"` input's CSV file (relative to the scenario's folder).
+fn load_table(scenario: &mut Scenario, base_dir: &Path) -> Result<()> {
+    let CurrentInput::Table {
+        file: Some(file),
+        time_s,
+        current_a,
+        ..
+    } = &mut scenario.input
+    else {
+        return Ok(());
+    };
+    if !time_s.is_empty() || !current_a.is_empty() {
+        bail!("input: give either input.file or the time_s/current_a arrays, not both");
+    }
+    let p = base_dir.join(&*file);
+    let mut rdr = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .from_path(&p)
+        .with_context(|| format!("input.file: cannot read {}", p.display()))?;
+    let headers = rdr
+        .headers()
+        .with_context(|| format!("input.file {}: no header line", p.display()))?
+        .clone();
+    let col = |name: &str| {
+        headers.iter().position(|h| h == name).with_context(|| {
+            format!("input.file {}: no column `{name}` (the header must name time_s and current_a; found: {})", p.display(), headers.iter().collect::<Vec<_>>().join(", "))
+        })
+    };
+    let (it, ic) = (col("time_s")?, col("current_a")?);
+    for (k, rec) in rdr.records().enumerate() {
+        let line = k + 2;
+        let rec = rec.with_context(|| format!("input.file {} line {line}", p.display()))?;
+        let num = |i: usize, name: &str| -> Result<f64> {
+            let raw = rec.get(i).unwrap_or("");
+            raw.parse::<f64>().with_context(|| {
+                format!(
+                    "input.file {} line {line}: {name} `{raw}` is not a number",
+                    p.display()
+                )
+            })
+        };
+        time_s.push(num(it, "time_s")?);
+        current_a.push(num(ic, "current_a")?);
+    }
+    if time_s.is_empty() {
+        bail!("input.file {}: the table has no rows", p.display());
+    }
+    Ok(())
+}
+
+fn execute(prepared: Vec<Prepared>, quiet: bool) -> Result<Vec<Done>> {
+    let total: u64 = prepared
+        .iter()
+        .map(|p| p.sim.steps() * p.sim.substeps() as u64 * p.sim.actuator_count() as u64)
+        .sum();
+    // A progress bar when the run is long (above ~2 s in a release build).
+    let bar = if !quiet && total > 20_000_000 {
+        let b = indicatif::ProgressBar::new(prepared.iter().map(|p| p.sim.steps()).sum());
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} steps ({eta} left)")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        Some(b)
+    } else {
+        None
+    };
+    let results: Vec<Result<Done>> = prepared
+        .into_par_iter()
+        .map(|p| {
+            let mut rec = Recorder::new(p.scenario.output.every, p.sim.steps());
+            let mut last = 0u64;
+            let mut progress = |done: u64, _total: u64| {
+                if let Some(b) = &bar {
+                    b.inc(done - last);
+                }
+                last = done;
+            };
+            let summary = p
+                .sim
+                .run_with_progress(&mut rec, &mut progress)
+                .with_context(|| format!("simulation{}", sweep_label(&p.scenario, p.value)))?;
+            Ok(Done {
+                value: p.value,
+                scenario: p.scenario,
+                sim: p.sim,
+                samples: rec.samples,
+                summary,
+            })
+        })
+        .collect();
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    results.into_iter().collect()
+}
+
+fn opt(v: Option<f64>) -> Value {
+    v.map(Value::Num).unwrap_or(Value::Num(f64::NAN))
+}
+
+fn summary_pairs(s: &RunSummary) -> Vec<(&'static str, Value)> {
+    vec![
+        ("lag_s", opt(s.lag_s)),
+        ("rise_time_s", opt(s.rise_time_s)),
+        ("peak_contraction_mm", s.peak_contraction_mm.into()),
+        ("peak_time_s", s.peak_time_s.into()),
+        ("final_contraction_mm", s.final_contraction_mm.into()),
+        ("settling_time_s", opt(s.settling_time_s)),
+        ("peak_temperature_c", s.peak_temperature_c.into()),
+        ("min_rm", s.min_rm.into()),
+        ("energy_j", s.energy_j.into()),
+        ("work_j", s.work_j.into()),
+        ("efficiency", opt(s.efficiency)),
+    ]
+}
+
+fn series_table(d: &Done, with_value: Option<(&str, f64)>) -> Table {
+    let n = d.sim.actuator_count();
+    let dynamic = d.scenario.dynamics.is_some();
+    let mut cols: Vec<String> = Vec::new();
+    if let Some((key, _)) = with_value {
+        cols.push(key.to_string());
+    }
+    cols.push("time_s".into());
+    for (i, prefix) in ["", "bias_"].iter().enumerate().take(n) {
+        if i == 0 {
+            cols.extend(["supply_current_a", "fiber_current_a"].map(String::from));
+        }
+        for c in [
+            "temperature_c",
+            "rm",
+            "stress_mpa",
+            "strain",
+            "force_n",
+            "stroke_mm",
+            "length_mm",
+            "contraction_mm",
+        ] {
+            cols.push(format!("{prefix}{c}"));
+        }
+    }
+    cols.extend(["energy_j", "work_j"].map(String::from));
+    if dynamic {
+        cols.push("velocity_mm_s".into());
+    }
+    let col_refs: Vec<&str> = cols.iter().map(String::as_str).collect();
+    let mut t = Table::new("time_series", &col_refs);
+    for s in &d.samples {
+        let mut row: Vec<f64> = Vec::with_capacity(cols.len());
+        if let Some((_, v)) = with_value {
+            row.push(v);
+        }
+        row.push(s.time_s);
+        for (i, a) in s.actuators().iter().enumerate() {
+            if i == 0 {
+                row.extend([a.supply_current_a, a.fiber_current_a]);
+            }
+            row.extend([
+                a.temperature_c,
+                a.rm,
+                a.stress_mpa,
+                a.strain,
+                a.force_n,
+                a.stroke_mm,
+                a.length_mm,
+                a.contraction_mm,
+            ]);
+        }
+        row.extend([s.actuators().iter().map(|a| a.energy_j).sum(), s.work_j]);
+        if dynamic {
+            row.push(s.velocity_mm_s);
+        }
+        t.push_nums(&row);
+    }
+    t
+}
+
+fn sweep_column(key: &str) -> String {
+    // `input.amplitude_a` -> `amplitude_a`: the leaf keeps its unit.
+    key.rsplit('.').next().unwrap_or(key).to_string()
+}
+
+fn build_report(
+    done: &[Done],
+    path: &Path,
+    sweep_key: Option<&str>,
+    summary_only: bool,
+) -> (Report, Figure) {
+    let first = &done[0];
+    let name = if first.scenario.name.is_empty() {
+        path.display().to_string()
+    } else {
+        first.scenario.name.clone()
+    };
+    let mut r = Report::new(format!("Simulation: {name}"));
+    if !first.scenario.description.is_empty() {
+        r.note(first.scenario.description.clone());
+    }
+    r.kv("actuators", first.sim.actuator_count() as i64)
+        .kv("steps", first.sim.steps() as i64)
+        .kv("step_s", first.sim.step_s())
+        .kv("duration_s", first.sim.duration_s())
+        .kv("substeps", first.sim.substeps() as i64);
+    match sweep_key {
+        None => {
+            for (k, v) in summary_pairs(&first.summary) {
+                r.kv(k, v);
+            }
+            if !summary_only {
+                r.tables.push(series_table(first, None));
+            }
+        }
+        Some(key) => {
+            let leaf = sweep_column(key);
+            r.kv("sweep_key", key).kv("runs", done.len() as i64);
+            let mut cols = vec![leaf.clone()];
+            cols.extend(
+                summary_pairs(&first.summary)
+                    .iter()
+                    .map(|(k, _)| k.to_string()),
+            );
+            let refs: Vec<&str> = cols.iter().map(String::as_str).collect();
+            let mut t = Table::new("runs", &refs);
+            for d in done {
+                let mut row = vec![opt(d.value)];
+                row.extend(summary_pairs(&d.summary).into_iter().map(|(_, v)| v));
+                t.push(row);
+            }
+            r.tables.push(t);
+            if !summary_only {
+                let mut all: Option<Table> = None;
+                for d in done {
+                    let part = series_table(d, Some((&leaf, d.value.unwrap_or(f64::NAN))));
+                    match &mut all {
+                        None => all = Some(part),
+                        Some(t) => t.rows.extend(part.rows),
+                    }
+                }
+                r.tables.extend(all);
+            }
+        }
+    }
+    let (mth, band) = first.sim.summary_thresholds();
+    r.note(format!(
+        "contraction = shortening of the driven actuator since t = 0; lag = current on until contraction >= {mth} mm; \
+         rise = 10-90 % of the peak; settling = within {} % of the final value",
+        band * 100.0
+    ));
+    if first.sim.actuator_count() == 2 {
+        r.note("antagonistic pair: columns without prefix are the driven actuator, bias_* the bias actuator; strokes sum to a constant");
+    }
+    (r, figure(done, &name, sweep_key.unwrap_or("")))
+}
+
+fn figure(done: &[Done], name: &str, key: &str) -> Figure {
+    let mut contraction = Panel::new(
+        "Contraction of the driven actuator",
+        "time_s",
+        "contraction_mm",
+    );
+    let mut temperature = Panel::new("Fiber temperature", "time_s", "temperature_C");
+    let mut current = Panel::new("Supply current", "time_s", "current_A");
+    let many = done.len() > 1;
+    for d in done {
+        let label = match d.value {
+            Some(v) if many => value_label(key, v),
+            _ => "driven".to_string(),
+        };
+        let pts = |f: fn(&Sample) -> f64| {
+            d.samples
+                .iter()
+                .map(|s| (s.time_s, f(s)))
+                .collect::<Vec<_>>()
+        };
+        contraction = contraction.with(Series::line(
+            label.clone(),
+            pts(|s| s.actuators[0].contraction_mm),
+        ));
+        temperature = temperature.with(Series::line(
+            label.clone(),
+            pts(|s| s.actuators[0].temperature_c),
+        ));
+        current = current.with(Series::line(
+            label,
+            pts(|s| s.actuators[0].supply_current_a),
+        ));
+    }
+    Figure::row(name.to_string(), vec![contraction, temperature, current])
+}
+
+fn value_label(key: &str, v: f64) -> String {
+    if key.ends_with("_s") {
+        format!("{} ms", (v * 1e6).round() / 1e3)
+    } else if key.ends_with("_a") {
+        format!("{} A", (v * 1e3).round() / 1e3)
+    } else {
+        format!("{v}")
+    }
+}
+
+/// Plots a family of stroke-versus-time curves in a panel.
+fn family_panel(f: &Family, title: &str) -> Panel {
+    let mut p = Panel::new(title, "time_s", "contraction_mm");
+    for c in &f.curves {
+        p = p.with(Series::line(
+            c.label.clone(),
+            c.time_s
+                .iter()
+                .copied()
+                .zip(c.contraction_mm.iter().copied())
+                .collect(),
+        ));
+    }
+    p
+}
+
+fn family_table(f: &Family, name: &str, leaf: &str) -> Table {
+    let mut t = Table::new(
+        name,
+        &[
+            leaf,
+            "lag_s",
+            "rise_time_s",
+            "peak_contraction_mm",
+            "peak_temperature_c",
+            "min_rm",
+            "energy_j",
+            "efficiency",
+        ],
+    );
+    for c in &f.curves {
+        let s = &c.summary;
+        t.push(vec![
+            c.value.into(),
+            opt(s.lag_s),
+            opt(s.rise_time_s),
+            s.peak_contraction_mm.into(),
+            s.peak_temperature_c.into(),
+            s.min_rm.into(),
+            s.energy_j.into(),
+            opt(s.efficiency),
+        ]);
+    }
+    t
+}
+
+/// The prototype pair's pulse response (thesis Section 4.4, Fig. 4.8-4.9),
+/// for the main job: the amplitude family (50 ms, 4.2-7.8 A) and the width
+/// family (7.8 A, 20-65 ms) under the warm-start reading, with the literal
+/// reading's peak temperatures for contrast. Returns the report and a
+/// two-panel figure of contraction against time.
+pub fn prototype_pulse_summary() -> Result<(Report, Figure)> {
+    let amp = thesis::pulse_amplitude_family(ThermalReading::WarmStart)?;
+    let width = thesis::pulse_width_family(ThermalReading::WarmStart)?;
+    let literal = thesis::pulse_amplitude_family(ThermalReading::Literal)?;
+    let mut r =
+        Report::new("Prototype antagonistic pair: open-loop pulse response (thesis Fig. 4.8-4.9)");
+    let lags: Vec<f64> = amp.curves.iter().filter_map(|c| c.summary.lag_s).collect();
+    let moved = amp
+        .curves
+        .iter()
+        .filter(|c| c.summary.lag_s.is_some())
+        .count();
+    r.kv("amplitude_runs", amp.curves.len() as i64)
+        .kv("amplitude_runs_that_move", moved as i64)
+        .kv(
+            "lag_longest_s",
+            lags.iter().copied().fold(f64::NAN, f64::max),
+        )
+        .kv(
+            "lag_shortest_s",
+            lags.iter().copied().fold(f64::NAN, f64::min),
+        )
+        .kv(
+            "peak_contraction_7_8a_mm",
+            amp.curves
+                .last()
+                .map_or(f64::NAN, |c| c.summary.peak_contraction_mm),
+        )
+        .kv(
+            "literal_reading_peak_temperature_max_c",
+            literal
+                .curves
+                .iter()
+                .map(|c| c.summary.peak_temperature_c)
+                .fold(f64::NAN, f64::max),
+        )
+        .kv(
+            "literal_reading_runs_that_move",
+            literal
+                .curves
+                .iter()
+                .filter(|c| c.summary.lag_s.is_some())
+                .count() as i64,
+        );
+    r.tables
+        .push(family_table(&amp, "pulse_amplitude_50ms", "amplitude_a"));
+    r.tables
+        .push(family_table(&width, "pulse_width_7_8a", "width_s"));
+    r.note(
+        "thermal reading: C = 2120, a = 2.0, supply current / 12 fibers; fibers start warm at 80 C (read literally, \
+         from 25 C, no pulse heats a fiber past As = 87.5 C and nothing moves); see docs/MODEL-sim.md",
+    );
+    r.note("lag = pulse start until 0.01 mm of contraction; the bias actuator is a second prototype, the driven one pre-stretched 6 mm");
+    let fig = Figure::row(
+        "Prototype pair, open-loop pulse response (warm start)",
+        vec![
+            family_panel(&amp, "50 ms pulses, 4.2-7.8 A"),
+            family_panel(&width, "7.8 A pulses, 20-65 ms"),
+        ],
+    );
+    Ok((r, fig))
 }

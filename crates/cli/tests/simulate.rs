@@ -1,0 +1,267 @@
+//! `smact simulate`: runs of the shipped example scenarios, overrides, output
+//! formats, and bad input (non-zero exit, a message naming the field, no
+//! output file written).
+
+use std::path::PathBuf;
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+use serde_json::Value;
+
+fn examples() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples")
+}
+
+fn smact() -> Command {
+    Command::cargo_bin("smact").unwrap()
+}
+
+fn json_of(args: &[&str]) -> Value {
+    let out = smact()
+        .args(args)
+        .args(["--format", "json"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    serde_json::from_slice(&out).unwrap()
+}
+
+#[test]
+fn constant_force_example_reports_a_lag_and_a_time_series() {
+    let ex = examples().join("constant-force-step.toml");
+    let j = json_of(&[
+        "simulate",
+        ex.to_str().unwrap(),
+        "--set",
+        "time.duration_s=0.4",
+        "--set",
+        "time.step_s=1e-3",
+    ]);
+    let s = &j["summary"];
+    // The 6 A step starts at 0.05 s; 0.5 A per fiber needs > 0.1 s to reach
+    // the stress-shifted As from 25 C (closed form of Eq. 3.2).
+    assert!(s["lag_s"].as_f64().unwrap() > 0.1, "{s}");
+    assert!(s["peak_contraction_mm"].as_f64().unwrap() > 1.0);
+    let rows = j["tables"]["time_series"].as_array().unwrap();
+    assert_eq!(
+        rows.len(),
+        400 / 10 + 1,
+        "every = 10 of 400 steps, plus t = 0"
+    );
+    for key in [
+        "time_s",
+        "supply_current_a",
+        "temperature_c",
+        "rm",
+        "stress_mpa",
+        "force_n",
+        "stroke_mm",
+        "contraction_mm",
+    ] {
+        assert!(rows[0].get(key).is_some(), "missing column {key}");
+    }
+}
+
+#[test]
+fn set_overrides_any_field() {
+    let ex = examples().join("constant-force-step.toml");
+    let lag = |amp: &str| {
+        let j = json_of(&[
+            "simulate",
+            ex.to_str().unwrap(),
+            "--summary-only",
+            "--set",
+            &format!("input.amplitude_a={amp}"),
+            "--set",
+            "time.step_s=1e-3",
+        ]);
+        j["summary"]["lag_s"].as_f64().unwrap()
+    };
+    // More current, shorter time to As.
+    assert!(lag("8.0") < lag("6.0"));
+}
+
+#[test]
+fn width_sweep_has_one_run_per_width_and_a_constant_lag() {
+    let ex = examples().join("prototype-pulse-width.toml");
+    let j = json_of(&[
+        "simulate",
+        ex.to_str().unwrap(),
+        "--summary-only",
+        "--set",
+        "time.step_s=2e-4",
+    ]);
+    let runs = j["tables"]["runs"].as_array().unwrap();
+    // 20 ms to 65 ms in 5 ms steps.
+    assert_eq!(runs.len(), 10);
+    // Same amplitude: every pulse longer than the lag starts the motion at
+    // the same moment (the thesis's "constant time lag").
+    let lags: Vec<f64> = runs.iter().map(|r| r["lag_s"].as_f64().unwrap()).collect();
+    for l in &lags {
+        assert!((l - lags[0]).abs() < 1e-9, "{lags:?}");
+    }
+    // Longer pulses contract further.
+    let peaks: Vec<f64> = runs
+        .iter()
+        .map(|r| r["peak_contraction_mm"].as_f64().unwrap())
+        .collect();
+    assert!(peaks.windows(2).all(|w| w[1] >= w[0]), "{peaks:?}");
+}
+
+#[test]
+fn csv_and_plot_files_are_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let (csv, png) = (dir.path().join("out.csv"), dir.path().join("fig.png"));
+    let ex = examples().join("table-input.toml");
+    smact()
+        .args([
+            "simulate",
+            ex.to_str().unwrap(),
+            "--format",
+            "csv",
+            "--set",
+            "time.step_s=1e-3",
+        ])
+        .args([
+            "--out",
+            csv.to_str().unwrap(),
+            "--plot",
+            png.to_str().unwrap(),
+        ])
+        .assert()
+        .success();
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert!(
+        text.lines()
+            .any(|l| l.starts_with("time_s,supply_current_a,")),
+        "{}",
+        &text[..300.min(text.len())]
+    );
+    // The table's 8 A plateau (0.1-0.2 s) shows up in the current column.
+    assert!(text.contains(",8,"), "plateau missing");
+    assert_eq!(&std::fs::read(&png).unwrap()[..4], b"\x89PNG");
+}
+
+#[test]
+fn prototype_pulse_summary_runs() {
+    let j = json_of(&["simulate", "--prototype-pulse"]);
+    assert_eq!(
+        j["tables"]["pulse_amplitude_50ms"]
+            .as_array()
+            .unwrap()
+            .len(),
+        13
+    );
+    assert_eq!(j["summary"]["literal_reading_runs_that_move"], 0);
+}
+
+fn fails_naming(args: &[&str], field: &str) {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("never.json");
+    smact()
+        .args(args)
+        .args(["--format", "json", "--out", out.to_str().unwrap()])
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains(field));
+    assert!(
+        !out.exists(),
+        "an output file was written despite the error"
+    );
+    assert_eq!(
+        std::fs::read_dir(dir.path()).unwrap().count(),
+        0,
+        "stray files left"
+    );
+}
+
+#[test]
+fn unknown_key_fails_naming_it() {
+    let ex = examples().join("constant-force-step.toml");
+    fails_naming(
+        &["simulate", ex.to_str().unwrap(), "--set", "load.forse_n=2"],
+        "load.forse_n",
+    );
+}
+
+#[test]
+fn negative_step_fails_naming_it() {
+    let ex = examples().join("constant-force-step.toml");
+    fails_naming(
+        &[
+            "simulate",
+            ex.to_str().unwrap(),
+            "--set",
+            "time.step_s=-1e-4",
+        ],
+        "time.step_s",
+    );
+}
+
+#[test]
+fn a_load_beyond_the_actuator_fails_naming_it() {
+    let ex = examples().join("constant-force-step.toml");
+    fails_naming(
+        &[
+            "simulate",
+            ex.to_str().unwrap(),
+            "--set",
+            "load.force_n=500",
+        ],
+        "load.force_n",
+    );
+}
+
+#[test]
+fn a_prestretch_beyond_the_fibers_fails_naming_it() {
+    let ex = examples().join("prototype-pulse-amplitude.toml");
+    fails_naming(
+        &[
+            "simulate",
+            ex.to_str().unwrap(),
+            "--set",
+            "load.prestretch_mm=40",
+        ],
+        "load.prestretch_mm",
+    );
+}
+
+#[test]
+fn a_bad_sweep_value_fails_naming_the_field() {
+    let ex = examples().join("prototype-pulse-width.toml");
+    fails_naming(
+        &[
+            "simulate",
+            ex.to_str().unwrap(),
+            "--set",
+            "sweep.from=-0.01",
+        ],
+        "input.width_s",
+    );
+}
+
+#[test]
+fn a_missing_table_file_fails_naming_it() {
+    let ex = examples().join("table-input.toml");
+    fails_naming(
+        &[
+            "simulate",
+            ex.to_str().unwrap(),
+            "--set",
+            "input.file=\"nope.csv\"",
+        ],
+        "input.file",
+    );
+}
+
+#[test]
+fn a_bad_plot_extension_fails_before_running() {
+    let ex = examples().join("constant-force-step.toml");
+    smact()
+        .args(["simulate", ex.to_str().unwrap(), "--plot", "x.pdf"])
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("--plot"));
+}
