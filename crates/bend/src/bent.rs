@@ -128,14 +128,16 @@ impl Actuator {
         out.segment_strains.clear();
         out.fiber_lengths_mm.clear();
         out.fiber_strains.clear();
-        let offsets = self.notch_offsets();
-        for (f, fiber) in self.weave().fibers().iter().enumerate() {
+        let n_disks = n_seg + 1;
+        let flat = self.fiber_flat_notches();
+        let straight = self.straight_segments_mm();
+        let pos = &out.notch_positions;
+        for f in 0..self.weave().fibers().len() {
+            let idx = &flat[f * n_disks..(f + 1) * n_disks];
+            let l0s = &straight[f * n_seg..(f + 1) * n_seg];
             let mut total = 0.0;
-            for j in 0..n_seg {
-                let a = out.notch_positions[offsets[j] + fiber.notches[j]];
-                let b = out.notch_positions[offsets[j + 1] + fiber.notches[j + 1]];
-                let l = (b - a).norm();
-                let l0 = self.straight_segment_mm(f, j);
+            for (w, &l0) in idx.windows(2).zip(l0s) {
+                let l = (pos[w[1]] - pos[w[0]]).norm();
                 out.segment_lengths_mm.push(l);
                 out.segment_strains.push((l - l0) / l0);
                 total += l;

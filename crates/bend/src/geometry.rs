@@ -121,6 +121,8 @@ pub struct Actuator {
     /// Every notch's position in its disk's local frame, flat, mm (cached:
     /// the hot loop would otherwise spend most of its time in sin/cos).
     local_notch: Vec<Point3<f64>>,
+    /// Flat notch index of every fiber on every disk, fiber-major.
+    fiber_flat_notch: Vec<usize>,
     /// Straight length of every fiber segment, fiber-major, mm.
     straight_segment_mm: Vec<f64>,
     /// Straight length of every whole fiber, mm.
@@ -199,6 +201,7 @@ impl Actuator {
             weave,
             notch_offset,
             local_notch: Vec::new(),
+            fiber_flat_notch: Vec::new(),
             straight_segment_mm: Vec::new(),
             straight_fiber_mm: Vec::new(),
         };
@@ -206,6 +209,18 @@ impl Actuator {
             .disks
             .iter()
             .flat_map(|d| d.notches.iter().map(Notch::local_position))
+            .collect();
+        actuator.fiber_flat_notch = actuator
+            .weave
+            .fibers()
+            .iter()
+            .flat_map(|f| {
+                f.notches
+                    .iter()
+                    .enumerate()
+                    .map(|(i, &k)| actuator.notch_offset[i] + k)
+                    .collect::<Vec<_>>()
+            })
             .collect();
         // Straight lengths: distance between the notches in the straight
         // actuator (disk i at height h_i, no rotation).
@@ -265,6 +280,11 @@ impl Actuator {
 
     pub(crate) fn notch_offsets(&self) -> &[usize] {
         &self.notch_offset
+    }
+
+    /// Flat notch indices of every fiber on every disk, fiber-major.
+    pub(crate) fn fiber_flat_notches(&self) -> &[usize] {
+        &self.fiber_flat_notch
     }
 
     /// Local positions of all notches, flat (see [`Notch::local_position`]).

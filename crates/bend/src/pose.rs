@@ -147,8 +147,18 @@ pub fn disk_poses_into(
     let mut centre = Vector3::zeros();
     let mut q = UnitQuaternion::identity();
     poses.push(Isometry3::identity());
+    // Equal segments (the usual case) share their end offsets: skip the sines.
+    let mut last: Option<(f64, f64, (f64, f64))> = None;
     for (j, &t) in angles.iter().enumerate() {
-        let (lateral, axial) = end_offsets(actuator.segment_length_mm(j), t);
+        let d = actuator.segment_length_mm(j);
+        let (lateral, axial) = match last {
+            Some((ld, lt, offsets)) if ld == d && lt == t => offsets,
+            _ => {
+                let offsets = end_offsets(d, t);
+                last = Some((d, t, offsets));
+                offsets
+            }
+        };
         centre += q * (b * lateral + y * axial);
         turned += t;
         // From the accumulated angle, not by composing turns, so round-off
