@@ -207,7 +207,7 @@ pub fn report(a: &Args) -> Result<(Report, Option<Figure>)> {
             if s.feasible().count() == 0 {
                 r.note("no solution meets every constraint: see strain_ok, stress_ok, envelope_ok");
             }
-            Ok((r, None))
+            Ok((r, Some(solve_figure(&p, var, &s, force, stroke))))
         }
         (Some(var), solve) => {
             let (from, to) = match (a.from, a.to) {
@@ -302,4 +302,41 @@ pub fn report(a: &Args) -> Result<(Report, Option<Figure>)> {
         }
         (None, None) => unreachable!("checked above"),
     }
+}
+
+/// The force at the stroke across the solve's range, the required force,
+/// and the solutions marked.
+fn solve_figure(
+    p: &DesignProblem,
+    var: DesignVariable,
+    s: &smact::actuator::design::DesignSolution,
+    force: f64,
+    stroke: f64,
+) -> Figure {
+    let (lo, hi) = s.range;
+    let xs: Vec<f64> = if var.is_integer() {
+        (lo.ceil() as i64..=hi.floor() as i64)
+            .map(|v| v as f64)
+            .collect()
+    } else if var == DesignVariable::OffsetAngle {
+        linspace(lo, hi, 200).collect()
+    } else {
+        linspace(lo.ln(), hi.ln(), 200).map(f64::exp).collect()
+    };
+    let curve: Vec<(f64, f64)> = xs.iter().map(|&v| (v, p.force_n(var, v))).collect();
+    let marks: Vec<(f64, f64)> = s
+        .candidates
+        .iter()
+        .take(50)
+        .map(|c| (c.value, c.force_n))
+        .collect();
+    let panel = Panel::new(
+        format!("Force at {stroke} mm against {}", var.key()),
+        var.key(),
+        "force_n",
+    )
+    .with(Series::line("force at the stroke", curve))
+    .with(Series::dashed("required", vec![(lo, force), (hi, force)]))
+    .with(Series::points("solutions", marks));
+    Figure::single(panel)
 }
