@@ -48,7 +48,11 @@ fn browser_or_skip() -> Option<PathBuf> {
             )
         }
         None => {
-            eprintln!(
+            // Straight to stderr, past the test harness's capture, so the
+            // skip is seen in the test log.
+            use std::io::Write;
+            let _ = writeln!(
+                std::io::stderr(),
                 "NOTICE: chromium not found; skipping the browser test of the HTML view \
                  (set SMACT_REQUIRE_BROWSER=1 to make this a failure)"
             );

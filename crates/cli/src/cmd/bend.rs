@@ -605,6 +605,10 @@ fn reach(args: &Args, act: &Actuator, name: &str) -> Result<(Report, Option<Figu
     rep.kv("cap_deg", cap_deg);
     rep.tables.push(table);
     rep.note("a fiber that shortens must contract (at most --max-contraction); one that lengthens is stretched (at most --max-stretch); theta >= 0, psi over a full turn covers every direction");
+    // Close the curve: psi = 360 deg is psi = 0.
+    if let Some(&(psi0, first)) = pts.first() {
+        pts.push((psi0 + 360.0, first));
+    }
     let panel = Panel::new("Reachable bend", "psi_deg", "max_total_angle_deg")
         .with(Series::line("reach", pts))
         .x_range(0.0, 360.0);
