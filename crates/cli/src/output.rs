@@ -173,22 +173,6 @@ impl Table {
     pub fn push_nums(&mut self, row: &[f64]) {
         self.push(row.iter().map(|&v| Value::Num(v)).collect());
     }
-    /// The numeric column named `name`, for plotting.
-    pub fn column(&self, name: &str) -> Vec<f64> {
-        let i = self
-            .columns
-            .iter()
-            .position(|c| c == name)
-            .unwrap_or_else(|| panic!("no column {name} in {}", self.name));
-        self.rows
-            .iter()
-            .map(|r| match &r[i] {
-                Value::Num(v) => *v,
-                Value::Int(v) => *v as f64,
-                _ => f64::NAN,
-            })
-            .collect()
-    }
 }
 
 /// What a command reports.

@@ -210,7 +210,7 @@ pub fn fit_thermal(
     };
     let (done, report) = LevenbergMarquardt::new().minimize(problem);
     let model = done.model();
-    if !report.termination.was_successful() || !(model.c.is_finite() && model.a.is_finite()) {
+    if !(report.termination.was_successful() && model.c.is_finite() && model.a.is_finite()) {
         return Err(FiberError::Unreachable {
             what: "thermal calibration".into(),
             detail: format!("the fit did not converge ({:?})", report.termination),

@@ -531,7 +531,6 @@ pub fn recover(a: &RecoverArgs) -> Result<Report> {
 
 /// Geometry and the Austenite and Martensite force-stroke curves of the
 /// thesis prototype (Fig. 4.6), for the main job.
-#[allow(dead_code)] // called by the main job (crates/cli/src/cmd/main_job.rs)
 pub fn prototype_summary() -> Result<(Report, Figure)> {
     let spec = ActuatorSpec::preset("thesis-prototype")?;
     let m = ActuatorModel::new(&spec)?;
