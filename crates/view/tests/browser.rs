@@ -62,7 +62,7 @@ fn browser_or_skip() -> Option<PathBuf> {
 }
 
 /// Run chromium headless on `page` with `extra` arguments; returns (stdout, stderr).
-fn run_chromium(browser: &Path, page: &Path, profile: &Path, extra: &[&str]) -> (String, String) {
+fn run_chromium(browser: &Path, url: &str, profile: &Path, extra: &[&str]) -> (String, String) {
     let mut cmd = Command::new(browser);
     cmd.args([
         "--headless",
@@ -87,7 +87,7 @@ fn run_chromium(browser: &Path, page: &Path, profile: &Path, extra: &[&str]) -> 
     cmd.arg(format!("--window-size={},{}", WINDOW.0, WINDOW.1));
     cmd.arg(format!("--user-data-dir={}", profile.display()));
     cmd.args(extra);
-    cmd.arg(format!("file://{}", page.display()));
+    cmd.arg(url);
     let out_path = profile.join("stdout.txt");
     let err_path = profile.join("stderr.txt");
     cmd.stdin(Stdio::null())
@@ -120,6 +120,14 @@ fn body_status(dom: &str) -> Option<String> {
     Some(tag[at..at + tag[at..].find('"')?].to_string())
 }
 
+/// Text inside the element with id `id` in the dumped DOM (no nesting).
+fn element_text(dom: &str, id: &str) -> Option<String> {
+    let at = dom.find(&format!("id=\"{id}\""))?;
+    let start = at + dom[at..].find('>')? + 1;
+    let end = start + dom[start..].find('<')?;
+    Some(dom[start..end].to_string())
+}
+
 /// Script errors Chromium logged from the page's console.
 fn script_errors(stderr: &str) -> Vec<String> {
     stderr
@@ -132,25 +140,28 @@ fn script_errors(stderr: &str) -> Vec<String> {
 
 struct Loaded {
     status: Option<String>,
+    /// Text of the pose line (`#pose`): psi and the shown frame's theta.
+    pose: Option<String>,
     errors: Vec<String>,
     screenshot: Option<image::RgbImage>,
 }
 
 /// Load `html` from a file: once dumping the DOM (status attribute), and,
 /// if asked, once more for a screenshot.
-fn load(browser: &Path, html: &str, name: &str, screenshot: bool) -> Loaded {
+fn load(browser: &Path, html: &str, name: &str, fragment: &str, screenshot: bool) -> Loaded {
     let dir = tempfile::tempdir().unwrap();
     let page = dir.path().join(format!("{name}.html"));
     std::fs::write(&page, html).unwrap();
+    let url = format!("file://{}{fragment}", page.display());
     let profile = tempfile::tempdir().unwrap();
-    let (dom, stderr) = run_chromium(browser, &page, profile.path(), &["--dump-dom"]);
+    let (dom, stderr) = run_chromium(browser, &url, profile.path(), &["--dump-dom"]);
     let mut errors = script_errors(&stderr);
     let status = body_status(&dom);
     let shot = if screenshot {
         let profile = tempfile::tempdir().unwrap();
         let png = dir.path().join(format!("{name}.png"));
         let arg = format!("--screenshot={}", png.display());
-        let (_, stderr) = run_chromium(browser, &page, profile.path(), &[&arg]);
+        let (_, stderr) = run_chromium(browser, &url, profile.path(), &[&arg]);
         errors.extend(script_errors(&stderr));
         if let Some(keep) = std::env::var_os("SMACT_SCREENSHOT_DIR") {
             std::fs::create_dir_all(&keep).unwrap();
@@ -162,6 +173,7 @@ fn load(browser: &Path, html: &str, name: &str, screenshot: bool) -> Loaded {
     };
     Loaded {
         status,
+        pose: element_text(&dom, "pose"),
         errors,
         screenshot: shot,
     }
@@ -207,7 +219,8 @@ fn html_view_draws_in_a_real_browser() {
     let act = Preset::ThreePair.actuator();
     let bend = Bend::from_degrees(90.0, BendAngle::Total(30.0)).unwrap();
     let scene = build_scene(&act, &bend, &ViewOptions::default()).unwrap();
-    let loaded = load(&browser, &html_page(&scene), "three-pair", true);
+    let page = html_page(&scene);
+    let loaded = load(&browser, &page, "three-pair", "", true);
     assert!(
         loaded.errors.is_empty(),
         "script errors: {:#?}",
@@ -217,6 +230,11 @@ fn html_view_draws_in_a_real_browser() {
         loaded.status.as_deref(),
         Some("drawn"),
         "the page did not report drawing"
+    );
+    // The page opens on the last frame: the requested pose.
+    assert_eq!(
+        loaded.pose.as_deref(),
+        Some("psi = 90.0 deg, theta = 30.00 deg (total)")
     );
     let img = loaded.screenshot.unwrap();
     assert_eq!(img.dimensions(), WINDOW);
@@ -251,6 +269,30 @@ fn a_broken_page_is_reported_as_an_error() {
     let at = page.find(key).unwrap() + key.len();
     let end = at + page[at..].find(";</script>").unwrap();
     let broken = format!("{}null{}", &page[..at], &page[end..]);
-    let loaded = load(&browser, &broken, "broken", false);
+    let loaded = load(&browser, &broken, "broken", "", false);
     assert_eq!(loaded.status.as_deref(), Some("error"));
+}
+
+#[test]
+fn the_animation_frames_run_from_straight_to_the_bend() {
+    // 31 frames from 0 to 30 deg: frame 0 is straight, frame 15 is 15 deg.
+    let Some(browser) = browser_or_skip() else {
+        return;
+    };
+    let act = Preset::TwoPair.actuator();
+    let bend = Bend::from_degrees(90.0, BendAngle::Total(30.0)).unwrap();
+    let page = html_page(&build_scene(&act, &bend, &ViewOptions::default()).unwrap());
+    for (fragment, theta) in [("#frame=0", "0.00"), ("#frame=15", "15.00")] {
+        let loaded = load(&browser, &page, "frames", fragment, false);
+        assert!(
+            loaded.errors.is_empty(),
+            "script errors: {:#?}",
+            loaded.errors
+        );
+        assert_eq!(loaded.status.as_deref(), Some("drawn"));
+        assert_eq!(
+            loaded.pose.as_deref(),
+            Some(format!("psi = 90.0 deg, theta = {theta} deg (total)").as_str())
+        );
+    }
 }

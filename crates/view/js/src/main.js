@@ -220,6 +220,9 @@ function main() {
   const slider = document.getElementById("frame");
   slider.max = String(last);
   showFrame(last);
+  // "#frame=K" opens at animation frame K (0 = straight); "#play" starts the animation.
+  const asked = /frame=(\d+)/.exec(window.location.hash);
+  if (asked) showFrame(Math.min(last, Number(asked[1])));
 
   let playing = false;
   let start = 0;
@@ -230,6 +233,7 @@ function main() {
     start = performance.now() - (Number(slider.value) / Math.max(last, 1)) * 2000;
     if (Number(slider.value) >= last) start = performance.now();
   });
+  if (/play/.test(window.location.hash)) playButton.click();
   slider.addEventListener("input", () => {
     playing = false;
     playButton.textContent = "Play bend";
