@@ -9,7 +9,7 @@
 //!   animation of the bend from straight (frames from [`build_scene`]);
 //! - [`gltf_json`]: glTF 2.0 JSON with an embedded base64 buffer, for Blender
 //!   or CAD;
-//! - [`picture`]: a static SVG or PNG picture for reports.
+//! - [`picture()`]: a static SVG or PNG picture for reports.
 //!
 //! Strain colours ([`colour`]): blue = the fiber must contract, grey =
 //! unchanged, red = stretched, on a scale symmetric about zero.
