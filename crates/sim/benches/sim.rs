@@ -1,1 +1,114 @@
-fn main() {}
+//! Simulated steps per second.
+//!
+//! Run: `cargo bench -p smact-sim --bench sim`. Each benchmark steps a
+//! compiled scenario (`Simulator::step` on a `SimState`, no output) for a
+//! fixed number of steps, so the throughput is steps per second:
+//!
+//! * `single_force/*`: one prototype actuator against a 3 N dead weight,
+//!   driven by a pulse train (12 A, 60 ms every 0.5 s) that heats it through
+//!   the transformation and lets it cool back: lag, contraction, minor-loop
+//!   cooling and the quiet phases in their natural proportions;
+//!   `single_force/off` has no current (the cheapest path).
+//! * `pair/*`: the prototype antagonistic pair (two actuators) on the
+//!   thesis's 7.8 A, 50 ms pulse.
+//! * `single_mass`: the dead weight with a 10 g mass (sub-stepped dynamics).
+//! * `steps/*`: the single-actuator case for 1e3 to 1e6 steps (cost per step
+//!   should not depend on the length of the run).
+//! * `run_null_sink`: the whole `Simulator::run` (summary tracking included).
+
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use smact_sim::{NullSink, ScenarioDoc, Simulator};
+use std::hint::black_box;
+use std::time::Duration;
+
+const SINGLE: &str = r#"
+    [actuator]
+    preset = "thesis-prototype"
+    [load]
+    kind = "constant-force"
+    force_n = 3.0
+    [input]
+    kind = "pulse-train"
+    amplitude_a = 12.0
+    width_s = 0.06
+    period_s = 0.5
+    [time]
+    duration_s = 100.0
+    step_s = 1e-4
+"#;
+
+const PAIR: &str = r#"
+    [actuator]
+    preset = "thesis-prototype"
+    initial_temperature_c = 80.0
+    [load]
+    kind = "antagonist"
+    prestretch_mm = 6.0
+    [load.actuator]
+    preset = "thesis-prototype"
+    [input]
+    kind = "pulse-train"
+    amplitude_a = 7.8
+    width_s = 0.05
+    period_s = 0.5
+    [time]
+    duration_s = 100.0
+    step_s = 1e-4
+"#;
+
+fn sim(text: &str, sets: &[&str]) -> Simulator {
+    let mut doc = ScenarioDoc::parse(text).unwrap();
+    for s in sets {
+        doc.set_assignment(s).unwrap();
+    }
+    Simulator::new(&doc.scenario().unwrap()).unwrap()
+}
+
+fn steps(sim: &Simulator, n: u64) -> f64 {
+    let mut s = sim.initial_state().unwrap();
+    for _ in 0..n {
+        sim.step(&mut s).unwrap();
+    }
+    black_box(s.actuators[0].stroke_mm)
+}
+
+fn bench(c: &mut Criterion) {
+    // One pulse period of the single case is 5000 steps; 50 000 = 10 periods.
+    const N: u64 = 50_000;
+    let mut g = c.benchmark_group("sim_steps");
+    g.throughput(Throughput::Elements(N));
+    let single = sim(SINGLE, &[]);
+    g.bench_function("single_force/pulse_train", |b| b.iter(|| steps(&single, N)));
+    let off = sim(SINGLE, &["input.kind=\"off\""]);
+    g.bench_function("single_force/off", |b| b.iter(|| steps(&off, N)));
+    let pair = sim(PAIR, &[]);
+    g.bench_function("pair/pulse_train", |b| b.iter(|| steps(&pair, N)));
+    let mass = sim(SINGLE, &["dynamics.mass_g=10.0"]);
+    g.bench_function("single_mass/pulse_train", |b| b.iter(|| steps(&mass, N)));
+    let run_sim = sim(SINGLE, &["time.duration_s=4.0"]);
+    g.bench_function("run_null_sink", |b| {
+        b.iter(|| black_box(run_sim.run(&mut NullSink).unwrap().peak_contraction_mm))
+    });
+    g.finish();
+
+    let mut g = c.benchmark_group("sim_steps_scaling");
+    for n in [1_000u64, 10_000, 100_000, 1_000_000] {
+        g.throughput(Throughput::Elements(n));
+        g.bench_with_input(BenchmarkId::new("single_force", n), &n, |b, &n| {
+            b.iter(|| steps(&single, n))
+        });
+        if n <= 100_000 {
+            g.bench_with_input(BenchmarkId::new("pair", n), &n, |b, &n| {
+                b.iter(|| steps(&pair, n))
+            });
+        }
+    }
+    g.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(2)).sample_size(20);
+    targets = bench
+}
+criterion_main!(benches);

@@ -135,7 +135,7 @@ pub struct Simulator {
 }
 
 /// Force-residual tolerance of the force equilibrium, relative to the load.
-pub const FORCE_TOL: f64 = 1e-10;
+pub const FORCE_TOL: f64 = 1e-9;
 /// Force-residual tolerance of the pair equilibrium, relative to the force
 /// (above the 1e-9 relative accuracy of the fiber model's own stress solve).
 pub const PAIR_TOL: f64 = 1e-8;
@@ -143,11 +143,20 @@ pub const PAIR_TOL: f64 = 1e-8;
 pub const PAIR_X_TOL: f64 = 1e-10;
 const MAX_EVALS: u32 = 200;
 
+
+/// Stroke and geometric factor `2*Nn*sin(alpha)` at fiber strain `eps`, with
+/// one square root: the segment length is `l = l0*(1+eps)`, the disk spacing
+/// `d = sqrt(l^2 - L^2)`, the stroke `d*(Ns-1) - La` and `sin(alpha) = d/l`
+/// (the same relations as `Geometry::stroke_for_strain` and `Geometry::factor`).
 #[inline]
-fn stroke_of(g: &Geometry, strain: f64) -> f64 {
-    // Strains below -(1 - L/l0) would make a segment shorter than its chord;
-    // a fiber in tension never gets there.
-    g.stroke_for_strain(strain).unwrap_or(-g.length_mm)
+fn stroke_and_factor(g: &Geometry, eps: f64) -> (f64, f64) {
+    let l = g.segment0_mm * (1.0 + eps);
+    let d2 = l * l - g.chord_mm * g.chord_mm;
+    if d2 <= 0.0 {
+        return (-g.length_mm, 0.0);
+    }
+    let d = d2.sqrt();
+    (d * g.gaps() - g.length_mm, 2.0 * g.notches as f64 * d / l)
 }
 
 /// An upper bound of the actuator's stiffness dF/dx over its allowed range,
@@ -387,9 +396,12 @@ impl Simulator {
         };
         match self.load {
             Load::Force { .. } => {
-                let base = s.actuators[0].fiber;
-                let (fiber, x) = self.force_equilibrium(&base, 0.0, &mut s.slope, 0.0)?;
-                self.commit_force(&mut s.actuators[0], fiber, x);
+                let prev = s.actuators[0];
+                let (fiber, x, force) = self.force_equilibrium(&prev, false, &mut s.slope, 0.0)?;
+                let a = &mut s.actuators[0];
+                a.fiber = fiber;
+                a.stroke_mm = x;
+                a.force_n = force;
             }
             Load::Pair { total, bias0 } => {
                 // The driven actuator was stretched to the pre-stretch in cold
@@ -404,7 +416,7 @@ impl Simulator {
                         .settle_strain(&mut st.fiber, h.model.geometry.strain(x));
                 }
                 let (a, b) = (s.actuators[0].fiber, s.actuators[1].fiber);
-                let x = self.pair_equilibrium(&a, &b, total, x0, &mut s.slope, 0.0)?;
+                let (x, _) = self.pair_equilibrium(&a, &b, total, x0, &mut s.slope, 0.0)?;
                 self.commit_pair(&mut s, x, total);
             }
         }
@@ -416,17 +428,20 @@ impl Simulator {
         Ok(s)
     }
 
-    /// Equilibrium of the driven actuator with a force load, from the fiber
-    /// state `base` (new temperature, old phase and memory). Returns the
-    /// committed fiber state and the stroke.
+    /// Equilibrium of the driven actuator with a force load, from its
+    /// previous state `prev` at the new temperature (old phase and memory).
+    /// Returns the fiber state, the stroke and the pulling force. With
+    /// `may_hold` (when `prev` was an equilibrium), a first evaluation that
+    /// leaves the strain exactly unchanged keeps the previous equilibrium.
     #[inline]
     fn force_equilibrium(
         &self,
-        base: &FiberState,
-        sigma_guess: f64,
+        prev: &ActuatorState,
+        may_hold: bool,
         slope: &mut f64,
         time_s: f64,
-    ) -> Result<(FiberState, f64), SimError> {
+    ) -> Result<(FiberState, f64, f64), SimError> {
+        let base = &prev.fiber;
         let h = &self.hot[0];
         let fm = &h.model.fiber;
         let g = &h.model.geometry;
@@ -435,24 +450,37 @@ impl Simulator {
         let eval = |sigma: f64| {
             let mut s = *base;
             fm.settle_stress(&mut s, sigma);
-            let x = stroke_of(g, s.strain);
-            (area * g.factor(x) * sigma - load.force(x), s, x)
+            let (x, factor) = stroke_and_factor(g, s.strain);
+            let pull = area * factor * sigma.max(0.0);
+            (pull - load.force(x), s, x, pull)
         };
-        let sigma0 = sigma_guess.max(0.0);
-        let (g0, s0, x0) = eval(sigma0);
+        let sigma0 = if may_hold {
+            base.stress_mpa.max(0.0)
+        } else {
+            0.0
+        };
+        let mut s0 = *base;
+        fm.settle_stress(&mut s0, sigma0);
+        if may_hold && s0.strain == base.strain {
+            // Same stress, same strain: the stroke and the load are unchanged.
+            return Ok((s0, prev.stroke_mm, prev.force_n));
+        }
+        let (x0, factor0) = stroke_and_factor(g, s0.strain);
+        let pull0 = area * factor0 * sigma0;
+        let g0 = pull0 - load.force(x0);
         let f_tol = FORCE_TOL * (1.0 + load.force(x0));
         if g0.abs() <= f_tol {
-            return self.check_force(s0, x0, time_s);
+            return self.check_force(s0, x0, pull0, time_s);
         }
         // A Newton-like step with the slope remembered from the last step (or
         // the lower bound s*factor(x0) of dg/dsigma).
         let k = if slope.is_finite() && *slope > 0.0 {
             *slope
         } else {
-            area * g.factor(x0)
+            area * factor0
         };
         let sigma1 = (sigma0 - g0 / k).max(0.0);
-        let (g1, s1, x1) = eval(sigma1);
+        let (g1, s1, x1, p1) = eval(sigma1);
         if sigma1 != sigma0 {
             let secant = (g1 - g0) / (sigma1 - sigma0);
             if secant.is_finite() && secant > 0.0 {
@@ -460,7 +488,7 @@ impl Simulator {
             }
         }
         if g1.abs() <= f_tol {
-            return self.check_force(s1, x1, time_s);
+            return self.check_force(s1, x1, p1, time_s);
         }
         let mut lo: Option<Point> = None;
         let mut hi: Option<Point> = None;
@@ -485,9 +513,9 @@ impl Simulator {
             } else {
                 (cur_x - cur_f / (area * h.factor_min)).max(0.0)
             };
-            let (gn, sn, xn) = eval(next);
+            let (gn, sn, xn, pn) = eval(next);
             if gn.abs() <= f_tol {
-                return self.check_force(sn, xn, time_s);
+                return self.check_force(sn, xn, pn, time_s);
             }
             note(Point { x: next, f: gn }, &mut lo, &mut hi);
             (cur_x, cur_f, cur_stroke) = (next, gn, xn);
@@ -501,11 +529,11 @@ impl Simulator {
             }
         }
         let (lo, hi) = (lo.expect("bracketed"), hi.expect("bracketed"));
-        let mut last = (f64::NAN, *base, 0.0);
+        let mut last = (f64::NAN, *base, 0.0, 0.0);
         let solved = illinois(
             |sigma| {
-                let (gv, s, x) = eval(sigma);
-                last = (sigma, s, x);
+                let (gv, s, x, p) = eval(sigma);
+                last = (sigma, s, x, p);
                 Ok::<f64, SimError>(gv)
             },
             lo,
@@ -521,13 +549,13 @@ impl Simulator {
                 iterations: solved.evals,
             });
         }
-        let (s, x) = if last.0 == solved.best.x {
-            (last.1, last.2)
+        let (s, x, p) = if last.0 == solved.best.x {
+            (last.1, last.2, last.3)
         } else {
-            let (_, s, x) = eval(solved.best.x);
-            (s, x)
+            let (_, s, x, p) = eval(solved.best.x);
+            (s, x, p)
         };
-        self.check_force(s, x, time_s)
+        self.check_force(s, x, p, time_s)
     }
 
     #[inline]
@@ -535,8 +563,9 @@ impl Simulator {
         &self,
         s: FiberState,
         x: f64,
+        pull: f64,
         time_s: f64,
-    ) -> Result<(FiberState, f64), SimError> {
+    ) -> Result<(FiberState, f64, f64), SimError> {
         let h = &self.hot[0];
         if s.strain > h.max_strain || !s.strain.is_finite() {
             return Err(SimError::LoadTooLarge {
@@ -548,14 +577,7 @@ impl Simulator {
                 actuator: "actuator".into(),
             });
         }
-        Ok((s, x))
-    }
-
-    #[inline]
-    fn commit_force(&self, a: &mut ActuatorState, fiber: FiberState, x: f64) {
-        a.fiber = fiber;
-        a.stroke_mm = x;
-        a.force_n = self.hot[0].model.force_n(x, fiber.stress_mpa);
+        Ok((s, x, pull))
     }
 
     /// Equilibrium stroke of the driven actuator in the pair, from the fiber
@@ -568,9 +590,10 @@ impl Simulator {
         x_guess: f64,
         slope: &mut f64,
         time_s: f64,
-    ) -> Result<f64, SimError> {
+    ) -> Result<(f64, Option<(f64, f64)>), SimError> {
         let (ha, hb) = (&self.hot[0], &self.hot[1]);
         let (ga, gb) = (&ha.model.geometry, &hb.model.geometry);
+        let last = std::cell::Cell::new((f64::NAN, 0.0, 0.0));
         let eval = |x: f64| -> (f64, f64) {
             let sa = ha
                 .model
@@ -581,12 +604,17 @@ impl Simulator {
                     .fiber
                     .solve_stress(base_b, base_b.temperature_c, gb.strain(total - x));
             let fa = ha.model.force_n(x, sa.stress_mpa);
+            last.set((x, sa.stress_mpa, sb.stress_mpa));
             (fa - hb.model.force_n(total - x, sb.stress_mpa), fa)
         };
         let x0 = x_guess.clamp(0.0, total);
         let (h0, fa0) = eval(x0);
         let f_tol = PAIR_TOL * (1.0 + fa0.abs());
-        let done = |x: f64| self.check_pair(x, total, time_s);
+        let done = |x: f64| {
+            let (lx, sa, sb) = last.get();
+            let seed = (lx == x).then_some((sa, sb));
+            self.check_pair(x, total, time_s).map(|x| (x, seed))
+        };
         if h0.abs() <= f_tol {
             return done(x0);
         }
@@ -698,6 +726,29 @@ impl Simulator {
         Ok(x)
     }
 
+    /// The quiet-phase shortcut: if, at the new temperatures and the present
+    /// stresses, the phase model leaves every Martensite fraction exactly as
+    /// it was (held inside a hysteresis loop, or saturated), the previous
+    /// equilibrium still holds (to rounding: the solve would accept its first
+    /// evaluation there), so only the phase bookkeeping is committed.
+    /// Returns whether it applied.
+    #[inline]
+    fn hold_if_phase_unchanged(&self, s: &mut SimState, n: usize) -> bool {
+        let mut next = [s.actuators[0].fiber.phase, s.actuators[1].fiber.phase];
+        for (i, ph) in next.iter_mut().enumerate().take(n) {
+            let f = &s.actuators[i].fiber;
+            let pm = &self.hot[i].model.fiber.phase;
+            *ph = pm.advance(&f.phase, pm.generalised_c(f.temperature_c, f.stress_mpa));
+            if ph.rm != f.phase.rm {
+                return false;
+            }
+        }
+        for (i, ph) in next.into_iter().enumerate().take(n) {
+            s.actuators[i].fiber.phase = ph;
+        }
+        true
+    }
+
     /// Settles both actuators of the pair at driven stroke `x`.
     #[inline]
     fn commit_pair(&self, s: &mut SimState, x: f64, total: f64) {
@@ -763,15 +814,26 @@ impl Simulator {
                 let (x_old, f_old) = (s.actuators[0].stroke_mm, s.actuators[0].force_n);
                 match self.load {
                     Load::Force { .. } => {
-                        let base = s.actuators[0].fiber;
-                        let (fiber, x) =
-                            self.force_equilibrium(&base, base.stress_mpa, &mut s.slope, t1)?;
-                        self.commit_force(&mut s.actuators[0], fiber, x);
+                        let prev = s.actuators[0];
+                        let (fiber, x, force) =
+                            self.force_equilibrium(&prev, true, &mut s.slope, t1)?;
+                        let a = &mut s.actuators[0];
+                        a.fiber = fiber;
+                        a.stroke_mm = x;
+                        a.force_n = force;
                     }
                     Load::Pair { total, .. } => {
-                        let (a, b) = (s.actuators[0].fiber, s.actuators[1].fiber);
-                        let x = self.pair_equilibrium(&a, &b, total, x_old, &mut s.slope, t1)?;
-                        self.commit_pair(s, x, total);
+                        if !self.hold_if_phase_unchanged(s, 2) {
+                            let (a, b) = (s.actuators[0].fiber, s.actuators[1].fiber);
+                            let (x, seed) =
+                                self.pair_equilibrium(&a, &b, total, x_old, &mut s.slope, t1)?;
+                            if let Some((sa, sb)) = seed {
+                                // Seed the commit's stress solves with the converged stresses.
+                                s.actuators[0].fiber.stress_mpa = sa;
+                                s.actuators[1].fiber.stress_mpa = sb;
+                            }
+                            self.commit_pair(s, x, total);
+                        }
                     }
                 }
                 let a = &s.actuators[0];

@@ -1,0 +1,114 @@
+//! The stepping loop allocates nothing: a counting global allocator watches
+//! `Simulator::step` (and a decimated run into a pre-reserved recorder).
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use smact_sim::{Recorder, ScenarioDoc, Simulator};
+
+struct Counting;
+static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCS.fetch_add(1, Ordering::SeqCst);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+const CASES: [&str; 3] = [
+    // Dead weight, pulse train through heating and cooling.
+    r#"
+    [actuator]
+    preset = "thesis-prototype"
+    [load]
+    kind = "constant-force"
+    force_n = 3.0
+    [input]
+    kind = "pulse-train"
+    amplitude_a = 8.0
+    width_s = 0.04
+    period_s = 0.2
+    [time]
+    duration_s = 0.6
+    step_s = 1e-4
+    "#,
+    // The antagonistic pair.
+    r#"
+    [actuator]
+    preset = "thesis-prototype"
+    initial_temperature_c = 80.0
+    [load]
+    kind = "antagonist"
+    prestretch_mm = 6.0
+    [load.actuator]
+    preset = "thesis-prototype"
+    [input]
+    kind = "pulse"
+    amplitude_a = 7.8
+    width_s = 0.05
+    [time]
+    duration_s = 0.3
+    step_s = 1e-4
+    "#,
+    // A mass, a spring and a piecewise-linear current.
+    r#"
+    [actuator]
+    preset = "thesis-prototype"
+    [load]
+    kind = "spring"
+    stiffness_n_per_mm = 0.5
+    preload_n = 4.0
+    [input]
+    kind = "piecewise-linear"
+    points = [[0.0, 0.0], [0.05, 9.0], [0.1, 0.0]]
+    [dynamics]
+    mass_g = 5.0
+    damping_n_s_per_mm = 0.001
+    [time]
+    duration_s = 0.3
+    step_s = 1e-4
+    "#,
+];
+
+#[test]
+fn stepping_allocates_nothing() {
+    for text in CASES {
+        let sim = Simulator::new(&ScenarioDoc::parse(text).unwrap().scenario().unwrap()).unwrap();
+        let mut s = sim.initial_state().unwrap();
+        let before = ALLOCS.load(Ordering::SeqCst);
+        for _ in 0..sim.steps() {
+            sim.step(&mut s).unwrap();
+        }
+        let after = ALLOCS.load(Ordering::SeqCst);
+        assert_eq!(
+            after - before,
+            0,
+            "{} allocations in {} steps",
+            after - before,
+            sim.steps()
+        );
+        assert!(s.actuators[0].fiber.temperature_c > 25.0);
+
+        // A whole run allocates only up front (the recorder and the summary
+        // trace are reserved before the loop): a constant number, whatever
+        // the number of steps.
+        let count = |sim: &Simulator| {
+            let mut rec = Recorder::new(10, sim.steps());
+            let before = ALLOCS.load(Ordering::SeqCst);
+            sim.run(&mut rec).unwrap();
+            ALLOCS.load(Ordering::SeqCst) - before
+        };
+        let short = count(&sim);
+        let mut doc = ScenarioDoc::parse(text).unwrap();
+        doc.set_assignment("time.duration_s=0.6").unwrap();
+        let long = Simulator::new(&doc.scenario().unwrap()).unwrap();
+        assert_eq!(count(&long), short, "allocations grew with the run length");
+    }
+}
