@@ -146,11 +146,12 @@ fn design_sweep(
     Ok(curves)
 }
 
-/// Fig. 4.4: force at 2.5 mm against the length La (1-60 mm) for the
+/// Fig. 4.4: force at 2.5 mm against the length La (2-600 mm) for the
 /// prototype's Nn, Ns, D, beta, in Austenite and Martensite. Below the peak
 /// force two lengths meet a required force.
 pub fn fig_4_4(strain_model: StrainModel) -> Result<Chart, ActuatorError> {
-    let values: Vec<f64> = (0..=236).map(|i| 1.0 + 0.25 * i as f64).collect();
+    // Wide enough to show the peak (about 135 mm in Austenite) and both roots.
+    let values: Vec<f64> = (0..=299).map(|i| 2.0 + 2.0 * i as f64).collect();
     Ok(Chart {
         title: "Fig. 4.4: force at 2.5 mm against length (prototype Nn, Ns, D, beta)".into(),
         x_label: "length_mm".into(),

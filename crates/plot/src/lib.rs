@@ -216,6 +216,8 @@ pub struct Figure {
     pub panels: Vec<Panel>,
     /// Size in pixels of one panel (width, height).
     pub panel_size: (u32, u32),
+    /// Panels per row; 0 puts them all in one row.
+    pub columns: usize,
 }
 
 const PALETTE: [RGBColor; 8] = [
@@ -236,6 +238,7 @@ impl Figure {
             title: String::new(),
             panels: vec![panel],
             panel_size: (800, 560),
+            columns: 0,
         }
     }
 
@@ -245,15 +248,36 @@ impl Figure {
             title: title.into(),
             panels,
             panel_size: (640, 520),
+            columns: 0,
         }
+    }
+
+    /// A figure of panels in a grid of `columns` per row.
+    pub fn grid(title: impl Into<String>, panels: Vec<Panel>, columns: usize) -> Self {
+        Figure {
+            title: title.into(),
+            panels,
+            panel_size: (640, 480),
+            columns: columns.max(1),
+        }
+    }
+
+    fn layout(&self) -> (u32, u32) {
+        let n = self.panels.len().max(1);
+        let cols = if self.columns == 0 {
+            n
+        } else {
+            self.columns.min(n)
+        };
+        (n.div_ceil(cols) as u32, cols as u32)
     }
 
     /// Renders the figure; SVG text as UTF-8 bytes, or PNG bytes.
     pub fn render(&self, format: ImageFormat) -> Result<Vec<u8>, PlotError> {
         ensure_font();
-        let n = self.panels.len().max(1) as u32;
+        let (rows, cols) = self.layout();
         let title_h = if self.title.is_empty() { 0 } else { 40 };
-        let size = (self.panel_size.0 * n, self.panel_size.1 + title_h);
+        let size = (self.panel_size.0 * cols, self.panel_size.1 * rows + title_h);
         match format {
             ImageFormat::Svg => {
                 let mut text = String::new();
@@ -297,7 +321,8 @@ impl Figure {
         } else {
             root.clone()
         };
-        let areas = body.split_evenly((1, self.panels.len().max(1)));
+        let (rows, cols) = self.layout();
+        let areas = body.split_evenly((rows as usize, cols as usize));
         for (panel, area) in self.panels.iter().zip(areas.iter()) {
             let ((x0, x1), (y0, y1)) = panel
                 .data_range()

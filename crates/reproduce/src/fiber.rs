@@ -101,7 +101,7 @@ fn fig_3_2(m: &Material, f: &FiberModel) -> FigureOut {
             ("the rise during the pulse is linear within 2 % (pulse << 1/a)".into(), linear_dev < 0.02),
         ],
         data,
-        figure: Figure::row("Fig. 3.2: temperature-current relationship of SMA", vec![left, right]),
+        figure: Figure::row("Fig. 3.2: temperature-current relationship of SMA", vec![left, right]).into(),
     }
 }
 
@@ -230,7 +230,7 @@ fn fig_3_4(p: &PhaseModel) -> FigureOut {
             ("heating from point 2 follows Rma = Rm(2), Rmb = 0 (thesis rule) to 1e-6".into(), worst < 1e-6),
         ],
         data: phase_data(&pts),
-        figure: Figure::single(phase_panel("Fig. 3.4: cooling to Rm = 0.6, then heating (minor loop)", p, &pts)),
+        figure: Figure::single(phase_panel("Fig. 3.4: cooling to Rm = 0.6, then heating (minor loop)", p, &pts)).into(),
     }
 }
 
@@ -261,7 +261,7 @@ fn fig_3_5(p: &PhaseModel) -> FigureOut {
             ("cooling from point 2 follows Rma = 1 - Rm(2), Rmb = Rm(2) to 1e-6".into(), worst < 1e-6),
         ],
         data: phase_data(&pts),
-        figure: Figure::single(phase_panel("Fig. 3.5: heating to Rm = 0.4, then cooling (minor loop)", p, &pts)),
+        figure: Figure::single(phase_panel("Fig. 3.5: heating to Rm = 0.4, then cooling (minor loop)", p, &pts)).into(),
     }
 }
 
@@ -335,7 +335,7 @@ fn fig_3_6(p: &PhaseModel) -> FigureOut {
             ("no jump at any switch (|dRm| <= max(km) |dT| at every step)".into(), continuous),
         ],
         data,
-        figure: Figure::single(panel),
+        figure: Figure::single(panel).into(),
     }
 }
 
@@ -390,7 +390,7 @@ fn fig_3_9(f: &FiberModel) -> FigureOut {
         ),
         checks: vec![("the strain increases with Rm at every load".into(), monotone)],
         data,
-        figure: Figure::single(panel),
+        figure: Figure::single(panel).into(),
     }
 }
 
@@ -459,7 +459,7 @@ fn fig_3_10(f: &FiberModel) -> FigureOut {
         ),
         checks: vec![("the spring effect leaves a residual strain between 0 and 4 %".into(), residual > 0.0 && residual < 0.04)],
         data,
-        figure: Figure::single(panel),
+        figure: Figure::single(panel).into(),
     }
 }
 

@@ -11,8 +11,11 @@
 //!
 //! No I/O here: the CLI (`smact reproduce`) writes the files.
 
+mod actuator;
+mod bend;
 mod fiber;
 mod report;
+mod sim;
 
 pub use report::{html, markdown};
 
@@ -91,7 +94,43 @@ pub struct FigureOut {
     /// The figure's data.
     pub data: DataTable,
     /// The plot.
-    pub figure: Figure,
+    pub figure: Plot,
+}
+
+/// A reproduced figure's picture: a chart, or a picture drawn elsewhere (the
+/// 3D bending view).
+#[derive(Clone, Debug)]
+pub enum Plot {
+    /// A 2D chart rendered by smact-plot.
+    Chart(Figure),
+    /// A picture already rendered, in both formats.
+    Picture {
+        /// PNG bytes.
+        png: Vec<u8>,
+        /// SVG text.
+        svg: String,
+    },
+}
+
+impl Plot {
+    /// The picture in a format.
+    pub fn render(&self, format: smact_plot::ImageFormat) -> Result<Vec<u8>, ReproduceError> {
+        match self {
+            Plot::Chart(f) => f
+                .render(format)
+                .map_err(|e| ReproduceError::Other(e.to_string())),
+            Plot::Picture { png, svg } => Ok(match format {
+                smact_plot::ImageFormat::Png => png.clone(),
+                smact_plot::ImageFormat::Svg => svg.clone().into_bytes(),
+            }),
+        }
+    }
+}
+
+impl From<Figure> for Plot {
+    fn from(f: Figure) -> Self {
+        Plot::Chart(f)
+    }
 }
 
 /// How a claim's number is to be compared.
@@ -165,5 +204,8 @@ pub fn reproduce() -> Result<Reproduction, ReproduceError> {
         claims: Vec::new(),
     };
     fiber::add(&mut r)?;
+    actuator::add(&mut r)?;
+    sim::add(&mut r)?;
+    bend::add(&mut r)?;
     Ok(r)
 }

@@ -84,7 +84,10 @@ fn every_figure_check_holds() {
 fn every_thesis_figure_with_a_computed_result_is_reproduced() {
     let r = smact_reproduce::reproduce().unwrap();
     let have: Vec<&str> = r.figures.iter().map(|f| f.number.as_str()).collect();
-    for n in ["3.2", "3.4", "3.5", "3.6", "3.9", "3.10"] {
+    for n in [
+        "3.2", "3.4", "3.5", "3.6", "3.9", "3.10", "4.3", "4.4", "4.5", "4.6", "4.9", "4.10",
+        "4.11", "5.5",
+    ] {
         assert!(have.contains(&n), "Fig. {n} missing");
     }
 }
