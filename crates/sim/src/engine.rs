@@ -143,7 +143,6 @@ pub const PAIR_TOL: f64 = 1e-8;
 pub const PAIR_X_TOL: f64 = 1e-10;
 const MAX_EVALS: u32 = 200;
 
-
 /// Stroke and geometric factor `2*Nn*sin(alpha)` at fiber strain `eps`, with
 /// one square root: the segment length is `l = l0*(1+eps)`, the disk spacing
 /// `d = sqrt(l^2 - L^2)`, the stroke `d*(Ns-1) - La` and `sin(alpha) = d/l`
@@ -1002,5 +1001,27 @@ impl Simulator {
         }
         progress(self.steps, self.steps);
         Ok(tracker.finish(self, &s))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+    use smact_actuator::ActuatorSpec;
+
+    proptest! {
+        /// The one-sqrt stroke and factor agree with the actuator crate's
+        /// `stroke_for_strain` and `factor` (the definitions), for every preset.
+        #[test]
+        fn stroke_and_factor_match_the_geometry(eps in 0.0f64..0.06, preset in 0usize..5) {
+            let spec = ActuatorSpec::preset(smact_actuator::PRESET_NAMES[preset]).unwrap();
+            let g = smact_actuator::Geometry::new(&spec).unwrap();
+            let (x, f) = stroke_and_factor(&g, eps);
+            let x_ref = g.stroke_for_strain(eps).unwrap();
+            // Both are a few flops from the same lengths: rounding only.
+            prop_assert!((x - x_ref).abs() <= 1e-12 * (1.0 + x_ref.abs()));
+            prop_assert!((f - g.factor(x_ref)).abs() <= 1e-12 * f);
+        }
     }
 }
