@@ -265,3 +265,19 @@ fn a_bad_plot_extension_fails_before_running() {
         .failure()
         .stderr(predicate::str::contains("--plot"));
 }
+
+#[test]
+fn a_huge_time_series_is_refused_before_running() {
+    let ex = examples().join("constant-force-step.toml");
+    fails_naming(
+        &[
+            "simulate",
+            ex.to_str().unwrap(),
+            "--set",
+            "time.duration_s=1000",
+            "--every",
+            "1",
+        ],
+        "--every",
+    );
+}

@@ -14,6 +14,9 @@ use smact_plot::{Figure, Panel, Series};
 
 use crate::output::{OutputArgs, Report, Table, Value, emit};
 
+/// Most time-series rows one command keeps (each row holds some 25 numbers).
+const MAX_ROWS: u64 = 5_000_000;
+
 /// Arguments of `smact simulate`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -101,6 +104,19 @@ pub fn run(args: &Args) -> Result<()> {
             scenario,
             sim,
         });
+    }
+    if !args.summary_only {
+        let rows: u64 = prepared
+            .iter()
+            .map(|p| p.sim.steps() / p.sim.every() + 2)
+            .sum();
+        if rows > MAX_ROWS {
+            bail!(
+                "the time series would have {rows} rows (steps / output.every, over {} run(s)), more than \
+                 {MAX_ROWS}: raise output.every (--every N) or use --summary-only",
+                prepared.len()
+            );
+        }
     }
     let done = execute(prepared, args.quiet)?;
     let (report, figure) = build_report(&done, path, sweep_key.as_deref(), args.summary_only);
