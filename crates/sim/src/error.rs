@@ -31,9 +31,9 @@ pub enum SimError {
     /// The load needs more fiber strain than the actuator may take: it cannot
     /// hold the load.
     #[error(
-        "at t = {time_s} s the load ({load_n:.4} N, from {field}) needs a fiber strain of \
-         {strain:.4} in {actuator}, beyond its max_fiber_strain {max_strain}: the actuator \
-         cannot hold this load"
+        "at t = {time_s} s the load{} (set by {field}) needs a fiber strain of {strain:.4} in \
+         {actuator}, beyond its max_fiber_strain {max_strain}: the actuator cannot hold this load",
+        load_text(*.load_n)
     )]
     LoadTooLarge {
         /// Scenario field that sets the load.
@@ -72,6 +72,14 @@ pub enum SimError {
         /// Time, s.
         time_s: f64,
     },
+}
+
+fn load_text(load_n: f64) -> String {
+    if load_n.is_finite() {
+        format!(" of {load_n:.4} N")
+    } else {
+        String::new()
+    }
 }
 
 impl SimError {
