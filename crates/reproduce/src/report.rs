@@ -84,6 +84,13 @@ pub fn markdown(r: &Reproduction, figure_dir: &str) -> String {
         s += &claim_row(c);
         s.push('\n');
     }
+    s += "\n## Subsystem write-ups\n\n";
+    s += "- [VALIDATION-actuator.md](VALIDATION-actuator.md): the tension-actuator numbers with both strain models, \
+          the rated-current sensitivity, and the design-solver checks.\n";
+    s += "- [VALIDATION-sim.md](VALIDATION-sim.md): the time-domain simulation against Section 4.4 (lag, linear \
+          contraction, amplitude and width), and the thermal-constant finding.\n";
+    s += "- Modelling choices: [MODEL.md](MODEL.md) (fiber), [MODEL-actuator.md](MODEL-actuator.md), \
+          [MODEL-sim.md](MODEL-sim.md), [MODEL-bend.md](MODEL-bend.md).\n";
     s += "\n## Figures\n\n";
     for f in &r.figures {
         s += &format!("### Fig. {}: {}\n\n", f.number, f.caption);
