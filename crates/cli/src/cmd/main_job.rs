@@ -118,6 +118,8 @@ pub fn run(args: &Args) -> Result<()> {
     parts.push(("fiber", r, f));
     let (r, f) = super::actuator::prototype_summary().context("prototype actuator")?;
     parts.push(("prototype-force-stroke", r, f));
+    let (r, f) = super::simulate::prototype_pulse_summary().context("prototype pulse response")?;
+    parts.push(("prototype-pulse", r, f));
     let mut written = Vec::new();
     if !args.no_figures {
         std::fs::create_dir_all(&args.figures)
