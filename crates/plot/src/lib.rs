@@ -345,10 +345,17 @@ impl Figure {
                 .map_err(be)?;
             let mut any_label = false;
             for (i, s) in panel.series.iter().enumerate() {
-                let color = s
-                    .color
-                    .map(|(r, g, b)| RGBColor(r, g, b))
-                    .unwrap_or(PALETTE[i % PALETTE.len()]);
+                let n = panel.series.len();
+                // A family of more curves than the palette has colours runs
+                // from blue to red in order, so neighbours stay distinguishable.
+                let auto = if n > PALETTE.len() {
+                    let (r, g, b) =
+                        HSLColor(0.66 * (1.0 - i as f64 / (n - 1) as f64), 0.75, 0.45).rgb();
+                    RGBColor(r, g, b)
+                } else {
+                    PALETTE[i % PALETTE.len()]
+                };
+                let color = s.color.map(|(r, g, b)| RGBColor(r, g, b)).unwrap_or(auto);
                 let pts: Vec<(f64, f64)> = s
                     .points
                     .iter()
