@@ -2,36 +2,14 @@
 //! formats, and bad input (non-zero exit, a message naming the field, no
 //! output file written).
 
-use std::path::PathBuf;
+use crate::util::*;
 
-use assert_cmd::Command;
 use predicates::prelude::*;
-use serde_json::Value;
-
-fn examples() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples")
-}
-
-fn smact() -> Command {
-    Command::cargo_bin("smact").unwrap()
-}
-
-fn json_of(args: &[&str]) -> Value {
-    let out = smact()
-        .args(args)
-        .args(["--format", "json"])
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    serde_json::from_slice(&out).unwrap()
-}
 
 #[test]
 fn constant_force_example_reports_a_lag_and_a_time_series() {
     let ex = examples().join("constant-force-step.toml");
-    let j = json_of(&[
+    let j = json(&[
         "simulate",
         ex.to_str().unwrap(),
         "--set",
@@ -68,7 +46,7 @@ fn constant_force_example_reports_a_lag_and_a_time_series() {
 fn set_overrides_any_field() {
     let ex = examples().join("constant-force-step.toml");
     let lag = |amp: &str| {
-        let j = json_of(&[
+        let j = json(&[
             "simulate",
             ex.to_str().unwrap(),
             "--summary-only",
@@ -86,7 +64,7 @@ fn set_overrides_any_field() {
 #[test]
 fn width_sweep_has_one_run_per_width_and_a_constant_lag() {
     let ex = examples().join("prototype-pulse-width.toml");
-    let j = json_of(&[
+    let j = json(&[
         "simulate",
         ex.to_str().unwrap(),
         "--summary-only",
@@ -146,7 +124,7 @@ fn csv_and_plot_files_are_written() {
 
 #[test]
 fn prototype_pulse_summary_runs() {
-    let j = json_of(&["simulate", "--prototype-pulse"]);
+    let j = json(&["simulate", "--prototype-pulse"]);
     assert_eq!(
         j["tables"]["pulse_amplitude_50ms"]
             .as_array()

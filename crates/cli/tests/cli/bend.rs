@@ -1,15 +1,12 @@
 //! End-to-end tests of `smact bend`: outputs parse, carry their units, agree
 //! with closed forms, and bad input fails cleanly without writing files.
 
-use assert_cmd::Command;
+use crate::util::*;
+
 use predicates::prelude::*;
 use serde_json::Value;
 
-fn smact() -> Command {
-    Command::cargo_bin("smact").unwrap()
-}
-
-fn json(args: &[&str]) -> Value {
+fn bend_json(args: &[&str]) -> Value {
     let out = smact()
         .arg("bend")
         .args(args)
@@ -24,7 +21,7 @@ fn json(args: &[&str]) -> Value {
 
 #[test]
 fn pose_tables_follow_eq_5_4_and_the_strain_signs() {
-    let v = json(&[
+    let v = bend_json(&[
         "--preset",
         "one-pair",
         "--axis-deg",
@@ -55,7 +52,7 @@ fn pose_tables_follow_eq_5_4_and_the_strain_signs() {
 
 #[test]
 fn per_segment_and_total_agree_for_equal_disks() {
-    let a = json(&[
+    let a = bend_json(&[
         "--preset",
         "two-pair",
         "--axis-deg",
@@ -63,7 +60,7 @@ fn per_segment_and_total_agree_for_equal_disks() {
         "--angle-deg",
         "20",
     ]);
-    let b = json(&[
+    let b = bend_json(&[
         "--preset",
         "two-pair",
         "--axis-deg",
@@ -79,7 +76,7 @@ fn per_segment_and_total_agree_for_equal_disks() {
 
 #[test]
 fn sweep_starts_straight_and_reach_is_symmetric() {
-    let v = json(&[
+    let v = bend_json(&[
         "--preset",
         "three-pair",
         "--sweep",
@@ -100,7 +97,7 @@ fn sweep_starts_straight_and_reach_is_symmetric() {
         .collect();
     assert!(a1.windows(2).all(|w| w[1] < w[0]));
 
-    let v = json(&["--preset", "one-pair", "--reach", "--directions", "4"]);
+    let v = bend_json(&["--preset", "one-pair", "--reach", "--directions", "4"]);
     let rows = v["tables"]["reach"].as_array().unwrap();
     // psi = 90 and 270 bend toward A1 and B1: mirror images, equal reach.
     let at = |k: usize| rows[k]["max_total_angle_deg"].as_f64().unwrap();
@@ -122,8 +119,8 @@ fn config_file_and_print_config_round_trip() {
         .clone();
     let path = dir.path().join("two.toml");
     std::fs::write(&path, &out).unwrap();
-    let from_file = json(&[path.to_str().unwrap(), "--angle-deg", "15"]);
-    let from_preset = json(&["--preset", "two-pair", "--angle-deg", "15"]);
+    let from_file = bend_json(&[path.to_str().unwrap(), "--angle-deg", "15"]);
+    let from_preset = bend_json(&["--preset", "two-pair", "--angle-deg", "15"]);
     assert_eq!(from_file["tables"], from_preset["tables"]);
 }
 

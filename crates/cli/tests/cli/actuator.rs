@@ -2,41 +2,7 @@
 //! outputs parse and carry their keys; bad input exits non-zero with a
 //! message naming the field; no half-written output on failure.
 
-use assert_cmd::Command;
-use serde_json::Value;
-
-fn smact() -> Command {
-    Command::cargo_bin("smact").unwrap()
-}
-
-fn json(args: &[&str]) -> Value {
-    let out = smact()
-        .args(args)
-        .args(["--format", "json"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
-}
-
-fn fails_with(args: &[&str], needle: &str) {
-    let out = smact().args(args).output().unwrap();
-    assert!(!out.status.success(), "{args:?} should fail");
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        err.contains(needle),
-        "{args:?}: stderr lacks '{needle}': {err}"
-    );
-    assert!(!err.contains("panicked"), "{err}");
-}
-
-fn examples_dir() -> std::path::PathBuf {
-    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/actuators")
-}
+use crate::util::*;
 
 #[test]
 fn info_of_the_prototype_has_its_geometry() {

@@ -1,25 +1,9 @@
 //! End-to-end tests of `smact material` and `smact fiber`: the outputs parse,
 //! carry their units, agree with closed forms, and bad input fails cleanly.
 
-use assert_cmd::Command;
+use crate::util::*;
+
 use predicates::prelude::*;
-use serde_json::Value;
-
-fn smact() -> Command {
-    Command::cargo_bin("smact").unwrap()
-}
-
-fn json(args: &[&str]) -> Value {
-    let out = smact()
-        .args(args)
-        .args(["--format", "json"])
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    serde_json::from_slice(&out).unwrap()
-}
 
 #[test]
 fn phase_json_stays_in_bounds_and_starts_austenite() {

@@ -1,0 +1,8 @@
+//! End-to-end tests of the `smact` binary, in one test binary (one link, one
+//! process start-up for the harness): each module covers one command family.
+
+mod actuator;
+mod bend;
+mod fiber;
+mod simulate;
+mod util;

@@ -1,0 +1,48 @@
+//! Helpers shared by the CLI tests: run the binary, parse its JSON, expect failures.
+
+use std::path::PathBuf;
+
+use assert_cmd::Command;
+use serde_json::Value;
+
+/// The `smact` binary under test.
+pub fn smact() -> Command {
+    Command::cargo_bin("smact").unwrap()
+}
+
+/// Runs `smact ARGS --format json`, which must succeed, and parses its output.
+pub fn json(args: &[&str]) -> Value {
+    let out = smact()
+        .args(args)
+        .args(["--format", "json"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+/// Runs `smact ARGS`, which must fail without a panic and say `needle` on stderr.
+pub fn fails_with(args: &[&str], needle: &str) {
+    let out = smact().args(args).output().unwrap();
+    assert!(!out.status.success(), "{args:?} should fail");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains(needle),
+        "{args:?}: stderr lacks '{needle}': {err}"
+    );
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+/// The repository's `examples/` directory.
+pub fn examples() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples")
+}
+
+/// The example actuator files.
+pub fn examples_dir() -> PathBuf {
+    examples().join("actuators")
+}
