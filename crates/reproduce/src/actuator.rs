@@ -150,6 +150,7 @@ pub(crate) fn add(r: &mut Reproduction) -> Result<(), ReproduceError> {
         figure: Figure::single(panel(&f46)).into(),
     });
     prototype_claims(r, &p);
+    count_claims(r)?;
 
     let opts = StudyOptions::default();
     let micro = microgripper_study(&opts)?;
@@ -226,6 +227,67 @@ fn claim(
 
 const ONE_DIGIT: &str = "half a unit of the one digit stated";
 const BOUND: &str = "a bound: no tolerance";
+
+fn count_claims(r: &mut Reproduction) -> Result<(), ReproduceError> {
+    use smact::actuator::{ActuatorModel, ActuatorSpec};
+    let proto = ActuatorModel::new(&ActuatorSpec::preset("thesis-prototype")?)?;
+    let muscle = ActuatorModel::new(&ActuatorSpec::preset("muscle-100um")?)?;
+    let exact = "counting: 2 fibers per notch (Eq. 4.6)";
+    r.claims.push(claim(
+        "4.4-prototype-fibers",
+        "4.4",
+        "fibers in the prototype (6 notches)",
+        12.0,
+        "\"twelve fibers in parallel\"",
+        Relation::About,
+        proto.geometry.fibers() as f64,
+        0.0,
+        "a count",
+        exact,
+        "",
+    ));
+    r.claims.push(claim(
+        "4.5.2-muscle-fibers",
+        "4.5.2",
+        "fibers in the muscle designs (24 notches)",
+        48.0,
+        "\"24 notches (48 fibers in parallel)\"",
+        Relation::About,
+        muscle.geometry.fibers() as f64,
+        0.0,
+        "a count",
+        exact,
+        "",
+    ));
+    let spec = ActuatorSpec::preset("thesis-prototype")?;
+    r.claims.push(claim(
+        "4.4-prototype-envelope-d",
+        "4.4",
+        "prototype diameter over the fibers, mm",
+        17.0,
+        "\"fits inside a 17 mm diameter cylinder\"",
+        Relation::AtMost,
+        spec.disk_diameter_mm + 2.0 * spec.fiber_diameter_mm,
+        0.0,
+        BOUND,
+        "D = 16 mm plus a fiber on each side",
+        "",
+    ));
+    r.claims.push(claim(
+        "4.4-prototype-envelope-l",
+        "4.4",
+        "prototype length at the 2.5 mm stroke, without disk thickness, mm",
+        30.0,
+        "\"30 mm in length\"",
+        Relation::AtMost,
+        proto.overall_length_mm(2.5),
+        0.0,
+        BOUND,
+        "La = 7 x 2 mm spacing + stroke; disk thickness and end fittings not modelled",
+        "",
+    ));
+    Ok(())
+}
 
 fn prototype_claims(r: &mut Reproduction, p: &smact::actuator::figures::PrototypeNumbers) {
     let base = "prototype: 8 disks, 6 notches, La 14 mm; D = 16 mm, beta = 120 deg (chosen, not in the thesis); exact strain";

@@ -65,5 +65,37 @@ pub(crate) fn add(r: &mut Reproduction) -> Result<(), ReproduceError> {
         data,
         figure: Plot::Picture { png, svg },
     });
+    for (preset, dof, text) in [
+        (
+            Preset::OnePair,
+            2.0,
+            "\"only two degree of freedoms\" with one pair",
+        ),
+        (
+            Preset::TwoPair,
+            4.0,
+            "\"2 pairs of SMA fibers to achieve 4 degree of freedoms\"",
+        ),
+        (
+            Preset::ThreePair,
+            6.0,
+            "\"3 pairs of SMA fibers to achieve 6 degree of freedoms\"",
+        ),
+    ] {
+        let a = preset.actuator();
+        r.claims.push(crate::Claim {
+            id: format!("5.1-{}-directions", preset.name()),
+            section: "5.1".into(),
+            quantity: format!("independently heatable fibers (bending directions) of the {} preset", preset.name()),
+            thesis: dof,
+            thesis_text: text.into(),
+            relation: crate::Relation::About,
+            model: a.weave().fibers().len() as f64,
+            tolerance: 0.0,
+            tolerance_reason: "a count".into(),
+            assumptions: "the thesis's 'degrees of freedom' read as bending directions: one per fiber of a mirror pair".into(),
+            note: String::new(),
+        });
+    }
     Ok(())
 }
