@@ -15,6 +15,8 @@
 
 use std::sync::Once;
 
+use plotters::coord::ranged1d::ValueFormatter;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
 
@@ -115,6 +117,8 @@ pub struct Panel {
     pub x_range: Option<(f64, f64)>,
     /// Fixed y range; `None` fits the data.
     pub y_range: Option<(f64, f64)>,
+    /// Logarithmic y axis (non-positive values are not drawn).
+    pub log_y: bool,
 }
 
 impl Panel {
@@ -131,6 +135,7 @@ impl Panel {
             series: Vec::new(),
             x_range: None,
             y_range: None,
+            log_y: false,
         }
     }
     /// Adds a series.
@@ -143,6 +148,21 @@ impl Panel {
         self.x_range = Some((lo, hi));
         self
     }
+    /// A logarithmic y axis.
+    pub fn log_y(mut self) -> Self {
+        self.log_y = true;
+        self
+    }
+
+    fn min_positive_y(&self) -> Option<f64> {
+        self.series
+            .iter()
+            .flat_map(|s| s.points.iter())
+            .map(|p| p.1)
+            .filter(|y| y.is_finite() && *y > 0.0)
+            .min_by(|a, b| a.total_cmp(b))
+    }
+
     /// Fixes the y range.
     pub fn y_range(mut self, lo: f64, hi: f64) -> Self {
         self.y_range = Some((lo, hi));
@@ -327,72 +347,96 @@ impl Figure {
             let ((x0, x1), (y0, y1)) = panel
                 .data_range()
                 .ok_or_else(|| PlotError::Empty(panel.title.clone()))?;
-            let mut chart = ChartBuilder::on(area)
+            let mut builder = ChartBuilder::on(area);
+            builder
                 .caption(&panel.title, (FONT_NAME, 20))
                 .margin(12)
                 .x_label_area_size(44)
-                .y_label_area_size(64)
-                .build_cartesian_2d(x0..x1, y0..y1)
-                .map_err(be)?;
-            chart
-                .configure_mesh()
-                .x_desc(&panel.x_label)
-                .y_desc(&panel.y_label)
-                .label_style((FONT_NAME, 14))
-                .axis_desc_style((FONT_NAME, 16))
-                .light_line_style(RGBColor(235, 235, 235))
-                .draw()
-                .map_err(be)?;
-            let mut any_label = false;
-            for (i, s) in panel.series.iter().enumerate() {
-                let n = panel.series.len();
-                // A family of more curves than the palette has colours runs
-                // from blue to red in order, so neighbours stay distinguishable.
-                let auto = if n > PALETTE.len() {
-                    let (r, g, b) =
-                        HSLColor(0.66 * (1.0 - i as f64 / (n - 1) as f64), 0.75, 0.45).rgb();
-                    RGBColor(r, g, b)
-                } else {
-                    PALETTE[i % PALETTE.len()]
-                };
-                let color = s.color.map(|(r, g, b)| RGBColor(r, g, b)).unwrap_or(auto);
-                let pts: Vec<(f64, f64)> = s
-                    .points
-                    .iter()
-                    .copied()
-                    .filter(|(x, y)| x.is_finite() && y.is_finite())
-                    .collect();
-                let anno = match s.style {
-                    Style::Line => chart
-                        .draw_series(LineSeries::new(pts, color.stroke_width(2)))
-                        .map_err(be)?,
-                    Style::Dashed => chart
-                        .draw_series(DashedLineSeries::new(pts, 8, 5, color.stroke_width(2)))
-                        .map_err(be)?,
-                    Style::Points => chart
-                        .draw_series(pts.into_iter().map(|p| Circle::new(p, 3, color.filled())))
-                        .map_err(be)?,
-                };
-                if !s.label.is_empty() {
-                    any_label = true;
-                    anno.label(s.label.clone()).legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
-                    });
-                }
-            }
-            if any_label {
-                chart
-                    .configure_series_labels()
-                    .background_style(WHITE.mix(0.85))
-                    .border_style(BLACK)
-                    .label_font((FONT_NAME, 13))
-                    .position(SeriesLabelPosition::UpperRight)
-                    .draw()
+                .y_label_area_size(64);
+            if panel.log_y {
+                let lo = panel
+                    .min_positive_y()
+                    .ok_or_else(|| PlotError::Empty(panel.title.clone()))?;
+                let (y0, y1) = panel.y_range.unwrap_or((lo / 1.5, y1.max(lo) * 1.5));
+                let mut chart = builder
+                    .build_cartesian_2d(x0..x1, (y0..y1).log_scale())
                     .map_err(be)?;
+                fill_chart(&mut chart, panel)?;
+            } else {
+                let mut chart = builder.build_cartesian_2d(x0..x1, y0..y1).map_err(be)?;
+                fill_chart(&mut chart, panel)?;
             }
         }
         Ok(())
     }
+}
+
+/// Draws a panel's mesh, series and legend into a chart of any y axis.
+fn fill_chart<'a, DB, Y>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<RangedCoordf64, Y>>,
+    panel: &Panel,
+) -> Result<(), PlotError>
+where
+    DB: DrawingBackend + 'a,
+    Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
+{
+    let be = |e: DrawingAreaErrorKind<DB::ErrorType>| PlotError::Backend(e.to_string());
+    chart
+        .configure_mesh()
+        .x_desc(&panel.x_label)
+        .y_desc(&panel.y_label)
+        .label_style((FONT_NAME, 14))
+        .axis_desc_style((FONT_NAME, 16))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()
+        .map_err(be)?;
+    let mut any_label = false;
+    for (i, s) in panel.series.iter().enumerate() {
+        let n = panel.series.len();
+        // A family of more curves than the palette has colours runs
+        // from blue to red in order, so neighbours stay distinguishable.
+        let auto = if n > PALETTE.len() {
+            let (r, g, b) = HSLColor(0.66 * (1.0 - i as f64 / (n - 1) as f64), 0.75, 0.45).rgb();
+            RGBColor(r, g, b)
+        } else {
+            PALETTE[i % PALETTE.len()]
+        };
+        let color = s.color.map(|(r, g, b)| RGBColor(r, g, b)).unwrap_or(auto);
+        let pts: Vec<(f64, f64)> = s
+            .points
+            .iter()
+            .copied()
+            .filter(|(x, y)| x.is_finite() && y.is_finite())
+            .collect();
+        let anno = match s.style {
+            Style::Line => chart
+                .draw_series(LineSeries::new(pts, color.stroke_width(2)))
+                .map_err(be)?,
+            Style::Dashed => chart
+                .draw_series(DashedLineSeries::new(pts, 8, 5, color.stroke_width(2)))
+                .map_err(be)?,
+            Style::Points => chart
+                .draw_series(pts.into_iter().map(|p| Circle::new(p, 3, color.filled())))
+                .map_err(be)?,
+        };
+        if !s.label.is_empty() {
+            any_label = true;
+            anno.label(s.label.clone()).legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
+            });
+        }
+    }
+    if any_label {
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font((FONT_NAME, 13))
+            .position(SeriesLabelPosition::UpperRight)
+            .draw()
+            .map_err(be)?;
+    }
+    Ok(())
 }
 
 #[cfg(test)]
@@ -431,6 +475,29 @@ mod tests {
         );
         assert!(matches!(
             f.render(ImageFormat::Svg),
+            Err(PlotError::Empty(_))
+        ));
+    }
+
+    #[test]
+    fn log_axis_draws_positive_data_and_refuses_none() {
+        let ok = Figure::single(
+            Panel::new("log", "disks", "force_N")
+                .log_y()
+                .with(Series::line("f", vec![(2.0, 400.0), (20.0, 0.1)])),
+        );
+        assert!(
+            String::from_utf8(ok.render(ImageFormat::Svg).unwrap())
+                .unwrap()
+                .contains("force_N")
+        );
+        let bad = Figure::single(
+            Panel::new("log", "x", "y")
+                .log_y()
+                .with(Series::line("f", vec![(0.0, 0.0), (1.0, -1.0)])),
+        );
+        assert!(matches!(
+            bad.render(ImageFormat::Svg),
             Err(PlotError::Empty(_))
         ));
     }

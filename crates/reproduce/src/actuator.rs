@@ -125,7 +125,7 @@ pub(crate) fn add(r: &mut Reproduction) -> Result<(), ReproduceError> {
             .into(),
         checks: vec![("the curve has at least 5 integer points".into(), f45.curves.first().is_some_and(|c| c.points.len() >= 5))],
         data: data(std::slice::from_ref(&f45)),
-        figure: Figure::single(panel(&f45)).into(),
+        figure: Figure::single(panel(&f45).log_y()).into(),
     });
 
     let f46 = fig_4_6(exact)?;
