@@ -11,26 +11,41 @@ fn model(name: &str) -> ActuatorModel {
     ActuatorModel::new(&ActuatorSpec::preset(name).unwrap()).unwrap()
 }
 
-/// Relative tolerance for 10+ digit hand-calculated literals.
+/// Relative tolerance between two evaluations of the same closed form (rounding only).
 const HAND: f64 = 1e-9;
 
 #[test]
 fn prototype_force_at_2_5_mm_by_hand() {
-    // s = pi*0.05^2 = 0.007853981634 mm^2.
-    // Exact: d = 16.5/7 = 2.357142857, l = sqrt(d^2 + 192) = 14.05546, eps = l/14 - 1 = 0.003961851989,
-    //   sin(alpha) = d/l = 0.1677028; Austenite sigma = 60000 eps = 237.711 MPa,
-    //   F = 12 * 0.1677028 * 237.711 * s = 3.757173772 N.
-    //   Martensite sigma = 55784*0.001829 + 15600*(eps - 0.001829) = 135.296 MPa, F = 2.138524165 N.
-    // Eq. 4.8: eps = 2.5*(1/7)/(7*14) = 2.5/686 = 0.003644314869, sigma = 218.659 MPa,
-    //   F = (12/7) * 218.659 * s = 2.944016439 N.
+    // The closed forms written out here, independently of the crate:
+    // D = 16 mm, beta = 120 deg: chord L = 16 sin 60 = sqrt(192) mm; 7 gaps; La = 14 mm.
+    // Exact: d = (14 + 2.5)/7, l = sqrt(d^2 + 192), l0 = sqrt(4 + 192) = 14, eps = l/l0 - 1,
+    //   sin(alpha) = d/l, F = 2*Nn*sin(alpha)*sigma*s with s = pi*0.05^2 mm^2 (Eq. 4.8).
+    // Eq. 4.8 linearised: eps = x*sin(alpha0)/((Ns-1)*l0) = 2.5*(2/14)/(7*14) = 2.5/686.
+    let s_area = std::f64::consts::PI * 0.05 * 0.05;
+    let d: f64 = 16.5 / 7.0;
+    let l = (d * d + 192.0).sqrt();
+    let eps = l / 14.0 - 1.0;
+    let sin_a = d / l;
+    let f_austenite = 12.0 * sin_a * 60000.0 * eps * s_area;
+    let sigma_m = 55784.0 * 0.001829 + 15600.0 * (eps - 0.001829);
+    let f_martensite = 12.0 * sin_a * sigma_m * s_area;
+    let eps_lin = 2.5 / 686.0;
+    let f_lin = 12.0 * (2.0 / 14.0) * 60000.0 * eps_lin * s_area;
+    // By hand to 4 digits: eps = 0.003962, F_A = 3.757 N, F_M = 2.139 N, F_lin = 2.944 N.
+    assert!(
+        (f_austenite - 3.757).abs() < 5e-4
+            && (f_martensite - 2.139).abs() < 5e-4
+            && (f_lin - 2.944).abs() < 5e-4
+    );
     let m = model("thesis-prototype");
     let lin = m.with_strain_model(StrainModel::Linear);
     let (a, mt) = (Phase::Fraction(0.0), Phase::Fraction(1.0));
-    assert_relative_eq!(m.strain(2.5), 0.003961851989, max_relative = HAND);
-    assert_relative_eq!(m.force_at(2.5, &a), 3.757173772, max_relative = HAND);
-    assert_relative_eq!(m.force_at(2.5, &mt), 2.138524165, max_relative = HAND);
-    assert_relative_eq!(lin.strain(2.5), 2.5 / 686.0, max_relative = 1e-12);
-    assert_relative_eq!(lin.force_at(2.5, &a), 2.944016439, max_relative = HAND);
+    // Same formulas, different code paths: agreement to rounding.
+    assert_relative_eq!(m.strain(2.5), eps, max_relative = HAND);
+    assert_relative_eq!(m.force_at(2.5, &a), f_austenite, max_relative = HAND);
+    assert_relative_eq!(m.force_at(2.5, &mt), f_martensite, max_relative = HAND);
+    assert_relative_eq!(lin.strain(2.5), eps_lin, max_relative = 1e-12);
+    assert_relative_eq!(lin.force_at(2.5, &a), f_lin, max_relative = HAND);
     // The thesis: "about 4 N" in Austenite at 2.5 mm. Exact is 6 % under it.
     assert!((m.force_at(2.5, &a) - 4.0).abs() < 0.3);
 }
