@@ -13,7 +13,16 @@ mod output;
 ///
 /// With no command, runs the main job on the built-in thesis designs.
 #[derive(Debug, Parser)]
-#[command(name = "smact", version, about, long_about = None)]
+#[command(
+    name = "smact",
+    version,
+    about = "Simulator and design tool for shape-memory-alloy (SMA) actuators",
+    long_about = None,
+    after_help = "With no command, runs the main job (`smact run`): the thesis fiber, the \
+                  prototype actuator and its pulse response, figures in ./smact-out.\n\
+                  Units everywhere: mm, N, MPa, s, A, degC. `smact <command> --help` lists \
+                  every option with its unit and default."
+)]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,

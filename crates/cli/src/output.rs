@@ -39,12 +39,38 @@ pub struct OutputArgs {
 impl OutputArgs {
     /// Checks the options before any work is done (a bad plot extension
     /// should fail at once, not after a long simulation).
+    /// Also checks that the folders of `--out` and `--plot` exist, so that
+    /// one bad path never leaves the other output written.
     pub fn validate(&self) -> Result<()> {
         if let Some(p) = &self.plot {
             figure_format(p)?;
+            check_output_path("--plot", p)?;
+        }
+        if let Some(p) = &self.out {
+            check_output_path("--out", p)?;
         }
         Ok(())
     }
+}
+
+/// Checks, before any work, that `path`'s folder exists, so that a bad path
+/// fails at once and never after other outputs were written.
+pub fn check_output_path(flag: &str, path: &Path) -> Result<()> {
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    if !dir.is_dir() {
+        bail!(
+            "{flag} {}: folder {} does not exist",
+            path.display(),
+            dir.display()
+        );
+    }
+    if path.is_dir() {
+        bail!("{flag} {}: is a folder, give a file name", path.display());
+    }
+    Ok(())
 }
 
 /// One cell of a table.

@@ -13,7 +13,7 @@ use smact::actuator::{ActuatorModel, ActuatorSpec, Drive, StrainModel};
 use smact::fiber::Branch;
 use smact_plot::{Figure, Panel, Series};
 
-use super::common::{finite, non_negative, points, positive, within};
+use super::common::{current, non_negative, points, positive, temperature, within};
 use crate::output::{OutputArgs, Report, Table, Value, emit};
 
 /// Subcommands of `smact actuator`.
@@ -84,6 +84,37 @@ impl ActuatorSource {
     }
 }
 
+/// Largest fiber strain a stroke flag may ask for: the fiber stress-strain
+/// command's `--strain-max` bound too; NiTi wire breaks well before it.
+pub const MAX_STROKE_STRAIN: f64 = 0.2;
+
+/// A stroke flag, mm: finite, at least zero, and at most the stroke that
+/// stretches the fibers by [`MAX_STROKE_STRAIN`].
+pub fn stroke(flag: &str, x: f64, m: &ActuatorModel) -> Result<f64> {
+    let x = non_negative(flag, x)?;
+    let most = m
+        .geometry
+        .stroke_for_strain_in(m.strain_model, MAX_STROKE_STRAIN)
+        .unwrap_or(f64::INFINITY);
+    if x > most {
+        bail!(
+            "{flag} ({x} mm) must be at most {} mm: that stroke already stretches the fibers by {} %",
+            crate::output::format_num(most),
+            100.0 * MAX_STROKE_STRAIN
+        );
+    }
+    Ok(x)
+}
+
+/// Largest margin of the rated temperature above Af, degC (Af + 500 C is
+/// already beyond any NiTi's working range).
+const MAX_RATED_MARGIN_C: f64 = 500.0;
+
+/// The `--rated-margin-c` flag: `0 <= margin <= MAX_RATED_MARGIN_C`.
+pub fn rated_margin(flag: &str, v: f64) -> Result<f64> {
+    within(flag, v, 0.0, MAX_RATED_MARGIN_C)
+}
+
 /// Thermal states to evaluate in; several may be given, each adds a curve.
 #[derive(Debug, Clone, Default, clap::Args)]
 pub struct DriveArgs {
@@ -110,25 +141,25 @@ pub struct DriveArgs {
 impl DriveArgs {
     /// The drives asked for, validated; `default` when none is given.
     pub fn drives(&self, default: &[Drive]) -> Result<Vec<Drive>> {
-        non_negative("--rated-margin-c", self.rated_margin_c)?;
+        rated_margin("--rated-margin-c", self.rated_margin_c)?;
         let mut d = Vec::new();
         for &rm in &self.rm {
             within("--rm", rm, 0.0, 1.0)?;
             d.push(Drive::Fraction(rm));
         }
         for &t in &self.temperature_c {
-            finite("--temperature-c", t)?;
+            temperature("--temperature-c", t)?;
             d.push(Drive::heated_to(t));
         }
         for &t in &self.cooling_temperature_c {
-            finite("--cooling-temperature-c", t)?;
+            temperature("--cooling-temperature-c", t)?;
             d.push(Drive::Temperature {
                 celsius: t,
                 branch: Branch::Cooling,
             });
         }
         for &i in &self.current_a {
-            non_negative("--current-a", i)?;
+            current("--current-a", i)?;
             d.push(Drive::SupplyCurrent(i));
         }
         if self.rated {
@@ -165,10 +196,11 @@ impl DriveArgs {
 
 /// Arguments of `smact actuator info`.
 #[derive(Debug, Clone, clap::Args)]
+#[command(allow_negative_numbers = true)]
 pub struct InfoArgs {
     #[command(flatten)]
     pub actuator: ActuatorSource,
-    /// Stroke at which to report strain, pitch and gain, mm.
+    /// Stroke at which to report strain, pitch and gain, mm (at most 20 % fiber strain).
     #[arg(long = "stroke-mm")]
     pub stroke_mm: Option<f64>,
     /// Supply current for the current per fiber, A (default: the rated current).
@@ -192,7 +224,7 @@ pub struct ForceStrokeArgs {
     pub actuator: ActuatorSource,
     #[command(flatten)]
     pub drive: DriveArgs,
-    /// Largest stroke of the curves, mm (default: 4 % fiber strain).
+    /// Largest stroke of the curves, mm (default: 4 % fiber strain; at most 20 %).
     #[arg(long = "max-stroke-mm")]
     pub max_stroke_mm: Option<f64>,
     /// Points per curve.
@@ -214,7 +246,7 @@ pub struct RecoverArgs {
     /// Thermal state after heating (default: the rated current).
     #[command(flatten)]
     pub drive: DriveArgs,
-    /// Cold pre-stretch, mm (thesis Section 4.4: 6 mm).
+    /// Cold pre-stretch, mm (thesis Section 4.4: 6 mm; at most 20 % fiber strain).
     #[arg(long = "prestretch-mm", default_value_t = 6.0)]
     pub prestretch_mm: f64,
     /// External force held while heating, N (comma-separated for several).
@@ -306,7 +338,7 @@ fn geometry_summary(r: &mut Report, spec: &ActuatorSpec, m: &ActuatorModel) {
 /// The report and figure of `smact actuator info`.
 pub fn info(a: &InfoArgs) -> Result<(Report, Figure)> {
     let (spec, m) = a.actuator.load()?;
-    non_negative("--rated-margin-c", a.rated_margin_c)?;
+    rated_margin("--rated-margin-c", a.rated_margin_c)?;
     let n = points("--points", a.points)?;
     let g = &m.geometry;
     let mut r = Report::new(format!("Woven tension actuator: {}", spec.name));
@@ -315,7 +347,7 @@ pub fn info(a: &InfoArgs) -> Result<(Report, Figure)> {
     let rated_t = m.rated_temperature_c(a.rated_margin_c);
     let rated_i = m.rated_current_a(a.rated_margin_c)?;
     let supply = match a.current_a {
-        Some(i) => positive("--current-a", i)?,
+        Some(i) => positive("--current-a", current("--current-a", i)?)?,
         None => rated_i,
     };
     r.kv("fiber_length_mm", m.fiber_length_mm())
@@ -335,7 +367,7 @@ pub fn info(a: &InfoArgs) -> Result<(Report, Figure)> {
         .kv("mass_g", mass.total_g);
     let max_x = g.stroke_for_strain(0.04).unwrap_or(g.length_mm);
     if let Some(x) = a.stroke_mm {
-        let x = non_negative("--stroke-mm", x)?;
+        let x = stroke("--stroke-mm", x, &m)?;
         r.kv("stroke_mm", x)
             .kv("fiber_strain_at_stroke", m.strain(x))
             .kv("fiber_strain_exact_at_stroke", g.strain(x))
@@ -406,7 +438,7 @@ pub fn force_stroke(a: &ForceStrokeArgs) -> Result<(Report, Figure)> {
         .drives(&[Drive::AUSTENITE, Drive::MARTENSITE, Drive::RATED])?;
     let n = points("--points", a.points)?;
     let max_x = match a.max_stroke_mm {
-        Some(x) => positive("--max-stroke-mm", x)?,
+        Some(x) => positive("--max-stroke-mm", stroke("--max-stroke-mm", x, &m)?)?,
         None => m
             .geometry
             .stroke_for_strain_in(m.strain_model, 0.04)
@@ -485,7 +517,7 @@ pub fn recover(a: &RecoverArgs) -> Result<Report> {
         }
         d[0]
     };
-    let x0 = non_negative("--prestretch-mm", a.prestretch_mm)?;
+    let x0 = stroke("--prestretch-mm", a.prestretch_mm, &m)?;
     let ph = m.phase(&drive)?;
     let mut r = Report::new(format!(
         "Strain recovery of {} (thesis Strain_recover)",

@@ -16,7 +16,8 @@ use smact_view::{PictureFormat, ViewOptions, build_scene, gltf_json, html_page, 
 
 use super::common::{finite, positive};
 use crate::output::{
-    OutputArgs, Report, Table, Value, emit, figure_format, save_figure, write_atomic,
+    OutputArgs, Report, Table, Value, check_output_path, emit, figure_format, save_figure,
+    write_atomic,
 };
 
 /// How the angle given by `--angle-deg` is shared by the segments.
@@ -87,10 +88,10 @@ pub struct Args {
     /// Directions (psi values over a full turn) for --reach.
     #[arg(long, default_value_t = 36)]
     pub directions: usize,
-    /// Largest contraction of an active fiber (recoverable strain), e.g. 0.04.
+    /// Largest contraction of an active fiber, dimensionless strain (recoverable strain, 0.04 = 4 %).
     #[arg(long = "max-contraction", default_value_t = 0.04)]
     pub max_contraction: f64,
-    /// Largest stretch of an inactive fiber, e.g. 0.04.
+    /// Largest stretch of an inactive fiber, dimensionless strain (0.04 = 4 %).
     #[arg(long = "max-stretch", default_value_t = 0.04)]
     pub max_stretch: f64,
     /// Whether the limits apply to whole fibers or every segment.
@@ -102,7 +103,7 @@ pub struct Args {
     /// Write the pose as a self-contained 3D HTML view (opens from disk, no network).
     #[arg(long, value_name = "FILE.html")]
     pub view: Option<PathBuf>,
-    /// Animation frames from straight to theta in the HTML view.
+    /// Animation frames from straight to theta in the HTML view, 1 to 1000.
     #[arg(long, default_value_t = 31)]
     pub frames: usize,
     /// Write the pose as glTF 2.0 (for Blender or CAD).
@@ -111,6 +112,9 @@ pub struct Args {
     #[command(flatten)]
     pub out: OutputArgs,
 }
+
+/// Most animation frames of the HTML view (each frame is a full pose in the page).
+const MAX_FRAMES: usize = 1000;
 
 fn load(args: &Args) -> Result<(Actuator, BendConfig, String)> {
     match (&args.config, &args.preset) {
@@ -166,21 +170,6 @@ fn check_extension(flag: &str, path: &Path, ext: &str) -> Result<()> {
     Ok(())
 }
 
-fn check_folder(flag: &str, path: &Path) -> Result<()> {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    if !dir.is_dir() {
-        bail!(
-            "{flag} {}: folder {} does not exist",
-            path.display(),
-            dir.display()
-        );
-    }
-    Ok(())
-}
-
 /// Runs `smact bend`.
 pub fn run(args: &Args) -> Result<()> {
     // Validate every option before any work or output.
@@ -196,8 +185,11 @@ pub fn run(args: &Args) -> Result<()> {
     }
     if let Some(p) = &args.view {
         check_extension("--view", p, "html")?;
-        if args.frames == 0 {
-            bail!("--frames (0) must be at least 1");
+        if !(1..=MAX_FRAMES).contains(&args.frames) {
+            bail!(
+                "--frames ({}) must be between 1 and {MAX_FRAMES}",
+                args.frames
+            );
         }
     }
     if let Some(p) = &args.gltf {
@@ -212,7 +204,7 @@ pub fn run(args: &Args) -> Result<()> {
         ("--out", &args.out.out),
     ] {
         if let Some(p) = p {
-            check_folder(flag, p)?;
+            check_output_path(flag, p)?;
         }
     }
     let needs_pose =
@@ -545,6 +537,22 @@ fn reach(args: &Args, act: &Actuator, name: &str) -> Result<(Report, Option<Figu
         (None, AngleKind::Total) => 180.0,
         (None, AngleKind::PerSegment) => 180.0 / act.segment_count() as f64,
     };
+    // The library refuses more than 180 deg per segment; say so in the flag's terms.
+    let per_segment_cap = match args.angle_kind {
+        AngleKind::Total => cap_deg / act.segment_count() as f64,
+        AngleKind::PerSegment => cap_deg,
+    };
+    if per_segment_cap > 180.0 {
+        let most = match args.angle_kind {
+            AngleKind::Total => 180.0 * act.segment_count() as f64,
+            AngleKind::PerSegment => 180.0,
+        };
+        bail!(
+            "--reach-cap-deg ({cap_deg}) must be at most {most} deg ({} angle, {} segments, at most 180 deg each)",
+            kind_name(args.angle_kind),
+            act.segment_count()
+        );
+    }
     let cap = angle(args.angle_kind, cap_deg);
     let reaches = reachable_directions(act, args.directions, &limits, cap).context("--reach")?;
     let mut table = Table::new(
@@ -564,13 +572,20 @@ fn reach(args: &Args, act: &Actuator, name: &str) -> Result<(Report, Option<Figu
     for r in &reaches {
         let psi = r.axis_rad.to_degrees();
         let (what, fiber, strain) = match r.limited_by {
-            Limit::Contraction { fiber, strain } => {
-                ("contraction", weave.fibers()[fiber].name.clone(), strain)
-            }
+            Limit::Contraction { fiber, strain } => (
+                "contraction",
+                weave.fibers()[fiber].name.clone(),
+                Some(strain),
+            ),
             Limit::Stretch { fiber, strain } => {
-                ("stretch", weave.fibers()[fiber].name.clone(), strain)
+                ("stretch", weave.fibers()[fiber].name.clone(), Some(strain))
             }
-            Limit::Cap => ("cap", "-".to_string(), f64::NAN),
+            Limit::Cap => ("cap", "-".to_string(), None),
+        };
+        let strain = match strain {
+            Some(s) => Value::Num(s),
+            // No fiber limits the bend: there is no strain at a limit.
+            None => Value::Text("-".into()),
         };
         table.push(vec![
             psi.into(),
@@ -579,7 +594,7 @@ fn reach(args: &Args, act: &Actuator, name: &str) -> Result<(Report, Option<Figu
             r.max_total_rad.to_degrees().into(),
             what.into(),
             fiber.into(),
-            strain.into(),
+            strain,
         ]);
         pts.push((psi, r.max_total_rad.to_degrees()));
     }

@@ -59,6 +59,33 @@ pub fn finite(flag: &str, value: f64) -> Result<f64> {
     }
 }
 
+/// Largest current any flag accepts, A. A 100 um fiber is past its melting
+/// point within microseconds long before this; the bound only keeps the
+/// exact thermal solution (which squares the current) finite.
+pub const MAX_CURRENT_A: f64 = 1000.0;
+
+/// Temperatures any flag accepts, degC: absolute zero up to 2000 C (NiTi melts near 1310 C).
+pub const TEMPERATURE_RANGE_C: (f64, f64) = (-273.15, 2000.0);
+
+/// A current flag: finite, `0 <= value <= MAX_CURRENT_A`.
+pub fn current(flag: &str, value: f64) -> Result<f64> {
+    if value.is_finite() && (0.0..=MAX_CURRENT_A).contains(&value) {
+        Ok(value)
+    } else {
+        bail!("{flag} ({value}) must be a current between 0 and {MAX_CURRENT_A} A")
+    }
+}
+
+/// A temperature flag: finite, within [`TEMPERATURE_RANGE_C`].
+pub fn temperature(flag: &str, value: f64) -> Result<f64> {
+    let (lo, hi) = TEMPERATURE_RANGE_C;
+    if value.is_finite() && (lo..=hi).contains(&value) {
+        Ok(value)
+    } else {
+        bail!("{flag} ({value}) must be a temperature between {lo} and {hi} C")
+    }
+}
+
 /// A count of points for a curve: at least 2, at most 10 million.
 pub fn points(flag: &str, n: usize) -> Result<usize> {
     if (2..=10_000_000).contains(&n) {

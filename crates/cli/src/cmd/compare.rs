@@ -10,8 +10,8 @@ use smact::actuator::compare::{
 };
 use smact_plot::Figure;
 
-use super::actuator::{StrainArg, chart_table, figure_of};
-use super::common::{non_negative, positive};
+use super::actuator::{StrainArg, chart_table, figure_of, rated_margin};
+use super::common::{current, positive, within};
 use crate::output::{OutputArgs, Report, Table, Value, emit};
 
 /// Which study.
@@ -27,6 +27,7 @@ pub enum Which {
 
 /// Arguments of `smact compare`.
 #[derive(Debug, Clone, clap::Args)]
+#[command(allow_negative_numbers = true)]
 pub struct Args {
     /// Which comparison.
     #[arg(value_enum, default_value_t = Which::All)]
@@ -113,14 +114,23 @@ pub fn options(a: &Args) -> Result<StudyOptions> {
         .map_err(|e| anyhow::anyhow!("--mckibben-theta0-deg: {e}"))?;
     Ok(StudyOptions {
         strain_model: a.strain.into(),
-        rated_margin_c: non_negative("--rated-margin-c", a.rated_margin_c)?,
+        rated_margin_c: rated_margin("--rated-margin-c", a.rated_margin_c)?,
         pulse_fiber_current_a: a
             .pulse_fiber_current_a
-            .map(|i| positive("--pulse-fiber-current-a", i))
+            .map(|i| {
+                positive(
+                    "--pulse-fiber-current-a",
+                    current("--pulse-fiber-current-a", i)?,
+                )
+            })
             .transpose()?,
         solenoid,
         mckibben: mk,
-        mckibben_pressure_mpa: positive("--pressure-bar", a.pressure_bar)? * 0.1,
+        // 100 bar is far beyond any pneumatic muscle (they run at 2 to 8 bar).
+        mckibben_pressure_mpa: positive(
+            "--pressure-bar",
+            within("--pressure-bar", a.pressure_bar, 0.0, 100.0)?,
+        )? * 0.1,
     })
 }
 

@@ -3,13 +3,13 @@
 //! disk diameter or offset angle with the others held, or sweep one design
 //! variable (Fig. 4.4, 4.5) and optionally solve another at each value.
 
-use anyhow::{Result, bail};
+use anyhow::{Context, Result, bail};
 use smact::actuator::ActuatorError;
 use smact::actuator::design::{Candidate, Constraints, DesignProblem, DesignVariable, Requirement};
 use smact_plot::{Figure, Panel, Series};
 
 use super::actuator::{ActuatorSource, DriveArgs};
-use super::common::{linspace, points, positive};
+use super::common::{finite, linspace, points, positive, within};
 use crate::output::{OutputArgs, Report, Table, Value, emit};
 
 /// Arguments of `smact design`.
@@ -29,16 +29,18 @@ pub struct Args {
     /// (short: nn, ns, la, d, beta).
     #[arg(long)]
     pub solve: Option<String>,
-    /// Search range of the solved variable (default: see the docs), two numbers.
+    /// Search range of the solved variable, in its unit (mm, deg or a count). Default:
+    /// integers up to 400; length and diameter a factor of 100 either side of the base
+    /// design, cut at the envelope; offset angle 0.1 to 359.9 deg.
     #[arg(long, num_args = 2, value_names = ["LO", "HI"])]
     pub range: Option<Vec<f64>>,
     /// Sweep this variable (same names as --solve) from --from to --to.
     #[arg(long)]
     pub sweep: Option<String>,
-    /// Start of the sweep.
+    /// Start of the sweep, in the swept variable's unit (mm, deg or a count).
     #[arg(long)]
     pub from: Option<f64>,
-    /// End of the sweep.
+    /// End of the sweep, in the swept variable's unit.
     #[arg(long)]
     pub to: Option<f64>,
     /// Points of the sweep (integers are swept one by one).
@@ -47,7 +49,7 @@ pub struct Args {
     /// Thermal state in which the force is required (default: Austenite, Rm = 0).
     #[command(flatten)]
     pub drive: DriveArgs,
-    /// Largest fiber strain at the stroke (default: the actuator's max_fiber_strain).
+    /// Largest fiber strain at the stroke, dimensionless, 0 to 1 (default: the actuator's max_fiber_strain).
     #[arg(long = "max-strain")]
     pub max_strain: Option<f64>,
     /// Largest fiber stress at the stroke, MPa.
@@ -123,7 +125,10 @@ pub fn report(a: &Args) -> Result<(Report, Option<Figure>)> {
     let drive = a.drive.single()?;
     let opt_pos = |flag: &str, v: Option<f64>| v.map(|x| positive(flag, x)).transpose();
     let constraints = Constraints {
-        max_fiber_strain: opt_pos("--max-strain", a.max_strain)?,
+        max_fiber_strain: a
+            .max_strain
+            .map(|e| positive("--max-strain", within("--max-strain", e, 0.0, 1.0)?))
+            .transpose()?,
         max_stress_mpa: opt_pos("--max-stress-mpa", a.max_stress_mpa)?,
         envelope_diameter_mm: opt_pos("--envelope-diameter-mm", a.envelope_diameter_mm)?,
         envelope_length_mm: opt_pos("--envelope-length-mm", a.envelope_length_mm)?,
@@ -176,7 +181,12 @@ pub fn report(a: &Args) -> Result<(Report, Option<Figure>)> {
             let s = match p.solve(var, range) {
                 Ok(s) => s,
                 Err(e @ ActuatorError::NoSolution { .. }) => bail!("{e}"),
-                Err(e) => return Err(e.into()),
+                Err(e) => {
+                    return Err(anyhow::Error::from(e)).with_context(|| match range {
+                        Some((lo, hi)) => format!("--solve {} --range {lo} {hi}", var.key()),
+                        None => format!("--solve {}", var.key()),
+                    });
+                }
             };
             r.kv("solved", var.key())
                 .kv("range_lo", s.range.0)
@@ -211,7 +221,7 @@ pub fn report(a: &Args) -> Result<(Report, Option<Figure>)> {
         }
         (Some(var), solve) => {
             let (from, to) = match (a.from, a.to) {
-                (Some(f), Some(t)) => (f, t),
+                (Some(f), Some(t)) => (finite("--from", f)?, finite("--to", t)?),
                 _ => bail!("--sweep needs --from and --to"),
             };
             let values: Vec<f64> = if var.is_integer() {
@@ -231,7 +241,9 @@ pub fn report(a: &Args) -> Result<(Report, Option<Figure>)> {
             };
             match solve {
                 None => {
-                    let pts = p.sweep(var, &values)?;
+                    let pts = p
+                        .sweep(var, &values)
+                        .with_context(|| sweep_context(var, from, to))?;
                     let mut t = Table::new("sweep", &CANDIDATE_COLUMNS);
                     for c in &pts {
                         t.push(candidate_row(c));
@@ -253,7 +265,9 @@ pub fn report(a: &Args) -> Result<(Report, Option<Figure>)> {
                     Ok((r, Some(Figure::single(panel))))
                 }
                 Some(free) => {
-                    let rel = p.sweep_solve(var, &values, free, range)?;
+                    let rel = p
+                        .sweep_solve(var, &values, free, range)
+                        .with_context(|| sweep_context(var, from, to))?;
                     let x_col = format!("swept_{}", var.key());
                     let mut cols = vec![x_col.as_str(), "root"];
                     cols.extend(CANDIDATE_COLUMNS);
@@ -302,6 +316,10 @@ pub fn report(a: &Args) -> Result<(Report, Option<Figure>)> {
         }
         (None, None) => unreachable!("checked above"),
     }
+}
+
+fn sweep_context(var: DesignVariable, from: f64, to: f64) -> String {
+    format!("--sweep {} --from {from} --to {to}", var.key())
 }
 
 /// The force at the stroke across the solve's range, the required force,

@@ -8,8 +8,8 @@ use smact::fiber::calibrate::ThermalSample;
 use smact::fiber::{Branch, FiberModel, Material};
 use smact_plot::{Figure, Panel, Series};
 
-use super::common::{finite, linspace, load_material, non_negative, points, positive, within};
-use crate::output::{OutputArgs, Report, Table, Value, emit};
+use super::common::{current, linspace, load_material, points, positive, temperature, within};
+use crate::output::{OutputArgs, Report, Table, Value, check_output_path, emit};
 
 /// Subcommands of `smact fiber`.
 #[derive(Debug, clap::Subcommand)]
@@ -53,7 +53,7 @@ pub struct HeatArgs {
     /// Material: preset name or TOML file.
     #[arg(long, default_value = "thesis-niti")]
     pub material: String,
-    /// Pulse amplitudes in one fiber, A (comma-separated).
+    /// Pulse amplitudes in one fiber, A, 0 to 1000 (comma-separated).
     #[arg(long = "current-a", value_delimiter = ',', default_values_t = vec![0.6, 0.7, 0.8, 0.9, 1.0, 1.1])]
     pub current_a: Vec<f64>,
     /// Pulse width, ms.
@@ -86,7 +86,7 @@ pub struct PhaseArgs {
     /// Constant stress on the fiber, MPa (shifts the loop by cm*stress).
     #[arg(long = "stress-mpa", default_value_t = 0.0)]
     pub stress_mpa: f64,
-    /// Martensite fraction at the start of the path (default: on the major loop).
+    /// Martensite fraction at the start of the path, 0 to 1 (default: on the major loop).
     #[arg(long = "start-rm")]
     pub start_rm: Option<f64>,
     /// Temperature step along the path, degC.
@@ -103,17 +103,17 @@ pub struct StressStrainArgs {
     /// Material: preset name or TOML file.
     #[arg(long, default_value = "thesis-niti")]
     pub material: String,
-    /// Martensite fractions, one curve each (comma-separated).
+    /// Martensite fractions, 0 to 1, one curve each (comma-separated).
     #[arg(long, value_delimiter = ',', default_values_t = vec![0.0, 0.5, 1.0], conflicts_with = "temperature_c")]
     pub rm: Vec<f64>,
     /// Temperatures instead of fractions, degC: stress-induced Martensite is
     /// solved self-consistently on the heating branch (comma-separated).
     #[arg(long = "temperature-c", value_delimiter = ',')]
     pub temperature_c: Option<Vec<f64>>,
-    /// Largest strain of the curves.
+    /// Largest strain of the curves, dimensionless (0.06 = 6 %; at most 0.2).
     #[arg(long = "strain-max", default_value_t = 0.06)]
     pub strain_max: f64,
-    /// Unload from this strain back to zero stress and reload (spring effect, Eq. 3.15).
+    /// Unload from this strain (dimensionless, e.g. 0.04) back to zero stress (spring effect, Eq. 3.15).
     #[arg(long = "unload-from")]
     pub unload_from: Option<f64>,
     /// Points per curve.
@@ -171,6 +171,9 @@ pub fn run(cmd: &Command) -> Result<()> {
     }
 }
 
+/// Most rows of a curve table (as [`points`] allows).
+const MAX_SAMPLES: usize = 10_000_000;
+
 fn model(material: &str) -> Result<(Material, FiberModel)> {
     let m = load_material(material)?;
     let f = FiberModel::new(&m)?;
@@ -188,14 +191,21 @@ pub fn heat(a: &HeatArgs) -> Result<(Report, Figure)> {
         bail!("--current-a: give at least one current");
     }
     for &i in &a.current_a {
-        non_negative("--current-a", i)?;
+        current("--current-a", i)?;
     }
     let pulse_s = positive("--pulse-ms", a.pulse_ms)? * 1e-3;
     let duration = positive("--duration-s", a.duration_s)?;
     let dt = positive("--dt-ms", a.dt_ms)? * 1e-3;
-    let start = finite("--start-c", a.start_c.unwrap_or(m.ambient_c))?;
-    let steps = (duration / dt).round() as usize;
-    points("--duration-s / --dt-ms", steps + 1)?;
+    let start = temperature("--start-c", a.start_c.unwrap_or(m.ambient_c))?;
+    let samples = (duration / dt).round() + 1.0;
+    if !(2.0..=MAX_SAMPLES as f64).contains(&samples) {
+        bail!(
+            "--duration-s {duration} with --dt-ms {} gives {samples} samples; \
+             allowed 2 to {MAX_SAMPLES} (--duration-s must be at least --dt-ms)",
+            a.dt_ms
+        );
+    }
+    let steps = samples as usize - 1;
 
     let mut cols = vec!["time_s".to_string()];
     cols.extend(a.current_a.iter().map(|i| format!("temperature_c@{i}a")));
@@ -306,7 +316,14 @@ pub fn phase(a: &PhaseArgs) -> Result<(Report, Figure)> {
         bail!("--path-c: give at least two temperatures (start and end)");
     }
     for &t in &a.path_c {
-        within("--path-c", t, -273.15, 2000.0)?;
+        temperature("--path-c", t)?;
+    }
+    if let Some(w) = a.path_c.windows(2).find(|w| w[0] == w[1]) {
+        bail!(
+            "--path-c: consecutive turning points must differ ({} then {} C)",
+            w[0],
+            w[1]
+        );
     }
     let stress = within("--stress-mpa", a.stress_mpa, 0.0, 3000.0)?;
     let step = within("--step-c", a.step_c, 1e-4, 100.0)?;
@@ -332,11 +349,19 @@ pub fn phase(a: &PhaseArgs) -> Result<(Report, Figure)> {
         }
     };
     push(a.path_c[0], &s, &mut table);
-    let mut total = 0usize;
+    let total: f64 = a
+        .path_c
+        .windows(2)
+        .map(|w| ((w[1] - w[0]).abs() / step).ceil())
+        .sum();
+    if total + 1.0 > MAX_SAMPLES as f64 {
+        bail!(
+            "--path-c with --step-c {step} gives {} rows; at most {MAX_SAMPLES} (use a larger --step-c)",
+            total + 1.0
+        );
+    }
     for w in a.path_c.windows(2) {
         let n = ((w[1] - w[0]).abs() / step).ceil().max(1.0) as usize;
-        total += n;
-        points("--path-c / --step-c", total)?;
         for k in 1..=n {
             let t = w[0] + (w[1] - w[0]) * k as f64 / n as f64;
             s = p.advance(&s, p.generalised_c(t, stress));
@@ -409,7 +434,7 @@ pub fn stress_strain(a: &StressStrainArgs) -> Result<(Report, Figure)> {
         Some(temps) => {
             let mut out = (Vec::new(), Vec::new());
             for &t in temps {
-                within("--temperature-c", t, -273.15, 2000.0)?;
+                temperature("--temperature-c", t)?;
                 out.0.push(format!("stress_mpa@{t}c"));
                 out.1.push(
                     linspace(0.0, eps_max, n)
@@ -581,6 +606,9 @@ fn read_record(path: &std::path::Path) -> Result<Vec<ThermalSample>> {
 
 /// Fits the thermal constants to a record.
 pub fn calibrate(a: &CalibrateArgs) -> Result<(Report, Figure)> {
+    if let Some(p) = &a.write_material {
+        check_output_path("--write-material", p)?;
+    }
     let (m, f) = model(&a.material)?;
     let rec = read_record(&a.data)?;
     let fit = smact::fiber::calibrate::fit_thermal(&rec, f.thermal, a.fit_ambient)?;

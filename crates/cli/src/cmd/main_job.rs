@@ -130,27 +130,57 @@ pub fn run(args: &Args) -> Result<()> {
             written.push(path);
         }
     }
-    for (i, (_, report, _)) in parts.iter().enumerate() {
-        if args.format == Format::Table {
-            if i > 0 {
-                println!();
+    match args.format {
+        Format::Table => {
+            println!("smact: the thesis's built-in designs, computed (no input files needed)\n");
+            for (i, (_, report, _)) in parts.iter().enumerate() {
+                if i > 0 {
+                    println!();
+                }
+                // A summary: the curves are in the figures and in the commands that make them.
+                let mut short = report.clone();
+                short.tables.clear();
+                print!("{}", short.render(args.format)?);
             }
-            // A summary: the curves are in the figures and in the commands that make them.
-            let mut short = report.clone();
-            short.tables.clear();
-            print!("{}", short.render(args.format)?);
-        } else {
-            print!("{}", report.render(args.format)?);
+            println!();
+            for p in &written {
+                println!("figure: {}", p.display());
+            }
+            println!(
+                "next: `smact --help` (every command), `smact fiber heat`, `smact actuator force-stroke`, \
+                 `smact reproduce` (every thesis figure and number, see docs/VALIDATION.md)"
+            );
         }
-    }
-    if args.format == Format::Table {
-        println!();
-        for p in &written {
-            println!("figure: {}", p.display());
+        // One JSON document (three concatenated objects would not parse),
+        // keyed by part, with the figures written.
+        Format::Json => {
+            let mut o = serde_json::Map::new();
+            for (name, report, _) in &parts {
+                o.insert((*name).to_string(), report.to_json());
+            }
+            o.insert(
+                "figures".into(),
+                written
+                    .iter()
+                    .map(|p| p.display().to_string())
+                    .collect::<Vec<_>>()
+                    .into(),
+            );
+            println!(
+                "{}",
+                serde_json::to_string_pretty(&serde_json::Value::Object(o))?
+            );
         }
-        println!(
-            "more: `smact --help`, `smact reproduce` (every thesis figure and number), docs/VALIDATION.md"
-        );
+        // CSV blocks, each introduced by a `# report:` comment line.
+        Format::Csv => {
+            for (i, (name, report, _)) in parts.iter().enumerate() {
+                if i > 0 {
+                    println!();
+                }
+                println!("# report: {name}");
+                print!("{}", report.render(args.format)?);
+            }
+        }
     }
     Ok(())
 }

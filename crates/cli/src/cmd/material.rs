@@ -81,7 +81,9 @@ pub fn run(cmd: &Command) -> Result<()> {
                 ),
                 ShowFormat::Table => describe(&m)?.render(crate::output::Format::Table)?,
                 ShowFormat::Json => describe(&m)?.render(crate::output::Format::Json)?,
-                ShowFormat::Csv => describe(&m)?.render(crate::output::Format::Csv)?,
+                ShowFormat::Csv => {
+                    as_key_value_table(describe(&m)?).render(crate::output::Format::Csv)?
+                }
             };
             match &a.out {
                 Some(p) => write_atomic(p, text.as_bytes()),
@@ -91,6 +93,21 @@ pub fn run(cmd: &Command) -> Result<()> {
                 }
             }
         }
+    }
+}
+
+/// The report's summary as a two-column `key,value` table, so that the CSV
+/// holds data rows (a summary alone would only be `#` comment lines).
+fn as_key_value_table(r: Report) -> Report {
+    let mut t = Table::new("material", &["key", "value"]);
+    for (k, v) in r.summary {
+        t.push(vec![Value::Text(k), v]);
+    }
+    Report {
+        title: r.title,
+        summary: Vec::new(),
+        tables: vec![t],
+        notes: r.notes,
     }
 }
 

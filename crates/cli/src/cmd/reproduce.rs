@@ -4,11 +4,11 @@
 
 use std::path::PathBuf;
 
-use anyhow::{Context, Result};
+use anyhow::{Context, Result, bail};
 use rayon::prelude::*;
 use smact_plot::ImageFormat;
 
-use crate::output::write_atomic;
+use crate::output::{check_output_path, write_atomic};
 
 /// Arguments of `smact reproduce`.
 #[derive(Debug, clap::Args)]
@@ -24,6 +24,14 @@ pub struct Args {
 
 /// Runs `smact reproduce`.
 pub fn run(args: &Args) -> Result<()> {
+    // Check the destinations before the work, so that a bad path fails at
+    // once and never after the figures were written.
+    if args.out.exists() && !args.out.is_dir() {
+        bail!("--out {}: exists and is not a folder", args.out.display());
+    }
+    if let Some(v) = &args.validation {
+        check_output_path("--validation", v)?;
+    }
     let r = smact_reproduce::reproduce()?;
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;

@@ -249,3 +249,56 @@ fn compare_reports_both_studies_with_thesis_numbers() {
         "row 2",
     );
 }
+
+#[test]
+fn info_takes_negative_numbers_to_the_validator() {
+    // Without allow_negative_numbers clap said "unexpected argument '-1'".
+    fails_with(
+        &["actuator", "info", "--stroke-mm", "-1"],
+        "--stroke-mm (-1) must be zero or a positive number",
+    );
+}
+
+#[test]
+fn strokes_beyond_20_percent_fiber_strain_are_refused() {
+    // Prototype (D = 16 mm, beta = 120 deg, 8 disks, La = 14 mm): a contracted fiber
+    // segment is 14 mm, the chord 16 sin(60 deg) = 8 sqrt(3) (chord^2 = 192), gaps = 7.
+    // At 20 % strain l = 16.8 mm, spacing = sqrt(16.8^2 - 192) = sqrt(90.24) = 9.49947 mm,
+    // stroke = 7 * 9.49947 - 14 = 52.496 mm.
+    smact()
+        .args(["actuator", "info", "--stroke-mm", "52.4"])
+        .assert()
+        .success();
+    fails_with(
+        &["actuator", "info", "--stroke-mm", "52.6"],
+        "--stroke-mm (52.6 mm) must be at most 52.4963 mm",
+    );
+    fails_with(
+        &["actuator", "force-stroke", "--max-stroke-mm", "1e6"],
+        "stretches the fibers by 20 %",
+    );
+    fails_with(
+        &["actuator", "recover", "--prestretch-mm", "1e6"],
+        "--prestretch-mm (1000000 mm) must be at most",
+    );
+}
+
+#[test]
+fn drive_temperatures_currents_and_margins_are_bounded() {
+    fails_with(
+        &["actuator", "force-stroke", "--temperature-c", "1e9"],
+        "--temperature-c (1000000000) must be a temperature between -273.15 and 2000 C",
+    );
+    fails_with(
+        &["actuator", "force-stroke", "--cooling-temperature-c=-300"],
+        "--cooling-temperature-c (-300) must be a temperature",
+    );
+    fails_with(
+        &["actuator", "force-stroke", "--current-a", "1e300"],
+        "must be a current between 0 and 1000 A",
+    );
+    fails_with(
+        &["actuator", "info", "--rated-margin-c", "1e9"],
+        "--rated-margin-c (1000000000) must be between 0 and 500",
+    );
+}

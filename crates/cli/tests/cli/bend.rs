@@ -282,3 +282,64 @@ fn bad_input_fails_cleanly_and_writes_nothing() {
         .failure()
         .stderr(predicate::str::contains("disks.spacing_mm (-2)"));
 }
+
+#[test]
+fn reach_rows_limited_by_the_cap_have_no_nan() {
+    // one-pair reaches the 180 deg cap in some directions: no fiber limits it, so
+    // there is no strain at a limit (was NaN in the table and CSV).
+    let v = bend_json(&["--preset", "one-pair", "--reach"]);
+    let rows = v["tables"]["reach"].as_array().unwrap();
+    let capped: Vec<&Value> = rows.iter().filter(|r| r["limited_by"] == "cap").collect();
+    assert!(!capped.is_empty(), "expected capped directions: {rows:?}");
+    for r in capped {
+        assert_eq!(r["strain_at_limit"], "-", "{r}");
+    }
+    for format in ["table", "csv"] {
+        let out = smact()
+            .args([
+                "bend", "--preset", "one-pair", "--reach", "--format", format,
+            ])
+            .output()
+            .unwrap();
+        assert!(out.status.success());
+        assert!(
+            !String::from_utf8_lossy(&out.stdout).contains("NaN"),
+            "{format}"
+        );
+    }
+}
+
+#[test]
+fn frames_beyond_the_limit_are_refused() {
+    // 100 million frames ran out of time and memory before the fix.
+    fails_with(
+        &[
+            "bend",
+            "--preset",
+            "two-pair",
+            "--angle-deg",
+            "10",
+            "--view",
+            "v.html",
+            "--frames",
+            "100000000",
+        ],
+        "--frames (100000000) must be between 1 and 1000",
+    );
+}
+
+#[test]
+fn reach_cap_beyond_180_deg_per_segment_names_the_flag() {
+    // two-pair has 10 segments: a total cap of at most 10 * 180 = 1800 deg.
+    fails_with(
+        &[
+            "bend",
+            "--preset",
+            "two-pair",
+            "--reach",
+            "--reach-cap-deg",
+            "1e9",
+        ],
+        "--reach-cap-deg (1000000000) must be at most 1800 deg",
+    );
+}

@@ -176,14 +176,6 @@ fn spring_effect_residual_strain_is_reported() {
 }
 
 #[test]
-fn main_job_runs_with_no_arguments() {
-    smact()
-        .assert()
-        .success()
-        .stdout(predicate::str::contains("thesis"));
-}
-
-#[test]
 fn calibrate_recovers_the_fitted_constants_from_the_example_record() {
     // examples/fiber-thermal-record.csv was made with C = 2120, a = 2.0, ambient 25 C
     // and +-0.5 C uniform noise (see its header): the fit must land within 1 %.
@@ -222,4 +214,92 @@ fn calibrate_refuses_a_record_with_a_bad_row() {
         .assert()
         .failure()
         .stderr(predicate::str::contains("no column 'time_s'"));
+}
+
+#[test]
+fn heat_with_a_huge_current_is_refused_not_nan() {
+    // 1e300 A squared overflows the exact thermal solution to inf/NaN: refused at the edge.
+    fails_with(
+        &["fiber", "heat", "--current-a", "0.5,1e300"],
+        "must be a current between 0 and 1000 A",
+    );
+}
+
+#[test]
+fn heat_start_below_absolute_zero_is_refused() {
+    fails_with(
+        &["fiber", "heat", "--start-c=-500"],
+        "--start-c (-500) must be a temperature between -273.15 and 2000 C",
+    );
+}
+
+#[test]
+fn heat_sample_count_error_names_both_flags() {
+    fails_with(
+        &["fiber", "heat", "--duration-s", "0.5", "--dt-ms", "1e-6"],
+        "--duration-s 0.5 with --dt-ms 0.000001 gives",
+    );
+    // A duration shorter than half a sample interval gives one sample only.
+    fails_with(
+        &["fiber", "heat", "--duration-s", "0.0001", "--dt-ms", "1"],
+        "--duration-s must be at least --dt-ms",
+    );
+}
+
+#[test]
+fn phase_repeated_turning_point_is_named() {
+    fails_with(
+        &["fiber", "phase", "--path-c", "130,130,30"],
+        "--path-c: consecutive turning points must differ (130 then 130 C)",
+    );
+}
+
+#[test]
+fn plot_is_not_written_when_the_out_folder_is_missing() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("heat.svg");
+    smact()
+        .args(["fiber", "heat", "--plot"])
+        .arg(&svg)
+        .arg("--out")
+        .arg(dir.path().join("missing/heat.csv"))
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("--out"));
+    assert!(
+        !svg.exists(),
+        "the figure was written although --out failed"
+    );
+}
+
+#[test]
+fn calibrate_writes_no_material_when_the_out_folder_is_missing() {
+    let dir = tempfile::tempdir().unwrap();
+    let toml = dir.path().join("fitted.toml");
+    let data = examples().join("fiber-thermal-record.csv");
+    smact()
+        .args(["fiber", "calibrate", "--data"])
+        .arg(&data)
+        .arg("--write-material")
+        .arg(&toml)
+        .arg("--out")
+        .arg(dir.path().join("missing/fit.csv"))
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("--out"));
+    assert!(
+        !toml.exists(),
+        "--write-material was written although --out failed"
+    );
+    fails_with(
+        &[
+            "fiber",
+            "calibrate",
+            "--data",
+            data.to_str().unwrap(),
+            "--write-material",
+            "/nonexistent-smact-dir/m.toml",
+        ],
+        "--write-material /nonexistent-smact-dir/m.toml: folder /nonexistent-smact-dir does not exist",
+    );
 }

@@ -3,6 +3,11 @@
 
 mod actuator;
 mod bend;
+mod compare;
+mod design;
 mod fiber;
+mod main_job;
+mod material;
+mod reproduce;
 mod simulate;
 mod util;
