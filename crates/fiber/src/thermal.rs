@@ -114,11 +114,14 @@ impl ThermalModel {
     /// ```
     pub fn time_to_reach(&self, from_c: f64, to_c: f64, current_a: f64) -> Option<f64> {
         let t_ss = self.steady_state_c(current_a);
-        let ratio = (to_c - t_ss) / (from_c - t_ss);
         if from_c == to_c {
-            Some(0.0)
-        } else if ratio > 0.0 && ratio < 1.0 {
-            Some(-ratio.ln() / self.a)
+            return Some(0.0);
+        }
+        // The share of the way to the steady state, q = (to - from)/(T_ss - from);
+        // t = -ln(1 - q)/a, with ln_1p so a huge current (q ~ 1e-20) stays accurate.
+        let q = (to_c - from_c) / (t_ss - from_c);
+        if q > 0.0 && q < 1.0 {
+            Some(-(-q).ln_1p() / self.a)
         } else {
             None
         }

@@ -611,3 +611,14 @@ fn regression_turning_point_inside_the_elastic_range_inverts_exactly() {
     assert_relative_eq!(ss.stress_mem(eps, rm, mem), sigma, max_relative = 1e-12);
     assert_relative_eq!(ss.strain_mem(sigma, rm, mem), eps, max_relative = 1e-12);
 }
+
+#[test]
+fn regression_time_to_reach_with_a_huge_current_is_tiny_not_unreachable() {
+    // 1000 A: C i^2 = 4.18e9 C/s, so 62.5 C of heating takes about 62.5/4.18e9 = 1.5e-8 s.
+    // Computed as -ln(ratio) with ratio = 1 - 1e-8 it once rounded to "never".
+    let t = ThermalModel::from_material(&niti());
+    let dt = t.time_to_reach(25.0, 87.5, 1000.0).unwrap();
+    assert_relative_eq!(dt, 62.5 / (t.c * 1e6), max_relative = 1e-6);
+    // Cooling toward ambient works the same way.
+    assert!(t.time_to_reach(200.0, 100.0, 0.0).unwrap() > 0.0);
+}
