@@ -32,6 +32,7 @@
 use smact_actuator::{ActuatorModel, Geometry};
 use smact_fiber::FiberState;
 
+use crate::control::{Control, ControlLaw};
 use crate::error::SimError;
 use crate::input::Schedule;
 use crate::record::{ActuatorSample, RunSummary, Sample, Sink, SummaryTracker};
@@ -132,6 +133,8 @@ pub struct Simulator {
     every: u64,
     motion_threshold_mm: f64,
     settling_band: f64,
+    /// The feedback controller, when the input is one.
+    control: Option<Control>,
 }
 
 /// Force-residual tolerance of the force equilibrium, relative to the load.
@@ -316,9 +319,69 @@ impl Simulator {
             every: scenario.output.every,
             motion_threshold_mm: scenario.output.motion_threshold_mm,
             settling_band: scenario.output.settling_band,
+            control: scenario
+                .input
+                .controller()
+                .map(|c| Control::new(c, scenario.time.step_s)),
         };
-        sim.initial_state()?;
+        let s0 = sim.initial_state()?;
+        if let Some(c) = scenario.input.controller() {
+            let reach = sim.reach_mm(&s0)?;
+            let target = c.max_target_mm();
+            if target > reach {
+                return Err(SimError::invalid(
+                    "input.target_mm",
+                    target,
+                    format!(
+                        "is beyond the actuator's reach: fully transformed to Austenite against this load \
+                         it contracts at most {reach:.4} mm"
+                    ),
+                ));
+            }
+        }
         Ok(sim)
+    }
+
+    /// The most the driven actuator can contract from the state `s0` against
+    /// its load, mm: the equilibrium with its fibers fully Austenite (their
+    /// generalised temperature 40/k above the heating branch's midpoint even
+    /// at the largest stress allowed, so Rm < e^-40), the bias actuator cold.
+    pub fn reach_mm(&self, s0: &SimState) -> Result<f64, SimError> {
+        let h = &self.hot[0];
+        let ph = &h.model.fiber.phase;
+        let sigma_cap = h.model.fiber.mech.ep.max(h.model.fiber.mech.em) * h.max_strain;
+        let hot_c = ph.t0_heat_c + 40.0 / ph.k_heat + ph.cm_c_per_mpa * sigma_cap;
+        let mut s = *s0;
+        s.actuators[0].fiber.temperature_c = hot_c;
+        let stroke = match self.load {
+            Load::Force { .. } => {
+                let prev = s.actuators[0];
+                self.force_equilibrium(&prev, false, &mut s.slope, 0.0)?.1
+            }
+            Load::Pair { total, .. } => {
+                let (a, b) = (s.actuators[0].fiber, s.actuators[1].fiber);
+                let x0 = s.actuators[0].stroke_mm;
+                self.pair_equilibrium(&a, &b, total, x0, &mut s.slope, 0.0)?
+                    .0
+            }
+        };
+        Ok(s0.actuators[0].start_stroke_mm - stroke)
+    }
+
+    /// The controller's set point at `t`, mm (`None` unless the input is a controller).
+    pub fn target_mm_at(&self, t: f64) -> Option<f64> {
+        self.control.as_ref().map(|c| c.target_at(t))
+    }
+
+    /// The feedback law of the input, if it is a controller.
+    pub fn control_law(&self) -> Option<ControlLaw> {
+        self.control.as_ref().map(|c| c.law)
+    }
+
+    /// The length of the end of the run over which steady-state control
+    /// figures are taken, s (`None` unless the input is a controller).
+    pub(crate) fn control_window_s(&self) -> Option<f64> {
+        self.control.as_ref().map(|c| c.window_s)
     }
 
     /// Number of actuators (1, or 2 for an antagonistic pair).
@@ -419,11 +482,16 @@ impl Simulator {
                 self.commit_pair(&mut s, x, total);
             }
         }
-        let mut cursor = 0;
-        s.actuators[0].supply_current_a = self.schedule.current_at(&mut cursor, 0.0);
         for a in s.actuators.iter_mut() {
             a.start_stroke_mm = a.stroke_mm;
         }
+        s.actuators[0].supply_current_a = match &self.control {
+            None => {
+                let mut cursor = 0;
+                self.schedule.current_at(&mut cursor, 0.0)
+            }
+            Some(c) => self.control_decision(c, &s)?,
+        };
         Ok(s)
     }
 
@@ -767,15 +835,28 @@ impl Simulator {
     fn heat(&self, s: &mut SimState, ta: f64, tb: f64, decay: [f64; 2]) {
         let h = &self.hot[0];
         let a = &mut s.actuators[0];
-        let r = self.schedule.integrate(
-            &mut s.cursor,
-            ta,
-            tb,
-            a.fiber.temperature_c,
-            &h.model.fiber.thermal,
-            h.fiber_per_supply,
-            decay[0],
-        );
+        let r = if self.control.is_some() {
+            // Zero-order hold: the controller's current, constant over the step.
+            let i = a.supply_current_a * h.fiber_per_supply;
+            crate::input::ThermalStep {
+                temperature_c: h.model.fiber.thermal.step_with_decay(
+                    a.fiber.temperature_c,
+                    i,
+                    decay[0],
+                ),
+                i2_dt: i * i * (tb - ta),
+            }
+        } else {
+            self.schedule.integrate(
+                &mut s.cursor,
+                ta,
+                tb,
+                a.fiber.temperature_c,
+                &h.model.fiber.thermal,
+                h.fiber_per_supply,
+                decay[0],
+            )
+        };
         a.fiber.temperature_c = r.temperature_c;
         a.energy_j += h.fibers * h.resistance_ohm * r.i2_dt;
         if let Load::Pair { .. } = self.load {
@@ -799,6 +880,87 @@ impl Simulator {
         } else {
             k as f64 * self.dt
         };
+        self.advance(s, t0, t1, last)?;
+        s.time_s = t1;
+        s.step = k;
+        s.actuators[0].supply_current_a = match &self.control {
+            None => self.schedule.current_at(&mut s.cursor, t1),
+            Some(c) if k % c.sample_steps == 0 => self.control_decision(c, s)?,
+            Some(_) => s.actuators[0].supply_current_a,
+        };
+        let a = &s.actuators[0];
+        if !(a.stroke_mm.is_finite() && a.fiber.temperature_c.is_finite() && a.force_n.is_finite())
+        {
+            let (what, value) = if !a.fiber.temperature_c.is_finite() {
+                ("temperature_c", a.fiber.temperature_c)
+            } else if !a.stroke_mm.is_finite() {
+                ("stroke_mm", a.stroke_mm)
+            } else {
+                ("force_n", a.force_n)
+            };
+            return Err(SimError::NonFinite {
+                what,
+                value,
+                time_s: t1,
+            });
+        }
+        Ok(())
+    }
+
+    /// The controller's supply current for the state `s` (a sample instant).
+    /// Switching: the two-stage law on the sensor's reading. Predictive: the
+    /// same choice, stepped down (`high_a` -> `low_a` -> 0) while a copy of
+    /// the state stepped `horizon_steps` ahead under that choice contracts
+    /// past the set point at any step of the horizon.
+    fn control_decision(&self, c: &Control, s: &SimState) -> Result<f64, SimError> {
+        let a = &s.actuators[0];
+        let contraction = a.start_stroke_mm - a.stroke_mm;
+        let u = c.switching(c.target_at(s.time_s), c.measure(contraction));
+        if c.law == ControlLaw::Switching || u == 0.0 {
+            return Ok(u);
+        }
+        if !self.predicts_overshoot(c, s, u)? {
+            return Ok(u);
+        }
+        for v in c.fallbacks(u).into_iter().flatten() {
+            if v == 0.0 || !self.predicts_overshoot(c, s, v)? {
+                return Ok(v);
+            }
+        }
+        Ok(0.0)
+    }
+
+    /// Whether applying the supply current `u` now contracts the driven
+    /// actuator past the set point within the horizon, even though the
+    /// controller switches it off at the next sample: the prediction holds
+    /// `u` for one sampling period, then 0, on a copy of the state. (The
+    /// model's own contraction, not the sensor's reading: the model is the
+    /// plant.) A current whose overshoot only a later sample could cause is
+    /// left to that sample's decision, so the law is not more timid than it
+    /// needs to be.
+    fn predicts_overshoot(&self, c: &Control, s: &SimState, u: f64) -> Result<bool, SimError> {
+        let mut p = *s;
+        p.actuators[0].supply_current_a = u;
+        let start = p.actuators[0].start_stroke_mm;
+        let t0 = s.time_s;
+        for j in 1..=c.horizon_steps {
+            if j == c.sample_steps + 1 {
+                p.actuators[0].supply_current_a = 0.0;
+            }
+            let (ta, tb) = (t0 + (j - 1) as f64 * self.dt, t0 + j as f64 * self.dt);
+            self.advance(&mut p, ta, tb, false)?;
+            if start - p.actuators[0].stroke_mm > c.target_at(tb) {
+                return Ok(true);
+            }
+        }
+        Ok(false)
+    }
+
+    /// The physics of one step `[t0, t1]` (heat, then equilibrium or the
+    /// mass-damper sub-steps). `last` marks a step shorter than `dt`, whose
+    /// decays are computed rather than precomputed.
+    #[inline]
+    fn advance(&self, s: &mut SimState, t0: f64, t1: f64, last: bool) -> Result<(), SimError> {
         match self.dynamics {
             None => {
                 let decay = if last {
@@ -840,25 +1002,6 @@ impl Simulator {
                 s.work_j += 0.5 * (f_old + a.force_n) * (x_old - a.stroke_mm) * 1e-3;
             }
             Some(d) => self.step_dynamic(s, t0, t1, last, d)?,
-        }
-        s.time_s = t1;
-        s.step = k;
-        s.actuators[0].supply_current_a = self.schedule.current_at(&mut s.cursor, t1);
-        let a = &s.actuators[0];
-        if !(a.stroke_mm.is_finite() && a.fiber.temperature_c.is_finite() && a.force_n.is_finite())
-        {
-            let (what, value) = if !a.fiber.temperature_c.is_finite() {
-                ("temperature_c", a.fiber.temperature_c)
-            } else if !a.stroke_mm.is_finite() {
-                ("stroke_mm", a.stroke_mm)
-            } else {
-                ("force_n", a.force_n)
-            };
-            return Err(SimError::NonFinite {
-                what,
-                value,
-                time_s: t1,
-            });
         }
         Ok(())
     }
@@ -991,7 +1134,7 @@ impl Simulator {
         }
         for k in 1..=self.steps {
             self.step(&mut s)?;
-            tracker.observe(&s);
+            tracker.observe(self, &s);
             if sink.wants(k, self.steps) {
                 sink.record(&self.sample(&s));
             }

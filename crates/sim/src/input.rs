@@ -16,6 +16,7 @@
 use serde::{Deserialize, Serialize};
 use smact_fiber::ThermalModel;
 
+use crate::control::ControllerConfig;
 use crate::error::SimError;
 
 /// Most segments an input may compile to (a 20 kHz PWM over 10 s has 400 000).
@@ -118,6 +119,10 @@ pub enum CurrentInput {
         #[serde(default)]
         hold: bool,
     },
+    /// Closed-loop control of the driven actuator's contraction (see
+    /// [`ControllerConfig`] and `crate::control`): the current is chosen
+    /// every `sample_s` by a feedback law, not scheduled in advance.
+    Controller(ControllerConfig),
 }
 
 /// A piece of the schedule: current linear from `i0` at `t0` to `i1` at `t1`.
@@ -225,11 +230,14 @@ fn check_points(field: &str, pts: &[[f64; 2]]) -> Result<(), SimError> {
 }
 
 impl CurrentInput {
-    /// Checks every field; errors name the field as `{prefix}.{name}`.
+    /// Checks every field; errors name the field as `{prefix}.{name}`. A
+    /// controller's fields that depend on the time step (`sample_s`,
+    /// `horizon_s`) are checked by [`crate::Scenario::validate`], which knows it.
     pub fn validate(&self, prefix: &str, duration_s: f64) -> Result<(), SimError> {
         let f = |n: &str| format!("{prefix}.{n}");
         match self {
             CurrentInput::Off => {}
+            CurrentInput::Controller(_) => {}
             CurrentInput::Constant { amplitude_a } => {
                 check_current(&f("amplitude_a"), *amplitude_a)?
             }
@@ -385,11 +393,20 @@ impl CurrentInput {
         !matches!(self, CurrentInput::Table { file: Some(_), time_s, .. } if time_s.is_empty())
     }
 
+    /// The controller, if this input is one.
+    pub fn controller(&self) -> Option<&ControllerConfig> {
+        match self {
+            CurrentInput::Controller(c) => Some(c),
+            _ => None,
+        }
+    }
+
     /// The schedule of this input over a run of `duration_s` (validate first).
     pub fn schedule(&self, duration_s: f64) -> Schedule {
         let mut b = Builder::default();
         match *self {
-            CurrentInput::Off => {}
+            // No current is scheduled: the simulator asks the controller.
+            CurrentInput::Off | CurrentInput::Controller(_) => {}
             CurrentInput::Constant { amplitude_a } => b.hold_from(0.0, amplitude_a),
             CurrentInput::Step {
                 amplitude_a,

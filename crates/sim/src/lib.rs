@@ -40,6 +40,7 @@
 //! # Ok::<(), smact_sim::SimError>(())
 //! ```
 
+mod control;
 mod engine;
 mod error;
 mod input;
@@ -48,10 +49,11 @@ mod root;
 mod scenario;
 pub mod thesis;
 
+pub use control::{ControlLaw, ControllerConfig, MAX_HORIZON_STEPS, SetPoint};
 pub use engine::{ActuatorState, FORCE_TOL, PAIR_TOL, PAIR_X_TOL, SimState, Simulator};
 pub use error::SimError;
 pub use input::{CurrentInput, MAX_SEGMENTS, Schedule, Segment, ThermalStep};
-pub use record::{ActuatorSample, NullSink, Recorder, RunSummary, Sample, Sink};
+pub use record::{ActuatorSample, ControlSummary, NullSink, Recorder, RunSummary, Sample, Sink};
 pub use scenario::{
     ActuatorConfig, DynamicsConfig, LoadConfig, MAX_STEPS, OutputConfig, ResolvedActuator,
     Scenario, ScenarioDoc, SweepConfig, TimeConfig,

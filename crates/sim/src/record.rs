@@ -15,6 +15,14 @@
 //! * **energy**: electrical, `sum over fibers of R*int(i^2 dt)`, J.
 //! * **work**: `int F d(contraction)` done by the driven actuator, J;
 //!   **efficiency** = work / energy.
+//!
+//! For a controlled run ([`ControlSummary`], error = set point - contraction):
+//! * **limit cycle**: peak-to-peak contraction over the last `window_s` of the run.
+//! * **RMS error** over the whole run and over the window (trapezoid in time).
+//! * **overshoot**: the largest `contraction - set point` of the run (0 if never above).
+//! * **settling time**: from t = 0 until the error stays within `settling_band`
+//!   times the final set point (or `motion_threshold_mm` if that is 0) to the end.
+//! * **switches**: how often the supply current changed; **mean power** over the window.
 
 use serde::Serialize;
 
@@ -171,6 +179,59 @@ pub struct RunSummary {
     pub motion_threshold_mm: f64,
     /// Settling band, fraction of the peak.
     pub settling_band: f64,
+    /// Closed-loop figures, when the input is a controller.
+    pub control: Option<ControlSummary>,
+}
+
+/// Summary figures of a closed-loop run (see the module docs). Contraction
+/// and set point are those of the driven actuator, mm.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ControlSummary {
+    /// Feedback law (`switching`, `predictive`).
+    pub law: &'static str,
+    /// Length of the steady-state window at the end of the run, s.
+    pub window_s: f64,
+    /// Peak-to-peak contraction over the window (the limit-cycle amplitude), mm.
+    pub limit_cycle_pp_mm: f64,
+    /// Lowest and highest contraction over the window, mm.
+    pub window_min_mm: f64,
+    /// Highest contraction over the window, mm.
+    pub window_max_mm: f64,
+    /// RMS of the error over the whole run, mm.
+    pub rms_error_mm: f64,
+    /// RMS of the error over the window, mm.
+    pub steady_rms_error_mm: f64,
+    /// Largest contraction beyond the set point, mm (0 if never beyond).
+    pub overshoot_mm: f64,
+    /// Tolerance of the settling time, mm.
+    pub settling_tol_mm: f64,
+    /// Time from t = 0 after which the error stays within the tolerance, s
+    /// (`None` if it is outside at the end: a limit cycle larger than the tolerance).
+    pub settling_time_s: Option<f64>,
+    /// Changes of the supply current over the run.
+    pub current_switches: u64,
+    /// Changes of the supply current within the window.
+    pub window_switches: u64,
+    /// Mean electrical power over the window, W.
+    pub window_power_w: f64,
+}
+
+/// Streams the closed-loop figures (every step, no allocation).
+struct ControlTracker {
+    window_start: f64,
+    window_s: f64,
+    prev_e2: f64,
+    sum_e2: f64,
+    window_e2: f64,
+    window_min: f64,
+    window_max: f64,
+    overshoot: f64,
+    settling_tol: f64,
+    inside_since: Option<f64>,
+    switches: u64,
+    window_switches: u64,
+    prev_current: f64,
+    window_energy0: f64,
 }
 
 /// Streams the summary figures during a run. The lag and the peak are
@@ -189,6 +250,7 @@ pub(crate) struct SummaryTracker {
     min_rm: f64,
     stride: u64,
     trace: Vec<(f64, f64)>,
+    control: Option<ControlTracker>,
 }
 
 const TRACE_POINTS: u64 = 200_000;
@@ -200,8 +262,39 @@ impl SummaryTracker {
         let mut trace = Vec::with_capacity((sim.steps() / stride + 2) as usize);
         trace.push((s.time_s, 0.0));
         let a = &s.actuators[0];
+        let control = sim.control_window_s().map(|w| {
+            let e = sim.target_mm_at(s.time_s).unwrap_or(0.0);
+            let final_target = sim.target_mm_at(sim.duration_s()).unwrap_or(0.0);
+            let settling_tol = if final_target > 0.0 {
+                band * final_target
+            } else {
+                threshold
+            };
+            ControlTracker {
+                window_start: (sim.duration_s() - w).max(0.0),
+                window_s: w.min(sim.duration_s()),
+                prev_e2: e * e,
+                sum_e2: 0.0,
+                window_e2: 0.0,
+                window_min: f64::INFINITY,
+                window_max: f64::NEG_INFINITY,
+                overshoot: 0.0,
+                settling_tol,
+                inside_since: (e.abs() <= settling_tol).then_some(s.time_s),
+                switches: 0,
+                window_switches: 0,
+                prev_current: a.supply_current_a,
+                window_energy0: a.energy_j,
+            }
+        });
+        let t_on = match control {
+            // A controller's current is not known in advance: on from the
+            // first sample that turns it on.
+            Some(_) => (a.supply_current_a != 0.0).then_some(s.time_s),
+            None => sim.schedule().first_on_s(),
+        };
         SummaryTracker {
-            t_on: sim.schedule().first_on_s(),
+            t_on,
             threshold,
             band,
             start: a.start_stroke_mm,
@@ -212,11 +305,12 @@ impl SummaryTracker {
             min_rm: a.fiber.rm(),
             stride,
             trace,
+            control,
         }
     }
 
     #[inline]
-    pub(crate) fn observe(&mut self, s: &SimState) {
+    pub(crate) fn observe(&mut self, sim: &Simulator, s: &SimState) {
         let a = &s.actuators[0];
         let c = self.start - a.stroke_mm;
         let t = s.time_s;
@@ -237,6 +331,14 @@ impl SummaryTracker {
         self.min_rm = self.min_rm.min(a.fiber.rm());
         if s.step % self.stride == 0 && self.trace.len() < self.trace.capacity() {
             self.trace.push((t, c));
+        }
+        if let Some(k) = &mut self.control {
+            let i = a.supply_current_a;
+            if self.t_on.is_none() && i != 0.0 {
+                self.t_on = Some(t);
+            }
+            let target = sim.target_mm_at(t).unwrap_or(0.0);
+            k.observe(target, t, self.prev.0, c, i, a.energy_j);
         }
         self.prev = (t, c);
     }
@@ -299,6 +401,10 @@ impl SummaryTracker {
         } else {
             None
         };
+        let control = self.control.map(|k| {
+            let law = sim.control_law().map_or("", |l| l.name());
+            k.finish(law, s.time_s, s.actuators[0].energy_j)
+        });
         let energy: f64 = s.actuators[..sim.actuator_count()]
             .iter()
             .map(|a| a.energy_j)
@@ -325,6 +431,70 @@ impl SummaryTracker {
             },
             motion_threshold_mm: self.threshold,
             settling_band: self.band,
+            control,
+        }
+    }
+}
+
+impl ControlTracker {
+    /// One step ending at `t` (the previous ended at `t_prev`) with
+    /// contraction `c`, the current `i` held from `t` on, and the driven
+    /// actuator's energy so far.
+    #[inline]
+    #[allow(clippy::too_many_arguments)] // plain scalars, once per step
+    fn observe(&mut self, target: f64, t: f64, t_prev: f64, c: f64, i: f64, energy_j: f64) {
+        let e = target - c;
+        let e2 = e * e;
+        let dt = t - t_prev;
+        let area = 0.5 * (self.prev_e2 + e2) * dt;
+        self.sum_e2 += area;
+        let in_window = t > self.window_start;
+        if in_window {
+            // The part of the step inside the window (the first may straddle it).
+            let inside = ((t - self.window_start) / dt).min(1.0);
+            self.window_e2 += area * inside;
+            self.window_min = self.window_min.min(c);
+            self.window_max = self.window_max.max(c);
+        } else {
+            self.window_energy0 = energy_j;
+        }
+        self.prev_e2 = e2;
+        self.overshoot = self.overshoot.max(-e);
+        if i != self.prev_current {
+            self.switches += 1;
+            if in_window {
+                self.window_switches += 1;
+            }
+            self.prev_current = i;
+        }
+        self.inside_since = if e.abs() <= self.settling_tol {
+            self.inside_since.or(Some(t))
+        } else {
+            None
+        };
+    }
+
+    fn finish(self, law: &'static str, duration_s: f64, energy_j: f64) -> ControlSummary {
+        let span = self.window_s.max(f64::MIN_POSITIVE);
+        let (lo, hi) = if self.window_min <= self.window_max {
+            (self.window_min, self.window_max)
+        } else {
+            (f64::NAN, f64::NAN)
+        };
+        ControlSummary {
+            law,
+            window_s: self.window_s,
+            limit_cycle_pp_mm: hi - lo,
+            window_min_mm: lo,
+            window_max_mm: hi,
+            rms_error_mm: (self.sum_e2 / duration_s.max(f64::MIN_POSITIVE)).sqrt(),
+            steady_rms_error_mm: (self.window_e2 / span).sqrt(),
+            overshoot_mm: self.overshoot,
+            settling_tol_mm: self.settling_tol,
+            settling_time_s: self.inside_since,
+            current_switches: self.switches,
+            window_switches: self.window_switches,
+            window_power_w: (energy_j - self.window_energy0) / span,
         }
     }
 }

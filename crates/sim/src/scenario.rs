@@ -533,6 +533,9 @@ impl Scenario {
             )?;
         }
         self.input.validate("input", t.duration_s)?;
+        if let Some(c) = self.input.controller() {
+            c.validate("input", t.step_s, t.duration_s)?;
+        }
         if let Some(s) = &self.sweep {
             s.values()?;
         }
@@ -643,7 +646,14 @@ impl ScenarioDoc {
                 .try_into()
                 .map_err(|e: toml::de::Error| {
                     let msg = e.message().to_string();
-                    let path = unknown_field_path(&self.table, &msg);
+                    if msg.contains("untagged enum SetPoint") {
+                        return SimError::Parse(format!(
+                            "input.target_mm must be a contraction in mm (1.0) or a schedule \
+                             [[time_s, target_mm], ...] ({msg})"
+                        ));
+                    }
+                    let path = unknown_field_path(&self.table, &msg)
+                        .or_else(|| unknown_variant_path(&self.table, &msg));
                     SimError::Parse(match path {
                         Some(p) => format!("{msg} (at `{p}`)"),
                         None => msg,
@@ -682,6 +692,33 @@ impl ScenarioDoc {
             out.push((Some(v), s));
         }
         Ok(out)
+    }
+}
+
+/// The dotted path of the key whose text value a serde "unknown variant `x`"
+/// message is about (`input.law` for `law = "pid"`).
+fn unknown_variant_path(table: &toml::Table, msg: &str) -> Option<String> {
+    let name = msg.strip_prefix("unknown variant `")?.split('`').next()?;
+    fn walk(t: &toml::Table, name: &str, prefix: &str, out: &mut Vec<String>) {
+        for (k, v) in t {
+            let path = if prefix.is_empty() {
+                k.clone()
+            } else {
+                format!("{prefix}.{k}")
+            };
+            match v {
+                toml::Value::String(s) if s == name => out.push(path),
+                toml::Value::Table(inner) => walk(inner, name, &path, out),
+                _ => {}
+            }
+        }
+    }
+    let mut found = Vec::new();
+    walk(table, name, "", &mut found);
+    if found.is_empty() {
+        None
+    } else {
+        Some(found.join("` or `"))
     }
 }
 

@@ -22,7 +22,7 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-const CASES: [&str; 3] = [
+const CASES: [&str; 5] = [
     // Dead weight, pulse train through heating and cooling.
     r#"
     [actuator]
@@ -71,6 +71,55 @@ const CASES: [&str; 3] = [
     [dynamics]
     mass_g = 5.0
     damping_n_s_per_mm = 0.001
+    [time]
+    duration_s = 0.3
+    step_s = 1e-4
+    "#,
+    // Closed loop, predictive: every sample steps copies of the state ahead.
+    r#"
+    [actuator]
+    preset = "thesis-prototype"
+    initial_temperature_c = 80.0
+    [load]
+    kind = "antagonist"
+    prestretch_mm = 6.0
+    [load.actuator]
+    preset = "thesis-prototype"
+    [input]
+    kind = "controller"
+    law = "predictive"
+    target_mm = [[0.0, 0.5], [0.15, 1.0]]
+    high_a = 7.8
+    low_a = 1.0
+    band_mm = 0.005
+    sample_s = 5e-3
+    horizon_s = 1e-2
+    resolution_mm = 0.001
+    window_s = 0.1
+    [time]
+    duration_s = 0.3
+    step_s = 1e-4
+    "#,
+    // Closed loop, switching, with a mass (sub-stepped dynamics).
+    r#"
+    [actuator]
+    preset = "thesis-prototype"
+    initial_temperature_c = 80.0
+    [load]
+    kind = "antagonist"
+    prestretch_mm = 6.0
+    [load.actuator]
+    preset = "thesis-prototype"
+    [dynamics]
+    mass_g = 7.0
+    damping_n_s_per_mm = 0.0005
+    [input]
+    kind = "controller"
+    target_mm = 1.0
+    high_a = 7.8
+    low_a = 1.0
+    sample_s = 1e-3
+    window_s = 0.1
     [time]
     duration_s = 0.3
     step_s = 1e-4

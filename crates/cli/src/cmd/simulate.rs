@@ -246,6 +246,35 @@ fn summary_pairs(s: &RunSummary) -> Vec<(&'static str, Value)> {
     ]
 }
 
+/// The closed-loop figures of a controlled run (empty otherwise).
+fn control_pairs(s: &RunSummary) -> Vec<(&'static str, Value)> {
+    let Some(c) = &s.control else {
+        return Vec::new();
+    };
+    vec![
+        ("control_law", c.law.into()),
+        ("control_window_s", c.window_s.into()),
+        ("limit_cycle_pp_mm", c.limit_cycle_pp_mm.into()),
+        ("window_min_contraction_mm", c.window_min_mm.into()),
+        ("window_max_contraction_mm", c.window_max_mm.into()),
+        ("rms_error_mm", c.rms_error_mm.into()),
+        ("steady_rms_error_mm", c.steady_rms_error_mm.into()),
+        ("overshoot_mm", c.overshoot_mm.into()),
+        ("control_settling_tol_mm", c.settling_tol_mm.into()),
+        ("control_settling_time_s", opt(c.settling_time_s)),
+        ("current_switches", (c.current_switches as i64).into()),
+        ("window_current_switches", (c.window_switches as i64).into()),
+        ("window_power_w", c.window_power_w.into()),
+    ]
+}
+
+/// All summary figures of a run: the open-loop ones, then the closed-loop ones.
+fn all_pairs(s: &RunSummary) -> Vec<(&'static str, Value)> {
+    let mut v = summary_pairs(s);
+    v.extend(control_pairs(s));
+    v
+}
+
 fn series_table(d: &Done, with_value: Option<(&str, f64)>) -> Table {
     let n = d.sim.actuator_count();
     let dynamic = d.scenario.dynamics.is_some();
@@ -254,6 +283,10 @@ fn series_table(d: &Done, with_value: Option<(&str, f64)>) -> Table {
         cols.push(key.to_string());
     }
     cols.push("time_s".into());
+    let controlled = d.sim.target_mm_at(0.0).is_some();
+    if controlled {
+        cols.push("target_mm".into());
+    }
     for (i, prefix) in ["", "bias_"].iter().enumerate().take(n) {
         if i == 0 {
             cols.extend(["supply_current_a", "fiber_current_a"].map(String::from));
@@ -283,6 +316,9 @@ fn series_table(d: &Done, with_value: Option<(&str, f64)>) -> Table {
             row.push(v);
         }
         row.push(s.time_s);
+        if let Some(target) = d.sim.target_mm_at(s.time_s) {
+            row.push(target);
+        }
         for (i, a) in s.actuators().iter().enumerate() {
             if i == 0 {
                 row.extend([a.supply_current_a, a.fiber_current_a]);
@@ -335,7 +371,7 @@ fn build_report(
         .kv("substeps", first.sim.substeps() as i64);
     match sweep_key {
         None => {
-            for (k, v) in summary_pairs(&first.summary) {
+            for (k, v) in all_pairs(&first.summary) {
                 r.kv(k, v);
             }
             if !summary_only {
@@ -346,16 +382,12 @@ fn build_report(
             let leaf = sweep_column(key);
             r.kv("sweep_key", key).kv("runs", done.len() as i64);
             let mut cols = vec![leaf.clone()];
-            cols.extend(
-                summary_pairs(&first.summary)
-                    .iter()
-                    .map(|(k, _)| k.to_string()),
-            );
+            cols.extend(all_pairs(&first.summary).iter().map(|(k, _)| k.to_string()));
             let refs: Vec<&str> = cols.iter().map(String::as_str).collect();
             let mut t = Table::new("runs", &refs);
             for d in done {
                 let mut row = vec![opt(d.value)];
-                row.extend(summary_pairs(&d.summary).into_iter().map(|(_, v)| v));
+                row.extend(all_pairs(&d.summary).into_iter().map(|(_, v)| v));
                 t.push(row);
             }
             r.tables.push(t);
@@ -378,6 +410,14 @@ fn build_report(
          rise = 10-90 % of the peak; settling = within {} % of the final value",
         band * 100.0
     ));
+    if let Some(law) = first.sim.control_law() {
+        r.note(format!(
+            "closed loop ({} law): error = target_mm - contraction; limit_cycle_pp_mm = peak-to-peak contraction over \
+             the last control_window_s; overshoot = largest contraction beyond the set point; control settling = \
+             error within control_settling_tol_mm to the end (NaN: never settles)",
+            law.name()
+        ));
+    }
     if first.sim.actuator_count() == 2 {
         r.note("antagonistic pair: columns without prefix are the driven actuator, bias_* the bias actuator; strokes sum to a constant");
     }
@@ -408,6 +448,19 @@ fn figure(done: &[Done], name: &str, key: &str) -> Figure {
             label.clone(),
             pts(|s| s.actuators[0].contraction_mm),
         ));
+        if d.sim.target_mm_at(0.0).is_some() {
+            let target = d
+                .samples
+                .iter()
+                .map(|s| (s.time_s, d.sim.target_mm_at(s.time_s).unwrap_or(f64::NAN)))
+                .collect();
+            let tl = if many {
+                format!("set point, {label}")
+            } else {
+                "set point".to_string()
+            };
+            contraction = contraction.with(Series::line(tl, target));
+        }
         temperature = temperature.with(Series::line(
             label.clone(),
             pts(|s| s.actuators[0].temperature_c),

@@ -1,0 +1,453 @@
+//! Closed-loop position control of the driven actuator: the thesis's future
+//! work (Chapter 6). Grant controlled the prototype with a two-stage
+//! switching feedback law that switches on the sign of the error, so "limit
+//! cycles always exist"; the thesis proposes to "use a well calibrated
+//! dynamic model to predict the output of the system a few time steps in
+//! advance" and switch before an overshoot happens.
+//!
+//! A controller is a current input (`[input] kind = "controller"`): every
+//! `sample_s` it reads the driven actuator's contraction (a position sensor
+//! with an optional quantisation `resolution_mm`), compares it with the set
+//! point and holds the chosen supply current until the next sample
+//! (zero-order hold). Laws, with the error `e = target - measured`:
+//!
+//! * **switching** (two-stage): `high_a` while `e > band_mm`, `low_a` (the
+//!   holding current) while `0 < e <= band_mm`, 0 once the target is reached
+//!   or passed (`e <= 0`). A set point of 0 (or less) means off.
+//! * **predictive**: the switching law's choice, checked against a
+//!   prediction. The simulator copies its plain `Copy` state, sets the
+//!   candidate current and steps the copy `horizon_s` ahead with its own
+//!   model; if the predicted contraction exceeds the set point at any step
+//!   of the horizon, the next lower current (`high_a` -> `low_a` -> 0) is
+//!   tried, so the current is switched down before the error changes sign.
+//!
+//! The configuration here is plain data ([`ControllerConfig`]); the
+//! stepping (and the prediction) lives in [`crate::Simulator`].
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::SimError;
+
+/// A set point: a constant contraction, or a schedule of `[time_s, target_mm]`
+/// points (linear between points, or steps with `target_hold = true`; the
+/// first value holds before the first point, the last after the last).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum SetPoint {
+    /// One contraction for the whole run, mm.
+    Constant(f64),
+    /// Points `[time_s, target_mm]`, times strictly increasing.
+    Schedule(Vec<[f64; 2]>),
+}
+
+/// Which feedback law the controller uses.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ControlLaw {
+    /// Two-stage switching on the error (Grant's law): limit cycles.
+    #[default]
+    Switching,
+    /// Switching, but switched down early when the model predicts an overshoot
+    /// within `horizon_s`.
+    Predictive,
+}
+
+impl ControlLaw {
+    /// The TOML name of the law.
+    pub fn name(&self) -> &'static str {
+        match self {
+            ControlLaw::Switching => "switching",
+            ControlLaw::Predictive => "predictive",
+        }
+    }
+}
+
+/// A feedback controller of the driven actuator's contraction (the TOML
+/// fields of `[input] kind = "controller"`). Contraction is the shortening
+/// of the driven actuator since t = 0, mm.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControllerConfig {
+    /// Set point of the contraction, mm: a number, or `[[time_s, target_mm], ...]`.
+    /// Required. Must lie within the actuator's reach against its load (the
+    /// contraction when fully Austenite), checked when the simulator is built.
+    pub target_mm: SetPoint,
+    /// Hold each scheduled set point until the next time (steps) instead of
+    /// interpolating linearly (default false).
+    #[serde(default)]
+    pub target_hold: bool,
+    /// Feedback law, `"switching"` or `"predictive"` (default `"switching"`).
+    #[serde(default)]
+    pub law: ControlLaw,
+    /// Supply current while the error exceeds `band_mm`, A. Required.
+    pub high_a: f64,
+    /// Holding supply current while `0 < error <= band_mm`, A (default 0; at most `high_a`).
+    #[serde(default)]
+    pub low_a: f64,
+    /// Error band of the holding current, mm (default 0.05).
+    #[serde(default = "default_band_mm")]
+    pub band_mm: f64,
+    /// Sampling period of the controller, s (default 0.001): a whole number
+    /// of `time.step_s`; the current is held between samples.
+    #[serde(default = "default_sample_s")]
+    pub sample_s: f64,
+    /// Prediction horizon of the predictive law, s (default 0.01): at least
+    /// one `time.step_s`, rounded up to whole steps; ignored by `switching`.
+    #[serde(default = "default_horizon_s")]
+    pub horizon_s: f64,
+    /// Quantisation of the position sensor, mm (default 0: exact). The
+    /// measured contraction is rounded to the nearest multiple.
+    #[serde(default)]
+    pub resolution_mm: f64,
+    /// Length of the end of the run over which the steady-state figures
+    /// (limit-cycle peak-to-peak, steady RMS error) are taken, s (default 1.0;
+    /// at most the run's duration).
+    #[serde(default = "default_window_s")]
+    pub window_s: f64,
+}
+
+fn default_band_mm() -> f64 {
+    0.05
+}
+fn default_sample_s() -> f64 {
+    1e-3
+}
+fn default_horizon_s() -> f64 {
+    0.01
+}
+fn default_window_s() -> f64 {
+    1.0
+}
+
+/// Most steps a prediction horizon may span (each sample steps the model
+/// this far up to three times).
+pub const MAX_HORIZON_STEPS: u64 = 10_000;
+
+fn check(field: String, v: f64, ok: bool, allowed: impl Into<String>) -> Result<(), SimError> {
+    if v.is_finite() && ok {
+        Ok(())
+    } else {
+        Err(SimError::invalid(field, v, allowed))
+    }
+}
+
+impl ControllerConfig {
+    /// Checks every field that does not need the actuator (the reach is
+    /// checked by the simulator); errors name the field as `{prefix}.{name}`.
+    pub fn validate(&self, prefix: &str, step_s: f64, duration_s: f64) -> Result<(), SimError> {
+        let f = |n: &str| format!("{prefix}.{n}");
+        match &self.target_mm {
+            SetPoint::Constant(v) => check(
+                f("target_mm"),
+                *v,
+                *v >= 0.0,
+                "must be a contraction of 0 mm or more (the actuator only pulls in when heated)",
+            )?,
+            SetPoint::Schedule(pts) => {
+                if pts.is_empty() {
+                    return Err(SimError::invalid(
+                        f("target_mm"),
+                        "[]",
+                        "needs a number or at least one [time_s, target_mm] point",
+                    ));
+                }
+                for (k, p) in pts.iter().enumerate() {
+                    check(
+                        format!("{prefix}.target_mm[{k}].time_s"),
+                        p[0],
+                        p[0] >= 0.0,
+                        "must be a time of zero or more seconds",
+                    )?;
+                    check(
+                        format!("{prefix}.target_mm[{k}].target_mm"),
+                        p[1],
+                        p[1] >= 0.0,
+                        "must be a contraction of 0 mm or more",
+                    )?;
+                    if k > 0 && p[0] <= pts[k - 1][0] {
+                        return Err(SimError::invalid(
+                            format!("{prefix}.target_mm[{k}].time_s"),
+                            p[0],
+                            format!(
+                                "times must increase strictly (the previous one is {} s)",
+                                pts[k - 1][0]
+                            ),
+                        ));
+                    }
+                }
+            }
+        }
+        let current = "must be a current between 0 and 10000 A";
+        check(
+            f("high_a"),
+            self.high_a,
+            (0.0..=1e4).contains(&self.high_a),
+            current,
+        )?;
+        check(
+            f("low_a"),
+            self.low_a,
+            (0.0..=1e4).contains(&self.low_a),
+            current,
+        )?;
+        if self.low_a > self.high_a {
+            return Err(SimError::invalid(
+                f("low_a"),
+                self.low_a,
+                format!(
+                    "the holding current must not exceed high_a ({} A)",
+                    self.high_a
+                ),
+            ));
+        }
+        check(
+            f("band_mm"),
+            self.band_mm,
+            self.band_mm >= 0.0,
+            "must be an error band of 0 mm or more",
+        )?;
+        check(
+            f("resolution_mm"),
+            self.resolution_mm,
+            self.resolution_mm >= 0.0,
+            "must be a sensor resolution of 0 mm (exact) or more",
+        )?;
+        check(
+            f("sample_s"),
+            self.sample_s,
+            self.sample_s > 0.0,
+            "must be a positive sampling period in seconds",
+        )?;
+        let n = self.sample_s / step_s;
+        if n < 1.0 - 1e-9 || (n - n.round()).abs() > 1e-6 * n.round() {
+            return Err(SimError::invalid(
+                f("sample_s"),
+                self.sample_s,
+                format!(
+                    "must be a whole number (1 or more) of time.step_s ({step_s} s): the current \
+                     changes only at step boundaries (here {n:.4} steps)"
+                ),
+            ));
+        }
+        if self.law == ControlLaw::Predictive {
+            check(
+                f("horizon_s"),
+                self.horizon_s,
+                self.horizon_s >= step_s * (1.0 - 1e-9),
+                format!(
+                    "must be at least one time step (time.step_s = {step_s} s): the prediction steps the model forward"
+                ),
+            )?;
+            let h = self.horizon_steps(step_s);
+            if h > MAX_HORIZON_STEPS {
+                return Err(SimError::invalid(
+                    f("horizon_s"),
+                    self.horizon_s,
+                    format!(
+                        "spans {h} steps of {step_s} s, more than {MAX_HORIZON_STEPS}: use a shorter horizon or a longer step"
+                    ),
+                ));
+            }
+        } else {
+            check(
+                f("horizon_s"),
+                self.horizon_s,
+                self.horizon_s > 0.0,
+                "must be a positive time in seconds",
+            )?;
+        }
+        check(
+            f("window_s"),
+            self.window_s,
+            self.window_s > 0.0 && self.window_s <= duration_s * (1.0 + 1e-12),
+            format!("must be a positive time of at most the run's duration ({duration_s} s)"),
+        )?;
+        Ok(())
+    }
+
+    /// Steps of the prediction horizon (`horizon_s` rounded up to whole steps).
+    pub fn horizon_steps(&self, step_s: f64) -> u64 {
+        ((self.horizon_s / step_s) * (1.0 - 1e-9)).ceil().max(1.0) as u64
+    }
+
+    /// Steps between samples (`sample_s / step_s`, validated to be whole).
+    pub fn sample_steps(&self, step_s: f64) -> u64 {
+        (self.sample_s / step_s).round().max(1.0) as u64
+    }
+
+    /// The largest set point of the run, mm.
+    pub fn max_target_mm(&self) -> f64 {
+        match &self.target_mm {
+            SetPoint::Constant(v) => *v,
+            SetPoint::Schedule(p) => p.iter().map(|p| p[1]).fold(0.0, f64::max),
+        }
+    }
+}
+
+/// A compiled controller: what the stepping loop needs.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Control {
+    pub(crate) law: ControlLaw,
+    pub(crate) high_a: f64,
+    pub(crate) low_a: f64,
+    pub(crate) band_mm: f64,
+    pub(crate) resolution_mm: f64,
+    pub(crate) sample_steps: u64,
+    pub(crate) horizon_steps: u64,
+    pub(crate) window_s: f64,
+    points: Vec<[f64; 2]>,
+    hold: bool,
+}
+
+impl Control {
+    pub(crate) fn new(c: &ControllerConfig, step_s: f64) -> Self {
+        let points = match &c.target_mm {
+            SetPoint::Constant(v) => vec![[0.0, *v]],
+            SetPoint::Schedule(p) => p.clone(),
+        };
+        Control {
+            law: c.law,
+            high_a: c.high_a,
+            low_a: c.low_a,
+            band_mm: c.band_mm,
+            resolution_mm: c.resolution_mm,
+            sample_steps: c.sample_steps(step_s),
+            horizon_steps: c.horizon_steps(step_s),
+            window_s: c.window_s,
+            points,
+            hold: c.target_hold,
+        }
+    }
+
+    /// The set point at `t`, mm (binary search: no allocation, no state).
+    #[inline]
+    pub(crate) fn target_at(&self, t: f64) -> f64 {
+        let p = &self.points;
+        // Index of the first point later than t.
+        let j = p.partition_point(|q| q[0] <= t);
+        if j == 0 {
+            return p[0][1];
+        }
+        if j == p.len() || self.hold {
+            return p[j - 1][1];
+        }
+        let (a, b) = (p[j - 1], p[j]);
+        a[1] + (b[1] - a[1]) * (t - a[0]) / (b[0] - a[0])
+    }
+
+    /// The sensor's reading of a contraction, mm.
+    #[inline]
+    pub(crate) fn measure(&self, contraction_mm: f64) -> f64 {
+        if self.resolution_mm > 0.0 {
+            (contraction_mm / self.resolution_mm).round() * self.resolution_mm
+        } else {
+            contraction_mm
+        }
+    }
+
+    /// The two-stage switching law: supply current, A.
+    #[inline]
+    pub(crate) fn switching(&self, target_mm: f64, measured_mm: f64) -> f64 {
+        if target_mm <= 0.0 {
+            return 0.0;
+        }
+        let e = target_mm - measured_mm;
+        if e > self.band_mm {
+            self.high_a
+        } else if e > 0.0 {
+            self.low_a
+        } else {
+            0.0
+        }
+    }
+
+    /// The currents below `u` that the predictive law may fall back to, in
+    /// descending order (`low_a`, then 0).
+    #[inline]
+    pub(crate) fn fallbacks(&self, u: f64) -> [Option<f64>; 2] {
+        let low = (self.low_a < u && self.low_a > 0.0).then_some(self.low_a);
+        [low, (u > 0.0).then_some(0.0)]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cfg() -> ControllerConfig {
+        ControllerConfig {
+            target_mm: SetPoint::Constant(1.0),
+            target_hold: false,
+            law: ControlLaw::Switching,
+            high_a: 7.8,
+            low_a: 2.0,
+            band_mm: 0.05,
+            sample_s: 1e-3,
+            horizon_s: 0.01,
+            resolution_mm: 0.0,
+            window_s: 1.0,
+        }
+    }
+
+    #[test]
+    fn switching_law_has_two_stages_and_off() {
+        let c = Control::new(&cfg(), 1e-4);
+        assert_eq!(c.switching(1.0, 0.0), 7.8);
+        assert_eq!(c.switching(1.0, 0.97), 2.0);
+        assert_eq!(c.switching(1.0, 1.0), 0.0);
+        assert_eq!(c.switching(1.0, 1.2), 0.0);
+        assert_eq!(c.switching(0.0, -0.5), 0.0);
+        assert_eq!(c.sample_steps, 10);
+        assert_eq!(c.horizon_steps, 100);
+    }
+
+    #[test]
+    fn schedule_interpolates_or_holds() {
+        let mut k = cfg();
+        k.target_mm = SetPoint::Schedule(vec![[1.0, 0.5], [2.0, 1.5]]);
+        let c = Control::new(&k, 1e-4);
+        assert_eq!(c.target_at(0.0), 0.5);
+        assert_eq!(c.target_at(1.5), 1.0);
+        assert_eq!(c.target_at(3.0), 1.5);
+        k.target_hold = true;
+        let c = Control::new(&k, 1e-4);
+        assert_eq!(c.target_at(1.5), 0.5);
+        assert_eq!(c.target_at(2.0), 1.5);
+    }
+
+    #[test]
+    fn sensor_quantises_to_nearest() {
+        let mut k = cfg();
+        k.resolution_mm = 0.01;
+        let c = Control::new(&k, 1e-4);
+        assert!((c.measure(0.123) - 0.12).abs() < 1e-12);
+        assert!((c.measure(0.126) - 0.13).abs() < 1e-12);
+    }
+
+    #[test]
+    fn validation_names_the_field() {
+        let field = |k: ControllerConfig| {
+            k.validate("input", 1e-4, 5.0)
+                .unwrap_err()
+                .field()
+                .map(str::to_string)
+        };
+        let mut k = cfg();
+        k.band_mm = -0.1;
+        assert_eq!(field(k).as_deref(), Some("input.band_mm"));
+        let mut k = cfg();
+        k.law = ControlLaw::Predictive;
+        k.horizon_s = 5e-5;
+        assert_eq!(field(k).as_deref(), Some("input.horizon_s"));
+        let mut k = cfg();
+        k.sample_s = 1.5e-4;
+        assert_eq!(field(k).as_deref(), Some("input.sample_s"));
+        let mut k = cfg();
+        k.low_a = 9.0;
+        assert_eq!(field(k).as_deref(), Some("input.low_a"));
+        let mut k = cfg();
+        k.window_s = 6.0;
+        assert_eq!(field(k).as_deref(), Some("input.window_s"));
+        assert!(cfg().validate("input", 1e-4, 5.0).is_ok());
+    }
+}

@@ -1,0 +1,250 @@
+//! Closed-loop control (thesis Chapter 6, future work): the two-stage
+//! switching law keeps a limit cycle, the predictive law removes the
+//! overshoot and shrinks the cycle, a zero set point does nothing, bad
+//! controller settings are refused by name, and random set points keep the
+//! state physical.
+//!
+//! The plant is the prototype antagonistic pair of the example scenarios
+//! (examples/control-switching.toml, -predictive.toml): two prototypes, the
+//! driven one pre-stretched 6 mm, fitted C = 2120 and a = 2.0, fibers from
+//! 80 C, a 7 g mass; 7.8 A / 1.0 A / off, band 0.005 mm, 5 ms samples.
+
+use proptest::prelude::*;
+use smact_sim::{Recorder, RunSummary, Sample, ScenarioDoc, SimError, Simulator};
+
+const SWITCHING: &str = include_str!("../../../examples/control-switching.toml");
+const PREDICTIVE: &str = include_str!("../../../examples/control-predictive.toml");
+
+fn sim(text: &str, sets: &[&str]) -> Result<Simulator, SimError> {
+    let mut doc = ScenarioDoc::parse(text)?;
+    for s in sets {
+        doc.set_assignment(s)?;
+    }
+    Simulator::new(&doc.scenario()?)
+}
+
+fn run(text: &str, sets: &[&str], every: u64) -> (RunSummary, Vec<Sample>) {
+    let sim = sim(text, sets).unwrap();
+    let mut rec = Recorder::new(every, sim.steps());
+    let summary = sim.run(&mut rec).unwrap();
+    (summary, rec.samples)
+}
+
+// Shorter than the examples' 5 s (debug builds are slow): the approach is
+// over within 0.3 s; the last 1.5 s is the steady window.
+const SHORT: [&str; 2] = ["time.duration_s=3.0", "input.window_s=1.5"];
+
+#[test]
+fn switching_law_keeps_a_limit_cycle() {
+    let (s, _) = run(SWITCHING, &SHORT, 1000);
+    let c = s.control.expect("a controlled run");
+    let (target, band) = (1.0, 0.005);
+    // The law switches 7.8 A off only at the first sample after the
+    // contraction has passed the target, and on again only after the 1 A
+    // holding current (T_ss = 25 + 2120*(1/12)^2/2 = 32 C, far below the
+    // transformation) has let the fibers cool and the error grow beyond the
+    // band. A cycle that keeps switching therefore spans at least from
+    // below target - band to above the target: peak-to-peak > band.
+    assert!(c.window_switches >= 4, "{c:?}");
+    assert!(c.window_max_mm > target, "{c:?}");
+    assert!(c.window_min_mm < target - band, "{c:?}");
+    assert!(c.limit_cycle_pp_mm > band, "{c:?}");
+    // Approach: at 7.8 A the prototype pair contracts ~2 mm in 12-19 ms
+    // (rise of the 7.8 A pulse, VALIDATION-sim.md), ~0.1 mm/ms; the current
+    // goes off up to one 5 ms sample after the crossing, and the 7 g mass
+    // coasts on. A floor of 0.1 mm (a fifth of one sample at that rate).
+    assert!(c.overshoot_mm > 0.1, "{c:?}");
+}
+
+#[test]
+fn predictive_law_removes_the_overshoot_and_shrinks_the_cycle() {
+    let (sw, _) = run(SWITCHING, &SHORT, 1000);
+    let (pr, samples) = run(PREDICTIVE, &SHORT, 1);
+    let (sw, pr) = (sw.control.unwrap(), pr.control.unwrap());
+    // The prediction steps a copy of the very state the run then steps, with
+    // the same function: it is exact. A current is applied only if, held one
+    // sample and then switched off, it keeps the contraction at or below the
+    // set point for the 10 ms horizon (about one period of the mass's
+    // 105 Hz ringing, so the coasting is covered). So no sample exceeds it.
+    assert!(pr.overshoot_mm <= 1e-9, "{pr:?}");
+    for s in &samples {
+        assert!(s.actuators[0].contraction_mm <= 1.0 + 1e-9, "{s:?}");
+    }
+    // The switching cycle straddles the target (see the test above): it
+    // reaches above it by what one sample at full current plus coasting
+    // adds, and dips below target - band. The predictive cycle keeps only a
+    // dip (still below the target: the prediction cannot make the cooling
+    // fibers hold), so it is smaller; the above-target part is at least a
+    // third of the switching cycle's span (it overshoots by more than half
+    // the band it dips below), hence a required ratio below 2/3.
+    assert!(
+        pr.limit_cycle_pp_mm < (2.0 / 3.0) * sw.limit_cycle_pp_mm,
+        "predictive {pr:?} vs switching {sw:?}"
+    );
+    assert!(pr.rms_error_mm < sw.rms_error_mm, "{pr:?} vs {sw:?}");
+}
+
+#[test]
+fn zero_set_point_keeps_the_current_off_and_nothing_moves() {
+    for text in [SWITCHING, PREDICTIVE] {
+        let (s, samples) = run(
+            text,
+            &[
+                "input.target_mm=0.0",
+                "time.duration_s=0.5",
+                "input.window_s=0.5",
+            ],
+            1,
+        );
+        assert!(
+            samples
+                .iter()
+                .all(|x| x.actuators[0].supply_current_a == 0.0)
+        );
+        assert_eq!(s.energy_j, 0.0);
+        assert_eq!(s.control.as_ref().unwrap().current_switches, 0);
+        // Without current the warm fibers only cool from 80 C towards 25 C,
+        // which takes them away from As: on the heating branch at 80 C the
+        // Martensite fraction is already 1 - 1.2e-6 (Eq. 3.9: 1/(1 +
+        // e^(0.62*(80 - 92.5 - 0.1*104)))), so cooling can add at most that
+        // 1.2e-6 of Martensite. The stroke change it allows is below 1e-4 mm
+        // (1.2e-6 of the ~6 mm of stored stroke is 7e-6 mm).
+        for x in &samples {
+            assert!(x.actuators[0].contraction_mm.abs() < 1e-4, "{x:?}");
+        }
+    }
+}
+
+fn refused(text: &str, sets: &[&str]) -> SimError {
+    match sim(text, sets) {
+        Err(e) => e,
+        Ok(_) => panic!("{sets:?} was accepted"),
+    }
+}
+
+#[test]
+fn bad_controller_settings_are_refused_by_name() {
+    let e = refused(SWITCHING, &["input.band_mm=-0.1"]);
+    assert_eq!(e.field(), Some("input.band_mm"), "{e}");
+    let e = refused(PREDICTIVE, &["input.horizon_s=5e-5"]);
+    assert_eq!(e.field(), Some("input.horizon_s"), "{e}");
+    assert!(e.to_string().contains("time step"), "{e}");
+    let e = refused(SWITCHING, &["input.sample_s=2.5e-4"]);
+    assert_eq!(e.field(), Some("input.sample_s"), "{e}");
+    let e = refused(SWITCHING, &["input.low_a=9.0"]);
+    assert_eq!(e.field(), Some("input.low_a"), "{e}");
+    let e = refused(SWITCHING, &["input.target_mm=-0.5"]);
+    assert_eq!(e.field(), Some("input.target_mm"), "{e}");
+    // The pair starts at a driven stroke of ~4.15 mm, but the cold bias
+    // actuator resists: fully Austenite the driven one contracts ~2.1 mm
+    // (the saturated pulses of Fig. 4.8). 3 mm is out of reach, and so is
+    // anything beyond the stroke it starts at.
+    for target in ["3.0", "5.0"] {
+        let e = refused(SWITCHING, &[&format!("input.target_mm={target}")]);
+        assert_eq!(e.field(), Some("input.target_mm"), "{e}");
+        assert!(e.to_string().contains("reach"), "{e}");
+    }
+    let e = refused(SWITCHING, &["input.law=\"pid\""]);
+    assert!(matches!(e, SimError::Parse(_)), "{e}");
+    assert!(
+        e.to_string().contains("input.law") && e.to_string().contains("pid"),
+        "{e}"
+    );
+    let e = refused(SWITCHING, &["input.target_mm=\"high\""]);
+    assert!(e.to_string().contains("input.target_mm"), "{e}");
+}
+
+#[test]
+fn reach_bounds_every_open_loop_contraction() {
+    // The reach is the equilibrium with the driven fibers fully Austenite; no
+    // heating can contract further. The longest 7.8 A pulse of Fig. 4.8
+    // (65 ms) heats past the stress-shifted Af, so it comes within a few
+    // percent of it (its spring-effect memory is updated step by step).
+    let sim = sim(SWITCHING, &[]).unwrap();
+    let reach = sim.reach_mm(&sim.initial_state().unwrap()).unwrap();
+    let pulse = r#"
+        [actuator]
+        preset = "thesis-prototype"
+        initial_temperature_c = 80.0
+        [load]
+        kind = "antagonist"
+        prestretch_mm = 6.0
+        [load.actuator]
+        preset = "thesis-prototype"
+        [input]
+        kind = "pulse"
+        amplitude_a = 7.8
+        width_s = 0.065
+        [time]
+        duration_s = 0.1
+        step_s = 1e-4
+    "#;
+    let p = Simulator::new(&smact_sim::Scenario::from_toml_str(pulse).unwrap()).unwrap();
+    let peak = p.run(&mut smact_sim::NullSink).unwrap().peak_contraction_mm;
+    assert!(peak <= reach + 1e-9, "pulse {peak} vs reach {reach}");
+    assert!(peak >= 0.95 * reach, "pulse {peak} vs reach {reach}");
+}
+
+#[test]
+fn a_step_schedule_of_set_points_is_followed_from_below() {
+    // Quasi-static plant (no mass), 0.5 mm then 1.2 mm from 0.8 s.
+    let sets = [
+        "input.target_mm=[[0.0, 0.5], [0.8, 1.2]]",
+        "input.target_hold=true",
+        "time.duration_s=1.6",
+        "input.window_s=0.4",
+    ];
+    let mut doc = ScenarioDoc::parse(PREDICTIVE).unwrap();
+    doc.remove("dynamics");
+    for s in sets {
+        doc.set_assignment(s).unwrap();
+    }
+    let sim = Simulator::new(&doc.scenario().unwrap()).unwrap();
+    let mut rec = Recorder::new(1, sim.steps());
+    let summary = sim.run(&mut rec).unwrap();
+    for x in &rec.samples {
+        let target = sim.target_mm_at(x.time_s).unwrap();
+        assert!(x.actuators[0].contraction_mm <= target + 1e-9, "{x:?}");
+    }
+    let at = |t: f64| {
+        rec.samples
+            .iter()
+            .find(|x| x.time_s >= t)
+            .unwrap()
+            .actuators[0]
+            .contraction_mm
+    };
+    // Within the band and the cycle of each set point (the band is 0.005 mm).
+    assert!((at(0.75) - 0.5).abs() < 0.05, "{}", at(0.75));
+    assert!((at(1.55) - 1.2).abs() < 0.05, "{}", at(1.55));
+    assert!(summary.control.unwrap().overshoot_mm <= 1e-9);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 6, ..ProptestConfig::default() })]
+    /// Random set points and laws: the run stays finite and physical.
+    #[test]
+    fn random_set_points_stay_physical(target in 0.0f64..1.9, predictive in any::<bool>(), sample in 1u32..6) {
+        let text = if predictive { PREDICTIVE } else { SWITCHING };
+        let sets = [
+            format!("input.target_mm={target}"),
+            format!("input.sample_s={}", sample as f64 * 1e-3),
+            "time.duration_s=0.3".to_string(),
+            "time.step_s=2e-4".to_string(),
+            "input.window_s=0.1".to_string(),
+        ];
+        let refs: Vec<&str> = sets.iter().map(String::as_str).collect();
+        let (s, samples) = run(text, &refs, 1);
+        let total = samples[0].actuators[0].stroke_mm + samples[0].actuators[1].stroke_mm;
+        for x in &samples {
+            for a in x.actuators() {
+                prop_assert!(a.rm >= 0.0 && a.rm <= 1.0, "{x:?}");
+                prop_assert!(a.temperature_c.is_finite() && a.force_n.is_finite(), "{x:?}");
+            }
+            let sum = x.actuators[0].stroke_mm + x.actuators[1].stroke_mm;
+            prop_assert!((sum - total).abs() < 1e-9, "{x:?}");
+        }
+        let c = s.control.unwrap();
+        prop_assert!(c.rms_error_mm.is_finite() && c.limit_cycle_pp_mm >= 0.0);
+    }
+}
