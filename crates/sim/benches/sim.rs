@@ -15,6 +15,11 @@
 //! * `steps/*`: the single-actuator case for 1e3 to 1e6 steps (cost per step
 //!   should not depend on the length of the run).
 //! * `run_null_sink`: the whole `Simulator::run` (summary tracking included).
+//! * `control/*`: the closed-loop examples (examples/control-*.toml: the
+//!   prototype pair with a 7 g mass, 5 ms samples, set point 1.0 mm) in their
+//!   steady limit cycle; `predictive` steps up to three copies of the state
+//!   100 steps ahead at every sample (every 50 steps); `*_quasi_static`
+//!   without the mass.
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use smact_sim::{NullSink, ScenarioDoc, Simulator};
@@ -56,6 +61,9 @@ const PAIR: &str = r#"
     step_s = 1e-4
 "#;
 
+const SWITCHING: &str = include_str!("../../../examples/control-switching.toml");
+const PREDICTIVE: &str = include_str!("../../../examples/control-predictive.toml");
+
 fn sim(text: &str, sets: &[&str]) -> Simulator {
     let mut doc = ScenarioDoc::parse(text).unwrap();
     for s in sets {
@@ -89,6 +97,20 @@ fn bench(c: &mut Criterion) {
     g.bench_function("run_null_sink", |b| {
         b.iter(|| black_box(run_sim.run(&mut NullSink).unwrap().peak_contraction_mm))
     });
+    for (name, text) in [("switching", SWITCHING), ("predictive", PREDICTIVE)] {
+        let long = ["time.duration_s=100.0", "input.window_s=1.0"];
+        let ctl = sim(text, &long);
+        g.bench_function(format!("control/{name}"), |b| b.iter(|| steps(&ctl, N)));
+        let mut doc = ScenarioDoc::parse(text).unwrap();
+        doc.remove("dynamics");
+        for s in long {
+            doc.set_assignment(s).unwrap();
+        }
+        let qs = Simulator::new(&doc.scenario().unwrap()).unwrap();
+        g.bench_function(format!("control/{name}_quasi_static"), |b| {
+            b.iter(|| steps(&qs, N))
+        });
+    }
     g.finish();
 
     let mut g = c.benchmark_group("sim_steps_scaling");

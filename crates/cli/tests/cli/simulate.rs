@@ -259,3 +259,87 @@ fn a_huge_time_series_is_refused_before_running() {
         "--every",
     );
 }
+
+#[test]
+fn control_examples_report_the_closed_loop_figures() {
+    let figures = |name: &str| {
+        let ex = examples().join(name);
+        let j = json(&[
+            "simulate",
+            ex.to_str().unwrap(),
+            "--summary-only",
+            "--set",
+            "time.duration_s=2.0",
+            "--set",
+            "input.window_s=1.0",
+        ]);
+        j["summary"].clone()
+    };
+    let sw = figures("control-switching.toml");
+    let pr = figures("control-predictive.toml");
+    assert_eq!(sw["control_law"], "switching");
+    assert_eq!(pr["control_law"], "predictive");
+    for key in [
+        "limit_cycle_pp_mm",
+        "rms_error_mm",
+        "steady_rms_error_mm",
+        "overshoot_mm",
+        "current_switches",
+        "window_power_w",
+        "energy_j",
+    ] {
+        assert!(
+            sw.get(key).is_some() && pr.get(key).is_some(),
+            "missing {key}"
+        );
+    }
+    // The switching law switches 7.8 A off only after the contraction has
+    // passed the 1.0 mm set point (at the next 5 ms sample); the predictive
+    // law's exact model switches before (crates/sim/tests/control.rs).
+    assert!(sw["overshoot_mm"].as_f64().unwrap() > 0.1, "{sw}");
+    assert!(pr["overshoot_mm"].as_f64().unwrap() <= 1e-9, "{pr}");
+}
+
+#[test]
+fn control_time_series_has_the_set_point() {
+    let ex = examples().join("control-predictive.toml");
+    let j = json(&[
+        "simulate",
+        ex.to_str().unwrap(),
+        "--set",
+        "time.duration_s=0.2",
+        "--set",
+        "input.window_s=0.1",
+        "--every",
+        "100",
+    ]);
+    let rows = j["tables"]["time_series"].as_array().unwrap();
+    assert_eq!(
+        rows.len(),
+        2000 / 100 + 1,
+        "every 100 of 2000 steps, plus t = 0"
+    );
+    assert!(rows.iter().all(|r| r["target_mm"].as_f64() == Some(1.0)));
+}
+
+#[test]
+fn bad_controller_settings_fail_naming_the_field() {
+    let ex = examples().join("control-switching.toml");
+    let ex = ex.to_str().unwrap();
+    fails_with(
+        &["simulate", ex, "--set", "input.band_mm=-0.1"],
+        "input.band_mm",
+    );
+    fails_with(&["simulate", ex, "--set", "input.law=\"pid\""], "input.law");
+    fails_with(&["simulate", ex, "--set", "input.target_mm=3.0"], "reach");
+    let pr = examples().join("control-predictive.toml");
+    fails_with(
+        &[
+            "simulate",
+            pr.to_str().unwrap(),
+            "--set",
+            "input.horizon_s=1e-5",
+        ],
+        "input.horizon_s",
+    );
+}
