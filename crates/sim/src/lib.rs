@@ -13,6 +13,11 @@
 //!   immutable) which steps a [`SimState`] (plain `Copy` data) and writes
 //!   [`Sample`]s into a caller's [`Sink`]; a run returns a [`RunSummary`]
 //!   (lag, rise time, peak, settling, energy, work, efficiency).
+//! * Closed-loop control ([`ControllerConfig`], `[input] kind = "controller"`):
+//!   the thesis's future work (Chapter 6), a two-stage switching law and a
+//!   predictive law that steps copies of the state ahead to switch before an
+//!   overshoot; [`ControlSummary`] gives the limit cycle, RMS error,
+//!   overshoot and settling.
 //! * [`thesis`]: the prototype pair's open-loop pulse experiments.
 //!
 //! Units: mm, N, MPa, s, A, degC, J. Forces pull (positive magnitudes).

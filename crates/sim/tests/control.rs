@@ -72,11 +72,14 @@ fn predictive_law_removes_the_overshoot_and_shrinks_the_cycle() {
     }
     // The switching cycle straddles the target (see the test above): it
     // reaches above it by what one sample at full current plus coasting
-    // adds, and dips below target - band. The predictive cycle keeps only a
-    // dip (still below the target: the prediction cannot make the cooling
-    // fibers hold), so it is smaller; the above-target part is at least a
-    // third of the switching cycle's span (it overshoots by more than half
-    // the band it dips below), hence a required ratio below 2/3.
+    // adds, and dips below target - band while the fibers cool. The
+    // predictive cycle is bounded above by the target (just shown) and keeps
+    // a dip of the same kind (the prediction guards only the upper side), so
+    // what it saves is the switching cycle's part above the target. We
+    // require that part to be more than a third of the switching span, i.e.
+    // a ratio below 2/3: one sample of 7.8 A from inside the transformation
+    // moves the pair far more than the 1 A holding current lets it fall in
+    // one sample, so the rise above the target should not be the small part.
     assert!(
         pr.limit_cycle_pp_mm < (2.0 / 3.0) * sw.limit_cycle_pp_mm,
         "predictive {pr:?} vs switching {sw:?}"
