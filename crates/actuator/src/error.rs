@@ -42,6 +42,23 @@ pub enum ActuatorError {
         /// Where it was found.
         best_value: f64,
     },
+    /// No design in an optimiser's search space pulls the required force
+    /// within the constraints ([`crate::optimize`]).
+    #[error(
+        "no design in the search space pulls {force_n} N at {stroke_mm} mm within the \
+         constraints: the strongest feasible design pulls only {best_force_n} N \
+         ({evaluated} geometries evaluated); lower the force, or widen the envelope or the grid"
+    )]
+    NoFeasibleDesign {
+        /// Force asked for, N.
+        force_n: f64,
+        /// Stroke asked for, mm.
+        stroke_mm: f64,
+        /// Largest force of a feasible design, N.
+        best_force_n: f64,
+        /// Geometries evaluated.
+        evaluated: u64,
+    },
     /// A requested operating point cannot be reached.
     #[error("{what}: {detail}")]
     Unreachable {

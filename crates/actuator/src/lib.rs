@@ -13,6 +13,8 @@
 //!   and sweeps between design variables (Fig. 4.3-4.5).
 //! * [`compare`]: the Section 4.5 studies against a solenoid and a
 //!   McKibben muscle.
+//! * [`optimize`]: exhaustive parallel search of the whole design space
+//!   (Section 4.3's "automate the design process").
 //! * [`figures`]: the data of the thesis's Fig. 4.3-4.6, 4.10, 4.11.
 //!
 //! Units: mm, N, MPa, s, A, degC; angles in degrees at the edges.
@@ -36,6 +38,7 @@ mod error;
 pub mod figures;
 mod geometry;
 mod model;
+pub mod optimize;
 pub mod root;
 mod spec;
 

@@ -43,6 +43,8 @@ enum Command {
     Actuator(cmd::actuator::Command),
     /// Design a tension actuator for a force and stroke.
     Design(cmd::design::Args),
+    /// Search the whole design space in an envelope: strongest, lightest, Pareto front.
+    Optimize(cmd::optimize::Args),
     /// Compare SMA actuators with a solenoid and a McKibben muscle (thesis Section 4.5).
     Compare(cmd::compare::Args),
     /// Simulate actuators in time from a scenario file.
@@ -62,6 +64,7 @@ fn main() -> ExitCode {
         Some(Command::Fiber(c)) => cmd::fiber::run(&c),
         Some(Command::Actuator(c)) => cmd::actuator::run(&c),
         Some(Command::Design(a)) => cmd::design::run(&a),
+        Some(Command::Optimize(a)) => cmd::optimize::run(&a),
         Some(Command::Compare(a)) => cmd::compare::run(&a),
         Some(Command::Simulate(a)) => cmd::simulate::run(&a),
         Some(Command::Bend(a)) => cmd::bend::run(&a),

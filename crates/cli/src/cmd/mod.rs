@@ -8,5 +8,6 @@ pub mod design;
 pub mod fiber;
 pub mod main_job;
 pub mod material;
+pub mod optimize;
 pub mod reproduce;
 pub mod simulate;

@@ -8,6 +8,7 @@ mod design;
 mod fiber;
 mod main_job;
 mod material;
+mod optimize;
 mod reproduce;
 mod simulate;
 mod util;

@@ -1,0 +1,439 @@
+//! `smact optimize`: search the whole design space of the woven tension
+//! actuator in an envelope (thesis Section 4.3, "automate the design
+//! process") for the strongest design at a stroke, the lightest one pulling
+//! a force, or the Pareto front of force against mass. Thin glue over
+//! `smact::actuator::optimize`.
+
+use std::time::Instant;
+
+use anyhow::{Context, Result, bail};
+use smact::actuator::optimize::{
+    Envelope, Goal, Limits, OffsetAngleGrid, OptimizeProblem, OptimizeResult, OptimizedDesign,
+    Optimizer, RunOptions, SearchGrid,
+};
+use smact::actuator::{ActuatorModel, Drive};
+use smact_plot::{Figure, Panel, Series};
+
+use super::actuator::{ActuatorSource, rated_margin};
+use super::common::{positive, temperature, within};
+use crate::output::{OutputArgs, Report, Table, Value, emit};
+
+/// What to optimise.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum GoalArg {
+    /// The largest force at the stroke.
+    MaxForce,
+    /// The lightest design pulling at least --force-n at the stroke.
+    MinMass,
+    /// The designs not beaten in both force and mass.
+    Pareto,
+}
+
+/// Thermal state at the stroke.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum DriveArg {
+    /// Fully Austenite (Rm = 0), no stress-induced Martensite: the fast case.
+    Austenite,
+    /// Fully Martensite (Rm = 1), the cold actuator.
+    Martensite,
+    /// The rated current: steady temperature Af + --rated-margin-c, with stress-induced Martensite.
+    Rated,
+    /// A fiber temperature (--temperature-c) on the heating branch, with stress-induced Martensite.
+    Temperature,
+}
+
+/// How the offset angle is searched.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum BetaArg {
+    /// --beta-points angles evenly over (0, 180] deg (the chord is symmetric about 180).
+    Free,
+    /// The notch-aligned angles k*360/Nn deg.
+    NotchMultiples,
+}
+
+/// Arguments of `smact optimize`.
+#[derive(Debug, Clone, clap::Args)]
+#[command(allow_negative_numbers = true)]
+pub struct Args {
+    /// The base design: material, wiring, disk thickness and disk mass (scaled with the
+    /// disk area); its geometry is searched.
+    #[command(flatten)]
+    pub actuator: ActuatorSource,
+    /// Envelope diameter, mm (disk diameter plus one fiber must fit).
+    #[arg(long = "envelope-diameter-mm")]
+    pub envelope_diameter_mm: f64,
+    /// Envelope length, mm (La + stroke + disk thickness must fit).
+    #[arg(long = "envelope-length-mm")]
+    pub envelope_length_mm: f64,
+    /// Stroke at which the force is evaluated, mm.
+    #[arg(long = "stroke-mm")]
+    pub stroke_mm: f64,
+    /// Required pulling force at the stroke, N (for --goal min-mass).
+    #[arg(long = "force-n")]
+    pub force_n: Option<f64>,
+    /// What to optimise.
+    #[arg(long, value_enum, default_value_t = GoalArg::MaxForce)]
+    pub goal: GoalArg,
+    /// Thermal state at the stroke.
+    #[arg(long, value_enum, default_value_t = DriveArg::Austenite)]
+    pub drive: DriveArg,
+    /// Fiber temperature for --drive temperature, degC.
+    #[arg(long = "temperature-c")]
+    pub temperature_c: Option<f64>,
+    /// Margin of the rated steady temperature above Af, degC (--drive rated).
+    #[arg(long = "rated-margin-c", default_value_t = smact::actuator::DEFAULT_RATED_MARGIN_C)]
+    pub rated_margin_c: f64,
+    /// Fiber diameters to choose from, mm (comma-separated; default: the base design's).
+    #[arg(long = "fiber-diameter-mm", value_delimiter = ',')]
+    pub fiber_diameter_mm: Vec<f64>,
+    /// Smallest number of notches per disk Nn.
+    #[arg(long = "notches-min", default_value_t = 1)]
+    pub notches_min: u32,
+    /// Largest number of notches per disk Nn.
+    #[arg(long = "notches-max", default_value_t = 24)]
+    pub notches_max: u32,
+    /// Smallest number of disks Ns.
+    #[arg(long = "disks-min", default_value_t = 2)]
+    pub disks_min: u32,
+    /// Largest number of disks Ns.
+    #[arg(long = "disks-max", default_value_t = 24)]
+    pub disks_max: u32,
+    /// Disk diameters searched: Dmax*(i+1)/n, i = 0..n, Dmax = envelope diameter - fiber.
+    #[arg(long = "diameter-points", default_value_t = 24)]
+    pub diameter_points: usize,
+    /// Contracted lengths searched: Lmax*(i+1)/n, Lmax = envelope length - stroke - disk thickness.
+    #[arg(long = "length-points", default_value_t = 48)]
+    pub length_points: usize,
+    /// How the offset angle is searched.
+    #[arg(long, value_enum, default_value_t = BetaArg::Free)]
+    pub beta: BetaArg,
+    /// Offset angles searched with --beta free: 180*(j+1)/n deg.
+    #[arg(long = "beta-points", default_value_t = 36)]
+    pub beta_points: usize,
+    /// Largest fiber strain at the stroke, 0 to 1 (default: the base design's max_fiber_strain).
+    #[arg(long = "max-strain")]
+    pub max_strain: Option<f64>,
+    /// Largest fiber stress at the stroke, MPa.
+    #[arg(long = "max-stress-mpa")]
+    pub max_stress_mpa: Option<f64>,
+    /// Smallest arc between neighbouring notches, pi*D/Nn, mm (fiber interference).
+    #[arg(long = "min-notch-pitch-mm")]
+    pub min_notch_pitch_mm: Option<f64>,
+    /// Designs to list (max-force, min-mass).
+    #[arg(long, default_value_t = 5)]
+    pub top: usize,
+    /// Report the grid optimum without refining D, La and beta.
+    #[arg(long = "no-refine")]
+    pub no_refine: bool,
+    /// Evaluate on one thread (the results are identical; for timing).
+    #[arg(long)]
+    pub serial: bool,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+    #[command(flatten)]
+    pub out: OutputArgs,
+}
+
+/// Runs `smact optimize`.
+pub fn run(a: &Args) -> Result<()> {
+    a.out.validate()?;
+    let (r, fig) = report(a)?;
+    emit(&r, &a.out, Some(&fig))
+}
+
+fn drive(a: &Args) -> Result<Drive> {
+    if a.temperature_c.is_some() && a.drive != DriveArg::Temperature {
+        bail!("--temperature-c needs --drive temperature");
+    }
+    rated_margin("--rated-margin-c", a.rated_margin_c)?;
+    Ok(match a.drive {
+        DriveArg::Austenite => Drive::AUSTENITE,
+        DriveArg::Martensite => Drive::MARTENSITE,
+        DriveArg::Rated => Drive::Rated {
+            margin_c: a.rated_margin_c,
+        },
+        DriveArg::Temperature => match a.temperature_c {
+            Some(t) => Drive::heated_to(temperature("--temperature-c", t)?),
+            None => bail!("--drive temperature needs --temperature-c"),
+        },
+    })
+}
+
+/// The report and figure of `smact optimize`.
+pub fn report(a: &Args) -> Result<(Report, Figure)> {
+    let base = a.actuator.spec()?;
+    let envelope = Envelope {
+        diameter_mm: positive("--envelope-diameter-mm", a.envelope_diameter_mm)?,
+        length_mm: positive("--envelope-length-mm", a.envelope_length_mm)?,
+    };
+    let stroke = positive("--stroke-mm", a.stroke_mm)?;
+    let drive = drive(a)?;
+    let goal = match (a.goal, a.force_n) {
+        (GoalArg::MinMass, Some(f)) => Goal::MinMass {
+            force_n: positive("--force-n", f)?,
+        },
+        (GoalArg::MinMass, None) => bail!("--goal min-mass needs the required force --force-n"),
+        (_, Some(_)) => bail!("--force-n is the requirement of --goal min-mass"),
+        (GoalArg::MaxForce, None) => Goal::MaxForce,
+        (GoalArg::Pareto, None) => Goal::Pareto,
+    };
+    for &d in &a.fiber_diameter_mm {
+        positive("--fiber-diameter-mm", d)?;
+    }
+    if a.beta_points != 36 && a.beta != BetaArg::Free {
+        bail!("--beta-points applies to --beta free only");
+    }
+    if !(1..=100_000).contains(&a.top) {
+        bail!("--top ({}) must be between 1 and 100000", a.top);
+    }
+    let opt_pos = |flag: &str, v: Option<f64>| v.map(|x| positive(flag, x)).transpose();
+    let mut p = OptimizeProblem::new(base.clone(), envelope, stroke, drive);
+    p.strain_model = a.actuator.strain.into();
+    if !a.fiber_diameter_mm.is_empty() {
+        p.fiber_diameters_mm = a.fiber_diameter_mm.clone();
+    }
+    p.limits = Limits {
+        max_fiber_strain: a
+            .max_strain
+            .map(|e| positive("--max-strain", within("--max-strain", e, 0.0, 1.0)?))
+            .transpose()?,
+        max_stress_mpa: opt_pos("--max-stress-mpa", a.max_stress_mpa)?,
+        min_notch_pitch_mm: opt_pos("--min-notch-pitch-mm", a.min_notch_pitch_mm)?,
+    };
+    p.grid = SearchGrid {
+        notches: (a.notches_min, a.notches_max),
+        disks: (a.disks_min, a.disks_max),
+        diameter_points: a.diameter_points,
+        length_points: a.length_points,
+        offset_angle: match a.beta {
+            BetaArg::Free => OffsetAngleGrid::Free {
+                points: a.beta_points,
+            },
+            BetaArg::NotchMultiples => OffsetAngleGrid::NotchMultiples,
+        },
+    };
+    // Library field names -> the flags that set them.
+    let flag_of = |msg: String| -> String {
+        [
+            ("envelope_diameter_mm", "--envelope-diameter-mm"),
+            ("envelope_length_mm", "--envelope-length-mm"),
+            ("stroke_mm", "--stroke-mm"),
+            ("fiber_diameters_mm", "--fiber-diameter-mm"),
+            ("notches_min", "--notches-min"),
+            ("notches_max", "--notches-max"),
+            ("disks_min", "--disks-min"),
+            ("disks_max", "--disks-max"),
+            ("diameter_points", "--diameter-points"),
+            ("length_points", "--length-points"),
+            ("offset_angle_points", "--beta-points"),
+            ("max_fiber_strain", "--max-strain"),
+            ("max_stress_mpa", "--max-stress-mpa"),
+            ("min_notch_pitch_mm", "--min-notch-pitch-mm"),
+        ]
+        .iter()
+        .find(|(field, _)| msg.starts_with(field))
+        .map_or(msg.clone(), |(field, flag)| {
+            format!("{flag} ({field}): {msg}")
+        })
+    };
+    let opt = Optimizer::new(&p).map_err(|e| anyhow::anyhow!(flag_of(e.to_string())))?;
+    let total = opt.grid_size();
+    // A progress bar when the search is long (a few seconds in a release build).
+    let bar = (!a.quiet && total > 20_000_000).then(|| {
+        let b = indicatif::ProgressBar::new(total);
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} geometries ({eta} left)")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        b
+    });
+    let progress = |n: u64| {
+        if let Some(b) = &bar {
+            b.inc(n);
+        }
+    };
+    let opts = RunOptions {
+        top: a.top,
+        refine: !a.no_refine,
+        parallel: !a.serial,
+    };
+    let t0 = Instant::now();
+    let res = opt.run_with_progress(goal, &opts, &progress);
+    let elapsed = t0.elapsed().as_secs_f64();
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    let res = res.map_err(|e| match goal {
+        Goal::MinMass { .. } => anyhow::anyhow!("--force-n: {e}"),
+        _ => anyhow::anyhow!("{e}"),
+    })?;
+
+    let goal_name = match goal {
+        Goal::MaxForce => "max-force",
+        Goal::MinMass { .. } => "min-mass",
+        Goal::Pareto => "pareto",
+    };
+    let mut r = Report::new(format!(
+        "Design optimisation from {} ({goal_name})",
+        base.name
+    ));
+    r.kv("goal", goal_name)
+        .kv("envelope_diameter_mm", envelope.diameter_mm)
+        .kv("envelope_length_mm", envelope.length_mm)
+        .kv("stroke_mm", stroke)
+        .kv("drive", drive.label());
+    if let Goal::MinMass { force_n } = goal {
+        r.kv("required_force_n", force_n);
+    }
+    r.kv(
+        "fiber_diameters_mm",
+        p.fiber_diameters_mm
+            .iter()
+            .map(|d| d.to_string())
+            .collect::<Vec<_>>()
+            .join(","),
+    )
+    .kv("geometries_evaluated", res.evaluated as usize)
+    .kv("geometries_feasible", res.feasible as usize)
+    .kv("search_time_s", elapsed)
+    .kv("strongest_force_n", res.strongest.force_n);
+    let table_name = if goal == Goal::Pareto {
+        "pareto_front"
+    } else {
+        "designs"
+    };
+    r.tables
+        .push(design_table(table_name, &p, goal, &res.designs));
+    if goal == Goal::Pareto {
+        r.note("the Pareto front is the grid's (not refined), in increasing mass and force");
+    } else if opts.refine {
+        r.note("D, La and beta refined by golden-section search within one grid step");
+    }
+    r.note("disk mass scales with the disk area from the base design's disk; fiber interference is not modelled unless --min-notch-pitch-mm is given");
+    let fig = figure(&opt, &p, goal, &res)?;
+    Ok((r, fig))
+}
+
+fn design_table(name: &str, p: &OptimizeProblem, goal: Goal, ds: &[OptimizedDesign]) -> Table {
+    let stress = p.limits.max_stress_mpa.is_some();
+    let force = matches!(goal, Goal::MinMass { .. });
+    let mut cols = vec![
+        "rank",
+        "fiber_diameter_mm",
+        "notches",
+        "disks",
+        "disk_diameter_mm",
+        "offset_angle_deg",
+        "length_mm",
+        "force_n",
+        "fiber_strain",
+        "stress_mpa",
+        "rm",
+        "gain",
+        "mass_g",
+        "fiber_mass_g",
+        "disk_mass_g",
+        "overall_length_mm",
+        "outer_diameter_mm",
+        "strain_margin",
+    ];
+    if stress {
+        cols.push("stress_margin");
+    }
+    if force {
+        cols.push("force_margin");
+    }
+    cols.extend(["length_margin_mm", "diameter_margin_mm", "refined"]);
+    let mut t = Table::new(name, &cols);
+    for (k, d) in ds.iter().enumerate() {
+        let q = &d.params;
+        let mut row: Vec<Value> = vec![
+            (k + 1).into(),
+            d.fiber_diameter_mm.into(),
+            q.notches.into(),
+            q.disks.into(),
+            q.disk_diameter_mm.into(),
+            q.offset_angle_deg.into(),
+            q.length_mm.into(),
+            d.force_n.into(),
+            d.fiber_strain.into(),
+            d.stress_mpa.into(),
+            d.rm.into(),
+            d.gain.into(),
+            d.mass_g.into(),
+            d.fiber_mass_g.into(),
+            d.disk_mass_g.into(),
+            d.overall_length_mm.into(),
+            d.outer_diameter_mm.into(),
+            d.strain_margin.into(),
+        ];
+        if let (true, Some(m)) = (stress, d.stress_margin) {
+            row.push(m.into());
+        }
+        if let (true, Some(m)) = (force, d.force_margin) {
+            row.push(m.into());
+        }
+        row.extend([
+            d.length_margin_mm.into(),
+            d.diameter_margin_mm.into(),
+            d.refined.into(),
+        ]);
+        t.push(row);
+    }
+    t
+}
+
+/// The Pareto front (force against mass), or the best designs' force-stroke curves.
+fn figure(
+    opt: &Optimizer,
+    p: &OptimizeProblem,
+    goal: Goal,
+    res: &OptimizeResult,
+) -> Result<Figure> {
+    if goal == Goal::Pareto {
+        let pts: Vec<(f64, f64)> = res.designs.iter().map(|d| (d.mass_g, d.force_n)).collect();
+        let panel = Panel::new(
+            format!("Pareto front at {} mm ({})", p.stroke_mm, p.drive.label()),
+            "mass_g",
+            "force_n",
+        )
+        .with(Series::line("non-dominated designs", pts.clone()))
+        .with(Series::points("front", pts));
+        return Ok(Figure::single(panel));
+    }
+    let mut panel = Panel::new(
+        format!("Force-stroke of the best designs ({})", p.drive.label()),
+        "stroke_mm",
+        "force_n",
+    );
+    let mut marks = Vec::new();
+    for (k, d) in res.designs.iter().take(5).enumerate() {
+        let spec = opt.spec_of(d);
+        let m = ActuatorModel::new(&spec)
+            .with_context(|| format!("design {}", k + 1))?
+            .with_strain_model(p.strain_model);
+        let phase = m.phase(&p.drive)?;
+        let curve: Vec<(f64, f64)> = m
+            .curve(&phase, 2.0 * p.stroke_mm, 80)
+            .iter()
+            .map(|q| (q.stroke_mm, q.force_n))
+            .collect();
+        panel = panel.with(Series::line(
+            format!(
+                "{}: Nn={} Ns={} D={:.2} beta={:.1} La={:.2}",
+                k + 1,
+                d.params.notches,
+                d.params.disks,
+                d.params.disk_diameter_mm,
+                d.params.offset_angle_deg,
+                d.params.length_mm
+            ),
+            curve,
+        ));
+        marks.push((p.stroke_mm, d.force_n));
+    }
+    Ok(Figure::single(
+        panel.with(Series::points("at the stroke", marks)),
+    ))
+}

@@ -1,0 +1,150 @@
+//! End-to-end tests of `smact optimize`: goals, output formats, plots and
+//! errors that name the flag.
+
+use crate::util::*;
+
+/// A small microgripper-envelope search (6 mm x 13 mm, 0.3 mm stroke).
+const SMALL: [&str; 17] = [
+    "optimize",
+    "--preset",
+    "microgripper-a",
+    "--envelope-diameter-mm",
+    "6",
+    "--envelope-length-mm",
+    "13",
+    "--stroke-mm",
+    "0.3",
+    "--notches-max",
+    "5",
+    "--disks-max",
+    "5",
+    "--diameter-points",
+    "5",
+    "--length-points",
+    "6",
+];
+
+fn with(extra: &[&'static str]) -> Vec<&'static str> {
+    SMALL.iter().copied().chain(extra.iter().copied()).collect()
+}
+
+/// The preset's Austenite force at 0.3 mm, from `smact actuator force-stroke`.
+fn preset_force(name: &str) -> f64 {
+    let j = json(&[
+        "actuator",
+        "force-stroke",
+        "--preset",
+        name,
+        "--rm",
+        "0",
+        "--max-stroke-mm",
+        "0.3",
+        "--points",
+        "2",
+    ]);
+    let rows = j["tables"]["force_stroke"].as_array().unwrap();
+    let last = rows.last().unwrap();
+    assert_eq!(last["stroke_mm"], 0.3);
+    last["force_n"].as_f64().unwrap()
+}
+
+#[test]
+fn max_force_beats_the_thesis_microgripper_and_counts_the_grid() {
+    let j = json(&with(&["--beta-points", "6", "--top", "3"]));
+    let s = &j["summary"];
+    // 5 notch counts x 4 disk counts x 5 diameters x 6 angles x 6 lengths.
+    assert_eq!(s["geometries_evaluated"], 5 * 4 * 5 * 6 * 6);
+    let designs = j["tables"]["designs"].as_array().unwrap();
+    assert!(!designs.is_empty() && designs.len() <= 3);
+    let best = designs[0]["force_n"].as_f64().unwrap();
+    for d in designs {
+        assert!(d["fiber_strain"].as_f64().unwrap() <= 0.05);
+        assert!(d["outer_diameter_mm"].as_f64().unwrap() <= 6.0);
+        assert!(d["overall_length_mm"].as_f64().unwrap() <= 13.0 + 1e-9);
+    }
+    for name in ["microgripper-a", "microgripper-b"] {
+        let f = preset_force(name);
+        assert!(best >= f, "{best} < {name}'s {f}");
+    }
+}
+
+#[test]
+fn min_mass_and_pareto_goals() {
+    let j = json(&with(&[
+        "--goal",
+        "min-mass",
+        "--force-n",
+        "2",
+        "--max-stress-mpa",
+        "400",
+    ]));
+    let d = &j["tables"]["designs"][0];
+    assert!(d["force_n"].as_f64().unwrap() >= 2.0);
+    assert!(d["stress_mpa"].as_f64().unwrap() <= 400.0);
+    assert!(d["force_margin"].as_f64().unwrap() >= 0.0);
+    let p = json(&with(&["--goal", "pareto", "--beta", "notch-multiples"]));
+    let front = p["tables"]["pareto_front"].as_array().unwrap();
+    assert!(front.len() >= 2);
+    for w in front.windows(2) {
+        assert!(w[0]["mass_g"].as_f64() <= w[1]["mass_g"].as_f64());
+        assert!(w[0]["force_n"].as_f64() < w[1]["force_n"].as_f64());
+    }
+}
+
+#[test]
+fn csv_and_plots_are_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("front.svg");
+    let out = smact()
+        .args(with(&["--goal", "pareto", "--format", "csv", "--plot"]))
+        .arg(&svg)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("rank,fiber_diameter_mm,notches"), "{text}");
+    assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
+    let png = dir.path().join("curves.png");
+    smact()
+        .args(with(&["--drive", "rated", "--plot"]))
+        .arg(&png)
+        .assert()
+        .success();
+    assert!(std::fs::metadata(&png).unwrap().len() > 0);
+}
+
+#[test]
+fn optimize_errors_name_the_flag() {
+    fails_with(
+        &with(&["--goal", "min-mass", "--force-n", "1e6"]),
+        "the strongest feasible design pulls only",
+    );
+    fails_with(&with(&["--goal", "min-mass"]), "--force-n");
+    fails_with(
+        &with(&["--force-n", "3"]),
+        "--force-n is the requirement of --goal min-mass",
+    );
+    fails_with(
+        &with(&["--fiber-diameter-mm", "3.5"]),
+        "--fiber-diameter-mm",
+    );
+    fails_with(
+        &with(&["--fiber-diameter-mm", "-1"]),
+        "--fiber-diameter-mm (-1)",
+    );
+    fails_with(&with(&["--notches-min", "0"]), "--notches-min");
+    fails_with(&with(&["--length-points", "0"]), "--length-points");
+    fails_with(&with(&["--drive", "temperature"]), "--temperature-c");
+    fails_with(
+        &with(&["--max-strain", "2"]),
+        "--max-strain (2) must be between 0 and 1",
+    );
+    fails_with(&with(&["--top", "0"]), "--top (0)");
+    let mut long = SMALL.to_vec();
+    long[8] = "13";
+    fails_with(&long, "--stroke-mm");
+}
