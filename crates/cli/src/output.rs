@@ -146,6 +146,11 @@ impl Value {
 
 /// Numbers with six significant digits, without trailing noise.
 pub fn format_num(v: f64) -> String {
+    // Commands use NaN for "not applicable" (no lag in a run that never moves):
+    // a dash in text, an empty cell in CSV, null in JSON.
+    if v.is_nan() {
+        return "-".into();
+    }
     if !v.is_finite() {
         return v.to_string();
     }
@@ -313,6 +318,7 @@ impl Report {
             w.write_record(&t.columns)?;
             for r in &t.rows {
                 w.write_record(r.iter().map(|v| match v {
+                    Value::Num(x) if x.is_nan() => String::new(),
                     Value::Num(x) => format!("{x}"),
                     other => other.text(),
                 }))?;
@@ -439,6 +445,19 @@ mod tests {
         assert_eq!(format_num(0.65652), "0.65652");
         assert_eq!(format_num(2.0), "2");
         assert_eq!(format_num(1.5e-7), "1.50000e-7");
+    }
+
+    #[test]
+    fn regression_not_applicable_is_a_dash_or_an_empty_cell_not_nan() {
+        // `simulate --summary-only` printed NaN as the lag of runs that never move.
+        let mut r = Report::new("t");
+        let mut t = Table::new("runs", &["amplitude_a", "lag_s"]);
+        t.push_nums(&[4.2, f64::NAN]);
+        r.tables.push(t);
+        let text = r.render(Format::Table).unwrap();
+        assert!(!text.contains("NaN") && text.contains(" -"), "{text}");
+        let csv = r.render(Format::Csv).unwrap();
+        assert!(csv.contains("4.2,\n"), "{csv}");
     }
 
     #[test]

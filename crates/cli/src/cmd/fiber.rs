@@ -277,7 +277,10 @@ pub fn heat(a: &HeatArgs) -> Result<(Report, Figure)> {
         ]);
     }
     r.tables.push(peaks);
-    if a.current_a.iter().any(|&i| f.thermal.steady_state_c(i) > 500.0) {
+    if a.current_a
+        .iter()
+        .any(|&i| f.thermal.steady_state_c(i) > 500.0)
+    {
         r.note(
             "steady_state_c is where Eq. 3.1 would settle under a sustained current; above a few hundred C the \
              linear convection model no longer holds (radiation, annealing, NiTi melts near 1300 C): such currents \
