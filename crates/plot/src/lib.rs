@@ -371,6 +371,55 @@ impl Figure {
     }
 }
 
+/// The points thinned to at most four per column of `columns` equal x
+/// buckets (first, lowest, highest, last, in their original order), which
+/// draws the same picture as the full series at that resolution.
+fn envelope(pts: &[(f64, f64)], columns: usize) -> Vec<(f64, f64)> {
+    let (x0, x1) = pts
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+            (a.min(p.0), b.max(p.0))
+        });
+    if !(x1 > x0) {
+        return pts.to_vec();
+    }
+    let bucket = |x: f64| {
+        (((x - x0) / (x1 - x0)) * columns as f64)
+            .floor()
+            .min(columns as f64 - 1.0) as usize
+    };
+    let mut out = Vec::with_capacity(4 * columns);
+    let mut start = 0;
+    while start < pts.len() {
+        let b = bucket(pts[start].0);
+        let mut end = start;
+        while end + 1 < pts.len() && bucket(pts[end + 1].0) == b {
+            end += 1;
+        }
+        let run = &pts[start..=end];
+        let (mut lo, mut hi) = (0, 0);
+        for (i, p) in run.iter().enumerate() {
+            if p.1 < run[lo].1 {
+                lo = i;
+            }
+            if p.1 > run[hi].1 {
+                hi = i;
+            }
+        }
+        let mut keep = [0, lo.min(hi), lo.max(hi), run.len() - 1];
+        keep.sort_unstable();
+        let mut last = usize::MAX;
+        for k in keep {
+            if k != last {
+                out.push(run[k]);
+                last = k;
+            }
+        }
+        start = end + 1;
+    }
+    out
+}
+
 /// Draws a panel's mesh, series and legend into a chart of any y axis.
 fn fill_chart<'a, DB, Y>(
     chart: &mut ChartContext<'a, DB, Cartesian2d<RangedCoordf64, Y>>,
@@ -408,12 +457,19 @@ where
             .copied()
             .filter(|(x, y)| x.is_finite() && y.is_finite())
             .collect();
+        // A dense, jagged series (a switching current) drawn as a thick
+        // polyline grows miter spikes at its reversals: thin it to an envelope
+        // of four points per pixel column and draw it one pixel wide.
+        let width_px = chart.plotting_area().dim_in_pixel().0.max(1) as usize;
+        let dense = pts.len() > 2 * width_px && s.style != Style::Points;
+        let pts = if dense { envelope(&pts, width_px) } else { pts };
+        let stroke = if dense { 1 } else { 2 };
         let anno = match s.style {
             Style::Line => chart
-                .draw_series(LineSeries::new(pts, color.stroke_width(2)))
+                .draw_series(LineSeries::new(pts, color.stroke_width(stroke)))
                 .map_err(be)?,
             Style::Dashed => chart
-                .draw_series(DashedLineSeries::new(pts, 8, 5, color.stroke_width(2)))
+                .draw_series(DashedLineSeries::new(pts, 8, 5, color.stroke_width(stroke)))
                 .map_err(be)?,
             Style::Points => chart
                 .draw_series(pts.into_iter().map(|p| Circle::new(p, 3, color.filled())))
@@ -500,6 +556,21 @@ mod tests {
             bad.render(ImageFormat::Svg),
             Err(PlotError::Empty(_))
         ));
+    }
+
+    #[test]
+    fn envelope_keeps_the_extremes_and_the_ends_of_each_column() {
+        // 1000 points of a 0/1 square wave over 10 columns: each column keeps
+        // its first, lowest, highest and last point, so the range is intact.
+        let pts: Vec<(f64, f64)> = (0..1000)
+            .map(|k| (k as f64, ((k / 7) % 2) as f64))
+            .collect();
+        let e = envelope(&pts, 10);
+        assert!(e.len() <= 40 && e.len() >= 20);
+        assert_eq!(e.first(), pts.first());
+        assert_eq!(e.last(), pts.last());
+        assert!(e.iter().any(|p| p.1 == 0.0) && e.iter().any(|p| p.1 == 1.0));
+        assert!(e.windows(2).all(|w| w[1].0 >= w[0].0), "order kept");
     }
 
     #[test]
