@@ -113,10 +113,15 @@ pub struct Args {
     /// Largest fiber strain at the stroke, 0 to 1 (default: the base design's max_fiber_strain).
     #[arg(long = "max-strain")]
     pub max_strain: Option<f64>,
-    /// Largest fiber stress at the stroke, MPa.
-    #[arg(long = "max-stress-mpa")]
-    pub max_stress_mpa: Option<f64>,
+    /// Largest fiber stress at the stroke, MPa. Default 600 MPa, a short-life
+    /// upper bound for NiTi; about 180 MPa for millions of cycles (thesis Chapter 2).
+    #[arg(long = "max-stress-mpa", default_value_t = 600.0)]
+    pub max_stress_mpa: f64,
+    /// Search without any stress limit (the optimum then runs straight fibers at extreme stress).
+    #[arg(long, conflicts_with = "max_stress_mpa")]
+    pub no_stress_limit: bool,
     /// Smallest arc between neighbouring notches, pi*D/Nn, mm (fiber interference).
+    /// Default: 5 fiber diameters of the thickest fiber searched; 0 for no limit.
     #[arg(long = "min-notch-pitch-mm")]
     pub min_notch_pitch_mm: Option<f64>,
     /// Designs to list (max-force, min-mass).
@@ -187,7 +192,6 @@ pub fn report(a: &Args) -> Result<(Report, Figure)> {
     if !(1..=100_000).contains(&a.top) {
         bail!("--top ({}) must be between 1 and 100000", a.top);
     }
-    let opt_pos = |flag: &str, v: Option<f64>| v.map(|x| positive(flag, x)).transpose();
     let mut p = OptimizeProblem::new(base.clone(), envelope, stroke, drive);
     p.strain_model = a.actuator.strain.into();
     if !a.fiber_diameter_mm.is_empty() {
@@ -198,8 +202,16 @@ pub fn report(a: &Args) -> Result<(Report, Figure)> {
             .max_strain
             .map(|e| positive("--max-strain", within("--max-strain", e, 0.0, 1.0)?))
             .transpose()?,
-        max_stress_mpa: opt_pos("--max-stress-mpa", a.max_stress_mpa)?,
-        min_notch_pitch_mm: opt_pos("--min-notch-pitch-mm", a.min_notch_pitch_mm)?,
+        max_stress_mpa: if a.no_stress_limit {
+            None
+        } else {
+            Some(positive("--max-stress-mpa", a.max_stress_mpa)?)
+        },
+        min_notch_pitch_mm: match a.min_notch_pitch_mm {
+            Some(v) if v == 0.0 => None,
+            Some(v) => Some(positive("--min-notch-pitch-mm", v)?),
+            None => Some(5.0 * p.fiber_diameters_mm.iter().copied().fold(0.0, f64::max)),
+        },
     };
     p.grid = SearchGrid {
         notches: (a.notches_min, a.notches_max),
@@ -310,7 +322,13 @@ pub fn report(a: &Args) -> Result<(Report, Figure)> {
     } else if opts.refine {
         r.note("D, La and beta refined by golden-section search within one grid step");
     }
-    r.note("disk mass scales with the disk area from the base design's disk; fiber interference is not modelled unless --min-notch-pitch-mm is given");
+    r.note("disk mass scales with the disk area from the base design's disk; fiber interference enters only as the minimum notch pitch");
+    if p.limits.max_stress_mpa.is_none() {
+        r.note(
+            "no stress limit: the optimum runs straight, highly stressed fibers; NiTi recovers about 180 MPa \
+             over many cycles (thesis Chapter 2), so set --max-stress-mpa for a design meant to last",
+        );
+    }
     let fig = figure(&opt, &p, goal, &res)?;
     Ok((r, fig))
 }

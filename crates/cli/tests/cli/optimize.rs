@@ -50,7 +50,17 @@ fn preset_force(name: &str) -> f64 {
 
 #[test]
 fn max_force_beats_the_thesis_microgripper_and_counts_the_grid() {
-    let j = json(&with(&["--beta-points", "6", "--top", "3"]));
+    // The grid holds both thesis designs only without the default stress and
+    // notch-pitch limits (microgripper B runs at about 1040 MPa), so lift them.
+    let j = json(&with(&[
+        "--beta-points",
+        "6",
+        "--top",
+        "3",
+        "--no-stress-limit",
+        "--min-notch-pitch-mm",
+        "0",
+    ]));
     let s = &j["summary"];
     // 5 notch counts x 4 disk counts x 5 diameters x 6 angles x 6 lengths.
     assert_eq!(s["geometries_evaluated"], 5 * 4 * 5 * 6 * 6);
@@ -147,4 +157,16 @@ fn optimize_errors_name_the_flag() {
     let mut long = SMALL.to_vec();
     long[8] = "13";
     fails_with(&long, "--stroke-mm");
+}
+
+#[test]
+fn default_limits_keep_stress_and_notch_pitch_sane() {
+    // Defaults: 600 MPa and a notch pitch pi*D/Nn of at least 5 fiber diameters (0.5 mm).
+    let j = json(&with(&["--beta-points", "6", "--top", "5"]));
+    for d in j["tables"]["designs"].as_array().unwrap() {
+        assert!(d["stress_mpa"].as_f64().unwrap() <= 600.0 + 1e-6, "{d}");
+        let pitch = std::f64::consts::PI * d["disk_diameter_mm"].as_f64().unwrap()
+            / d["notches"].as_f64().unwrap();
+        assert!(pitch >= 0.5 - 1e-9, "pitch {pitch} in {d}");
+    }
 }
