@@ -380,7 +380,7 @@ fn envelope(pts: &[(f64, f64)], columns: usize) -> Vec<(f64, f64)> {
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
             (a.min(p.0), b.max(p.0))
         });
-    if !(x1 > x0) {
+    if x1.partial_cmp(&x0) != Some(std::cmp::Ordering::Greater) {
         return pts.to_vec();
     }
     let bucket = |x: f64| {

@@ -208,7 +208,7 @@ pub fn report(a: &Args) -> Result<(Report, Figure)> {
             Some(positive("--max-stress-mpa", a.max_stress_mpa)?)
         },
         min_notch_pitch_mm: match a.min_notch_pitch_mm {
-            Some(v) if v == 0.0 => None,
+            Some(0.0) => None,
             Some(v) => Some(positive("--min-notch-pitch-mm", v)?),
             None => Some(5.0 * p.fiber_diameters_mm.iter().copied().fold(0.0, f64::max)),
         },
