@@ -24,6 +24,18 @@
 //! assert!(t > 97.5);
 //! # Ok::<(), smact::fiber::FiberError>(())
 //! ```
+//!
+//! The README's example: the prototype's force at 2.5 mm in Austenite.
+//!
+//! ```
+//! use smact::actuator::{ActuatorModel, ActuatorSpec, Drive};
+//!
+//! let proto = ActuatorModel::new(&ActuatorSpec::preset("thesis-prototype")?)?;
+//! let hot = proto.phase(&Drive::AUSTENITE)?;
+//! let f = proto.force_at(2.5, &hot);
+//! assert!((f - 3.76).abs() < 0.01); // thesis: about 4 N (docs/VALIDATION.md)
+//! # Ok::<(), smact::actuator::ActuatorError>(())
+//! ```
 
 pub use smact_actuator as actuator;
 pub use smact_bend as bend;
