@@ -24,6 +24,8 @@ fn hundred_disks() -> Actuator {
             beta_deg: 15.0,
             first_pair_deg: 0.0,
         },
+        backbone: None,
+        fibers: None,
     }
     .build()
     .unwrap()

@@ -23,6 +23,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{BendError, Result, positive};
 use crate::geometry::{Actuator, Disk, Notch};
+use crate::statics::{BackboneConfig, FiberMountConfig, StaticsModel};
 use crate::weave::{Fiber, Weave};
 
 /// Whole bending-actuator configuration (`[disks]` and `[weave]` tables).
@@ -33,6 +34,14 @@ pub struct BendConfig {
     pub disks: DisksConfig,
     /// How the fibers are woven.
     pub weave: WeaveConfig,
+    /// The backbone tube for the statics (optional `[backbone]` table;
+    /// default [`BackboneConfig::default`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub backbone: Option<BackboneConfig>,
+    /// How the fibers are mounted, for the statics (optional `[fibers]`
+    /// table; default [`FiberMountConfig::default`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fibers: Option<FiberMountConfig>,
 }
 
 /// The disks: a regular stack or an explicit list.
@@ -153,6 +162,15 @@ impl BendConfig {
         let disks = self.disks.build()?;
         let weave = self.weave.build(&disks)?;
         Actuator::new(disks, weave)
+    }
+
+    /// Validate the `[backbone]` and `[fibers]` tables (defaults where
+    /// absent) into the statics model; errors name the offending field.
+    pub fn statics_model(&self) -> Result<StaticsModel> {
+        StaticsModel::new(
+            &self.backbone.clone().unwrap_or_default(),
+            &self.fibers.clone().unwrap_or_default(),
+        )
     }
 }
 
@@ -349,6 +367,8 @@ impl Preset {
                 beta_deg: 30.0,
                 first_pair_deg: 0.0,
             },
+            backbone: None,
+            fibers: None,
         }
     }
 

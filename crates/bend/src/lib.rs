@@ -16,6 +16,7 @@
 //! - [`pose`]: the bend and every disk's rigid motion (Eq. 5.6-5.9);
 //! - [`bent`]: notch positions, segment and fiber strains;
 //! - [`reach`]: reachable bending angle per direction;
+//! - [`statics`]: the torque-angle equilibrium when fibers are heated;
 //! - [`config`]: TOML configuration and the thesis presets.
 //!
 //! Units: mm and radians inside (degrees only in configs and at the CLI);
@@ -41,6 +42,7 @@ pub mod error;
 pub mod geometry;
 pub mod pose;
 pub mod reach;
+pub mod statics;
 pub mod weave;
 
 pub use bent::{BentActuator, FiberAction, STRAIN_DEAD_BAND};
@@ -49,4 +51,8 @@ pub use error::{BendError, Result};
 pub use geometry::{Actuator, Disk, Notch, angle_distance, in_plane_direction};
 pub use pose::{Bend, BendAngle, MAX_SEGMENT_ANGLE_RAD, disk_poses_into};
 pub use reach::{Limit, LimitBasis, Reach, StrainLimits, reachable_angle, reachable_directions};
+pub use statics::{
+    BackboneConfig, Equilibrium, FiberLoad, FiberMountConfig, STATICS_ANGLE_CAP_RAD,
+    STRAIGHT_BELOW_RAD, StaticsModel, solve_equilibrium,
+};
 pub use weave::{Fiber, Weave};

@@ -36,6 +36,8 @@ fn regular(
             beta_deg,
             first_pair_deg: 0.0,
         },
+        backbone: None,
+        fibers: None,
     }
     .build()
     .unwrap()

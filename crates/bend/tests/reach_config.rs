@@ -25,6 +25,8 @@ fn axial_pair() -> smact_bend::Actuator {
             beta_deg: 0.0,
             first_pair_deg: 0.0,
         },
+        backbone: None,
+        fibers: None,
     }
     .build()
     .unwrap()

@@ -1,0 +1,560 @@
+//! Quasi-static torque-angle model of the bending actuator: how far, and
+//! toward where, it bends when some fibers are heated (the thesis's
+//! Section 5.2 kinematics closed by the statics that its Chapter 6 leaves as
+//! future work: "Further work needs to be done to establish the torque-angle
+//! relationship of the bending actuator").
+//!
+//! Model (docs/MODEL-bend.md, "Statics (torque-angle)"):
+//! - the backbone (rubber tube) is a linear elastic beam of bending stiffness
+//!   `EI`, bent with constant curvature `kappa = theta / L`: its moment is
+//!   `EI theta / L` and its strain energy `EI theta^2 / (2 L)`;
+//! - fiber `i` (whole wire, bottom to top disk) has strain
+//!   `eps_i = prestrain + strain change of the kinematics` (Eq. 5.1-5.9) and
+//!   tension `t_i = max(sigma_i(eps_i), 0) * area` (a slack fiber pulls
+//!   nothing), with `sigma_i` the fiber model's major-loop stress at the
+//!   fiber's temperature including stress-induced Martensite (Eq. 3.9-3.13,
+//!   `FiberModel::stress_at_temperature`, heating branch; an unheated fiber
+//!   at ambient is cold Martensite);
+//! - equilibrium is stationarity of the potential
+//!   `U(theta, psi) = EI theta^2/(2L) + sum_i W_i(l_i)`, `dW_i/dl = t_i`:
+//!   `dU/dtheta = EI theta/L + sum_i t_i dl_i/dtheta = 0` (the fibers' moment
+//!   `-sum t_i dl_i/dtheta` balances the tube's) and
+//!   `dU/dpsi = sum_i t_i dl_i/dpsi = 0`. The length derivatives are central
+//!   differences of the kinematics.
+//!
+//! Solution: for each psi of a grid, theta*(psi) is the first root of
+//! `-dU/dtheta` from 0 upward (scan, then bisection): the first stable
+//! equilibrium reached from straight. The psi kept is the grid point of least
+//! potential `U(theta*(psi), psi)`, refined by bisection on the sign change of
+//! `dU/dpsi` next to it.
+
+use smact_fiber::{Branch, FiberModel, Material};
+
+use crate::bent::BentActuator;
+use crate::error::{BendError, Result, finite, positive};
+use crate::geometry::Actuator;
+use crate::pose::{Bend, BendAngle};
+
+/// The backbone tube (`[backbone]` table): a linear elastic beam.
+///
+/// The bending stiffness is `EI = E * pi (OD^4 - ID^4) / 64` unless
+/// `bending_stiffness_n_mm2` is given, which then wins.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct BackboneConfig {
+    /// Young's modulus of the tube, MPa (default 5, a silicone rubber).
+    pub youngs_modulus_mpa: f64,
+    /// Outer diameter of the tube, mm (default 4).
+    pub outer_diameter_mm: f64,
+    /// Inner diameter of the tube, mm, 0 for a solid rod (default 2).
+    pub inner_diameter_mm: f64,
+    /// Bending stiffness EI given directly, N mm^2 (default: none; computed
+    /// from the modulus and diameters).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub bending_stiffness_n_mm2: Option<f64>,
+}
+
+impl Default for BackboneConfig {
+    fn default() -> Self {
+        BackboneConfig {
+            youngs_modulus_mpa: 5.0,
+            outer_diameter_mm: 4.0,
+            inner_diameter_mm: 2.0,
+            bending_stiffness_n_mm2: None,
+        }
+    }
+}
+
+impl BackboneConfig {
+    /// A tube with bending stiffness `ei_n_mm2` given directly.
+    pub fn with_stiffness(ei_n_mm2: f64) -> Self {
+        BackboneConfig {
+            bending_stiffness_n_mm2: Some(ei_n_mm2),
+            ..BackboneConfig::default()
+        }
+    }
+
+    /// Validated bending stiffness EI, N mm^2; errors name the field.
+    ///
+    /// ```
+    /// use smact_bend::BackboneConfig;
+    /// let tube = BackboneConfig { youngs_modulus_mpa: 5.0, outer_diameter_mm: 4.0,
+    ///     inner_diameter_mm: 2.0, bending_stiffness_n_mm2: None };
+    /// // 5 MPa * pi (256 - 16) / 64 mm^4 = 58.9 N mm^2
+    /// assert!((tube.bending_stiffness_n_mm2().unwrap() - 58.905).abs() < 1e-3);
+    /// let bad = BackboneConfig { inner_diameter_mm: 5.0, ..tube };
+    /// assert!(bad.bending_stiffness_n_mm2().unwrap_err().to_string()
+    ///     .contains("backbone.inner_diameter_mm (5)"));
+    /// ```
+    pub fn bending_stiffness_n_mm2(&self) -> Result<f64> {
+        if let Some(ei) = self.bending_stiffness_n_mm2 {
+            return positive("backbone.bending_stiffness_n_mm2", ei);
+        }
+        let e = positive("backbone.youngs_modulus_mpa", self.youngs_modulus_mpa)?;
+        let od = positive("backbone.outer_diameter_mm", self.outer_diameter_mm)?;
+        let id = finite("backbone.inner_diameter_mm", self.inner_diameter_mm)?;
+        if !(0.0..od).contains(&id) {
+            return Err(BendError::OutOfRange {
+                field: "backbone.inner_diameter_mm".into(),
+                value: id,
+                allowed: format!(">= 0 and below backbone.outer_diameter_mm ({od} mm)"),
+            });
+        }
+        Ok(e * std::f64::consts::PI * (od.powi(4) - id.powi(4)) / 64.0)
+    }
+}
+
+/// How the fibers are mounted (`[fibers]` table): thesis NiTi wire
+/// (`Material::thesis_niti`) of a chosen diameter, pre-stretched in
+/// Martensite on the straight actuator.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct FiberMountConfig {
+    /// Strain of every fiber on the straight actuator, dimensionless
+    /// (default 0.02: mounted pre-stretched by 2 % in Martensite).
+    pub prestrain: f64,
+    /// Fiber diameter, mm (default 0.1, the thesis's 100 um wire).
+    pub diameter_mm: f64,
+}
+
+impl Default for FiberMountConfig {
+    fn default() -> Self {
+        FiberMountConfig {
+            prestrain: 0.02,
+            diameter_mm: 0.1,
+        }
+    }
+}
+
+/// Everything the statics needs besides the geometry, validated.
+#[derive(Debug, Clone)]
+pub struct StaticsModel {
+    bending_stiffness_n_mm2: f64,
+    prestrain: f64,
+    area_mm2: f64,
+    ambient_c: f64,
+    fiber: FiberModel,
+}
+
+/// Largest total bend searched, rad (180 deg, as the reach's default cap).
+pub const STATICS_ANGLE_CAP_RAD: f64 = std::f64::consts::PI;
+
+/// Step of the central differences of fiber lengths, rad: small against any
+/// bend of interest, large enough that the length difference (~r h, with
+/// r ~ mm) is far above round-off (~1e-15 mm), so the derivative is good to
+/// ~1e-8 relative.
+const DIFF_STEP_RAD: f64 = 1e-6;
+
+/// A solved theta below this counts as straight, rad: the fibers' net moment
+/// at theta = 0 carries central-difference noise of about
+/// `t * 1e-14 mm / DIFF_STEP_RAD ~ 1e-7 N mm`, against a restoring slope of
+/// order `t r^2 / L ~ 1 N mm/rad`, so a spurious root sits below ~1e-7 rad;
+/// no bend of interest is that small (a 30 mm actuator's tip moves 3 nm).
+pub const STRAIGHT_BELOW_RAD: f64 = 1e-7;
+
+/// Bisection stops at this bracket width, rad.
+const ANGLE_TOL_RAD: f64 = 1e-10;
+
+/// Steps of the theta scan that brackets the first equilibrium.
+const THETA_SCAN_STEPS: usize = 90;
+
+/// Psi grid points over a full turn.
+const PSI_GRID: usize = 72;
+
+/// Simpson intervals for a fiber's strain energy (only ranks the
+/// candidate psi, so modest accuracy suffices).
+const ENERGY_INTERVALS: usize = 16;
+
+impl StaticsModel {
+    /// Build from the backbone and fiber-mount configs; errors name the field.
+    pub fn new(backbone: &BackboneConfig, fibers: &FiberMountConfig) -> Result<StaticsModel> {
+        let ei = backbone.bending_stiffness_n_mm2()?;
+        let pre = finite("fibers.prestrain", fibers.prestrain)?;
+        if !(0.0..=0.1).contains(&pre) {
+            return Err(BendError::OutOfRange {
+                field: "fibers.prestrain".into(),
+                value: pre,
+                allowed: "in [0, 0.1] (a strain, not percent)".into(),
+            });
+        }
+        let d = positive("fibers.diameter_mm", fibers.diameter_mm)?;
+        let material = Material::thesis_niti().with_diameter(d);
+        let fiber = FiberModel::new(&material).map_err(|e| BendError::OutOfRange {
+            field: "fibers.diameter_mm".into(),
+            value: d,
+            allowed: format!("a valid fiber ({e})"),
+        })?;
+        Ok(StaticsModel {
+            bending_stiffness_n_mm2: ei,
+            prestrain: pre,
+            area_mm2: material.area_mm2(),
+            ambient_c: material.ambient_c,
+            fiber,
+        })
+    }
+
+    /// Backbone bending stiffness EI, N mm^2.
+    pub fn bending_stiffness_n_mm2(&self) -> f64 {
+        self.bending_stiffness_n_mm2
+    }
+
+    /// Fiber strain on the straight actuator.
+    pub fn prestrain(&self) -> f64 {
+        self.prestrain
+    }
+
+    /// Ambient temperature of unheated fibers, degC (the material's, 25).
+    pub fn ambient_c(&self) -> f64 {
+        self.ambient_c
+    }
+
+    /// Fiber cross-section, mm^2.
+    pub fn fiber_area_mm2(&self) -> f64 {
+        self.area_mm2
+    }
+
+    /// The fiber model (thesis NiTi at the chosen diameter).
+    pub fn fiber_model(&self) -> &FiberModel {
+        &self.fiber
+    }
+
+    /// Stress of a fiber at `temperature_c` and whole-fiber strain `strain`,
+    /// MPa: the heating branch of the major loop, stress-induced Martensite
+    /// included; a fiber in compression is slack (0).
+    pub fn fiber_stress_mpa(&self, temperature_c: f64, strain: f64) -> f64 {
+        if strain <= 0.0 {
+            return 0.0;
+        }
+        self.fiber
+            .stress_at_temperature(temperature_c, strain, Branch::Heating)
+            .max(0.0)
+    }
+
+    /// Tension of a fiber, N (see [`StaticsModel::fiber_stress_mpa`]).
+    pub fn fiber_tension_n(&self, temperature_c: f64, strain: f64) -> f64 {
+        self.fiber_stress_mpa(temperature_c, strain) * self.area_mm2
+    }
+
+    /// Strain energy per unit straight length of a fiber stretched from the
+    /// prestrain to `strain`, N (= N mm / mm), Simpson's rule.
+    fn energy_density(&self, temperature_c: f64, strain: f64) -> f64 {
+        let a = self.prestrain;
+        let h = (strain - a) / ENERGY_INTERVALS as f64;
+        if h == 0.0 {
+            return 0.0;
+        }
+        let mut sum = 0.0;
+        for k in 0..=ENERGY_INTERVALS {
+            let w = if k == 0 || k == ENERGY_INTERVALS {
+                1.0
+            } else if k % 2 == 1 {
+                4.0
+            } else {
+                2.0
+            };
+            sum += w * self.fiber_tension_n(temperature_c, a + h * k as f64);
+        }
+        sum * h / 3.0
+    }
+}
+
+/// One fiber in the equilibrium pose.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FiberLoad {
+    /// Temperature of the fiber, degC.
+    pub temperature_c: f64,
+    /// Strain change from the straight actuator (the kinematics).
+    pub strain_change: f64,
+    /// Whole-fiber strain: prestrain + strain change.
+    pub strain: f64,
+    /// Stress, MPa (0 if slack).
+    pub stress_mpa: f64,
+    /// Tension, N (0 if slack).
+    pub tension_n: f64,
+    /// Martensite fraction consistent with the stress and temperature.
+    pub rm: f64,
+}
+
+/// The solved equilibrium.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Equilibrium {
+    /// The bend: axis psi and the total angle theta (`BendAngle::Total`).
+    pub bend: Bend,
+    /// Backbone moment `EI theta / L` at the solution, N mm; equals the
+    /// fibers' moment about the bending axis.
+    pub tube_moment_n_mm: f64,
+    /// Residual `dU/dpsi / theta` at the solution, N mm (0 at an exact
+    /// equilibrium; reported for checking).
+    pub axis_residual_n_mm: f64,
+    /// True if the fibers' moment still exceeded the tube's at
+    /// [`STATICS_ANGLE_CAP_RAD`]: theta is the cap, not an equilibrium.
+    pub capped: bool,
+    /// Every fiber, in weave order.
+    pub fibers: Vec<FiberLoad>,
+}
+
+impl Equilibrium {
+    /// Total bend angle theta, rad.
+    pub fn angle_rad(&self) -> f64 {
+        self.bend.angle.value_rad()
+    }
+
+    /// Bending-axis angle psi in [0, 2 pi), rad.
+    pub fn axis_rad(&self) -> f64 {
+        self.bend.axis_rad.rem_euclid(std::f64::consts::TAU)
+    }
+
+    /// In-plane direction the actuator bends toward (psi - 90 deg) in
+    /// [0, 2 pi), rad.
+    pub fn bend_direction_rad(&self) -> f64 {
+        (self.bend.axis_rad - std::f64::consts::FRAC_PI_2).rem_euclid(std::f64::consts::TAU)
+    }
+}
+
+/// Scratch poses for the solver (reused; the search allocates nothing per
+/// evaluation).
+struct Work<'a> {
+    act: &'a Actuator,
+    model: &'a StaticsModel,
+    temps: &'a [f64],
+    lo: BentActuator,
+    hi: BentActuator,
+    mid: BentActuator,
+}
+
+impl Work<'_> {
+    fn bend(&mut self, which: u8, psi: f64, theta: f64) {
+        let b = Bend {
+            axis_rad: psi,
+            angle: BendAngle::Total(theta),
+        };
+        let out = match which {
+            0 => &mut self.lo,
+            1 => &mut self.hi,
+            _ => &mut self.mid,
+        };
+        // Angles are kept within the cap, far below the segment limit.
+        self.act
+            .bend_into(&b, out)
+            .expect("statics angles stay below the segment limit");
+    }
+
+    /// `-dU/dtheta`: fibers' moment minus the tube's, N mm.
+    fn net_moment(&mut self, psi: f64, theta: f64) -> f64 {
+        self.bend(2, psi, theta);
+        self.bend(0, psi, theta - DIFF_STEP_RAD);
+        self.bend(1, psi, theta + DIFF_STEP_RAD);
+        let mut m = 0.0;
+        for (f, &t_c) in self.temps.iter().enumerate() {
+            let t = self
+                .model
+                .fiber_tension_n(t_c, self.model.prestrain + self.mid.fiber_strain(f));
+            if t == 0.0 {
+                continue;
+            }
+            let dl =
+                (self.hi.fiber_length_mm(f) - self.lo.fiber_length_mm(f)) / (2.0 * DIFF_STEP_RAD);
+            m -= t * dl;
+        }
+        m - self.model.bending_stiffness_n_mm2 * theta / self.act.length_mm()
+    }
+
+    /// `dU/dpsi`, N mm, at (psi, theta).
+    fn axis_force(&mut self, psi: f64, theta: f64) -> f64 {
+        self.bend(2, psi, theta);
+        self.bend(0, psi - DIFF_STEP_RAD, theta);
+        self.bend(1, psi + DIFF_STEP_RAD, theta);
+        let mut g = 0.0;
+        for (f, &t_c) in self.temps.iter().enumerate() {
+            let t = self
+                .model
+                .fiber_tension_n(t_c, self.model.prestrain + self.mid.fiber_strain(f));
+            let dl =
+                (self.hi.fiber_length_mm(f) - self.lo.fiber_length_mm(f)) / (2.0 * DIFF_STEP_RAD);
+            g += t * dl;
+        }
+        g
+    }
+
+    /// Potential energy U(theta, psi) relative to the straight actuator, N mm.
+    fn energy(&mut self, psi: f64, theta: f64) -> f64 {
+        self.bend(2, psi, theta);
+        let mut u = 0.5 * self.model.bending_stiffness_n_mm2 * theta * theta / self.act.length_mm();
+        for (f, &t_c) in self.temps.iter().enumerate() {
+            let eps = self.model.prestrain + self.mid.fiber_strain(f);
+            u += self.act.straight_fiber_mm(f) * self.model.energy_density(t_c, eps);
+        }
+        u
+    }
+
+    /// First equilibrium theta >= 0 at `psi` and whether the cap was hit.
+    fn solve_angle(&mut self, psi: f64) -> (f64, bool) {
+        let m0 = self.net_moment(psi, 0.0);
+        if m0 <= 0.0 {
+            return (0.0, false);
+        }
+        let step = STATICS_ANGLE_CAP_RAD / THETA_SCAN_STEPS as f64;
+        let mut lo = 0.0;
+        for k in 1..=THETA_SCAN_STEPS {
+            let hi = step * k as f64;
+            if self.net_moment(psi, hi) <= 0.0 {
+                let mut lo = lo;
+                let mut hi = hi;
+                while hi - lo > ANGLE_TOL_RAD {
+                    let mid = 0.5 * (lo + hi);
+                    if self.net_moment(psi, mid) > 0.0 {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                return (0.5 * (lo + hi), false);
+            }
+            lo = hi;
+        }
+        (STATICS_ANGLE_CAP_RAD, true)
+    }
+}
+
+/// Solve the quasi-static equilibrium of `actuator` with fiber `i` at
+/// `temperatures_c[i]` degC (weave order; use the model's ambient for an
+/// unheated fiber).
+///
+/// ```
+/// use smact_bend::{Preset, StaticsModel, BackboneConfig, FiberMountConfig, solve_equilibrium};
+/// let act = Preset::TwoPair.actuator();
+/// let model = StaticsModel::new(&BackboneConfig::default(), &FiberMountConfig::default())?;
+/// let mut temps = vec![model.ambient_c(); 4];
+/// temps[act.weave().fiber_index("A1").unwrap()] = 150.0;
+/// let eq = solve_equilibrium(&act, &model, &temps)?;
+/// // A1 sits at 0 deg: the actuator bends toward it (psi near 90 deg).
+/// assert!(eq.angle_rad() > 0.0);
+/// assert!((eq.axis_rad().to_degrees() - 90.0).abs() < 5.0);
+/// # Ok::<(), smact_bend::BendError>(())
+/// ```
+pub fn solve_equilibrium(
+    actuator: &Actuator,
+    model: &StaticsModel,
+    temperatures_c: &[f64],
+) -> Result<Equilibrium> {
+    let n = actuator.weave().fibers().len();
+    if temperatures_c.len() != n {
+        return Err(BendError::CountOutOfRange {
+            field: "fiber temperatures".into(),
+            value: temperatures_c.len(),
+            allowed: format!("one per fiber ({n})"),
+        });
+    }
+    for (f, &t) in temperatures_c.iter().enumerate() {
+        let field = format!(
+            "temperature of fiber \"{}\" (degC)",
+            actuator.weave().fibers()[f].name
+        );
+        finite(&field, t)?;
+        if !(-100.0..=500.0).contains(&t) {
+            return Err(BendError::OutOfRange {
+                field,
+                value: t,
+                allowed: "in [-100, 500] degC".into(),
+            });
+        }
+    }
+    let mut w = Work {
+        act: actuator,
+        model,
+        temps: temperatures_c,
+        lo: BentActuator::default(),
+        hi: BentActuator::default(),
+        mid: BentActuator::default(),
+    };
+    let step = std::f64::consts::TAU / PSI_GRID as f64;
+    // Per grid psi: (theta*, capped, energy).
+    let grid: Vec<(f64, bool, f64)> = (0..PSI_GRID)
+        .map(|k| {
+            let psi = step * k as f64;
+            let (theta, capped) = w.solve_angle(psi);
+            (theta, capped, w.energy(psi, theta))
+        })
+        .collect();
+    let (best, &(theta0, capped0, _)) = grid
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1.2.total_cmp(&b.1.2))
+        .expect("the psi grid is not empty");
+    let theta0 = if theta0 < STRAIGHT_BELOW_RAD {
+        0.0
+    } else {
+        theta0
+    };
+    let (mut psi, mut theta, mut capped) = (step * best as f64, theta0, capped0);
+    if theta > 0.0 {
+        // dE/dpsi = dU/dpsi at theta*(psi): refine where it turns - to +.
+        let de = |w: &mut Work, p: f64| {
+            let (t, _) = w.solve_angle(p);
+            if t == 0.0 { 0.0 } else { w.axis_force(p, t) }
+        };
+        let g0 = de(&mut w, psi);
+        let bracket = if g0 > 0.0 {
+            Some((psi - step, psi))
+        } else if g0 < 0.0 {
+            Some((psi, psi + step))
+        } else {
+            None
+        };
+        if let Some((mut a, mut b)) = bracket {
+            if de(&mut w, a) < 0.0 && de(&mut w, b) > 0.0 {
+                while b - a > ANGLE_TOL_RAD {
+                    let m = 0.5 * (a + b);
+                    if de(&mut w, m) < 0.0 {
+                        a = m;
+                    } else {
+                        b = m;
+                    }
+                }
+                psi = 0.5 * (a + b);
+                let (t, c) = w.solve_angle(psi);
+                theta = if t < STRAIGHT_BELOW_RAD { 0.0 } else { t };
+                capped = c;
+            }
+        }
+    } else {
+        psi = 0.0;
+    }
+    let psi = psi.rem_euclid(std::f64::consts::TAU);
+    let axis_residual = if theta > 0.0 {
+        w.axis_force(psi, theta) / theta
+    } else {
+        0.0
+    };
+    w.bend(2, psi, theta);
+    let fibers = temperatures_c
+        .iter()
+        .enumerate()
+        .map(|(f, &t_c)| {
+            let change = w.mid.fiber_strain(f);
+            let strain = model.prestrain + change;
+            let stress = model.fiber_stress_mpa(t_c, strain);
+            let rm = model
+                .fiber
+                .rm_at_temperature_stress(t_c, stress, Branch::Heating);
+            FiberLoad {
+                temperature_c: t_c,
+                strain_change: change,
+                strain,
+                stress_mpa: stress,
+                tension_n: stress * model.area_mm2,
+                rm,
+            }
+        })
+        .collect();
+    Ok(Equilibrium {
+        bend: Bend {
+            axis_rad: psi,
+            angle: BendAngle::Total(theta),
+        },
+        tube_moment_n_mm: model.bending_stiffness_n_mm2 * theta / actuator.length_mm(),
+        axis_residual_n_mm: axis_residual,
+        capped,
+        fibers,
+    })
+}
