@@ -1,15 +1,16 @@
 //! `smact bend`: the bending actuator (thesis Chapter 5). The pose of every
 //! disk and the strain of every fiber for a bending axis psi and angle theta
 //! (Eq. 5.1-5.9), sweeps over theta or psi, the reachable angle in every
-//! direction within strain limits, and 3D output: a self-contained HTML view,
-//! glTF, and a static picture (Fig. 5.5).
+//! direction within strain limits, the quasi-static equilibrium when some
+//! fibers are heated (`--heat`, the torque-angle model of `smact_bend::statics`),
+//! and 3D output: a self-contained HTML view, glTF, and a static picture (Fig. 5.5).
 
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use smact::bend::{
-    Actuator, Bend, BendAngle, BendConfig, BentActuator, Limit, LimitBasis, Preset, StrainLimits,
-    reachable_directions,
+    Actuator, Bend, BendAngle, BendConfig, BentActuator, Equilibrium, Limit, LimitBasis, Preset,
+    StaticsModel, StrainLimits, reachable_directions, solve_equilibrium,
 };
 use smact_plot::{Figure, Panel, Series};
 use smact_view::{PictureFormat, ViewOptions, build_scene, gltf_json, html_page, picture};
@@ -109,6 +110,28 @@ pub struct Args {
     /// Write the pose as glTF 2.0 (for Blender or CAD).
     #[arg(long, value_name = "FILE.gltf")]
     pub gltf: Option<PathBuf>,
+    /// Solve the quasi-static bend with these fibers heated: NAME=DEGC,... (e.g. A1=120,B2=25);
+    /// other fibers stay at ambient (25 C). Reports psi, theta and every fiber's load.
+    #[arg(long, value_name = "FIBER=C,...", conflicts_with_all = ["sweep", "reach", "angle_deg"])]
+    pub heat: Option<String>,
+    /// Backbone tube Young's modulus, MPa (--heat; default [backbone] or 5).
+    #[arg(long = "tube-modulus-mpa")]
+    pub tube_modulus_mpa: Option<f64>,
+    /// Backbone tube outer diameter, mm (--heat; default [backbone] or 4).
+    #[arg(long = "tube-od-mm")]
+    pub tube_od_mm: Option<f64>,
+    /// Backbone tube inner diameter, mm, 0 for a rod (--heat; default [backbone] or 2).
+    #[arg(long = "tube-id-mm")]
+    pub tube_id_mm: Option<f64>,
+    /// Backbone bending stiffness EI given directly, N mm^2 (--heat; overrides the tube flags).
+    #[arg(long = "tube-ei-n-mm2", conflicts_with_all = ["tube_modulus_mpa", "tube_od_mm", "tube_id_mm"])]
+    pub tube_ei_n_mm2: Option<f64>,
+    /// Fiber pre-strain on the straight actuator, dimensionless (--heat; default [fibers] or 0.02).
+    #[arg(long)]
+    pub prestrain: Option<f64>,
+    /// Fiber diameter, mm, thesis NiTi (--heat; default [fibers] or 0.1).
+    #[arg(long = "fiber-diameter-mm")]
+    pub fiber_diameter_mm: Option<f64>,
     #[command(flatten)]
     pub out: OutputArgs,
 }
@@ -207,9 +230,28 @@ pub fn run(args: &Args) -> Result<()> {
             check_output_path(flag, p)?;
         }
     }
+    if args.heat.is_none() {
+        for (flag, given) in [
+            ("--tube-modulus-mpa", args.tube_modulus_mpa.is_some()),
+            ("--tube-od-mm", args.tube_od_mm.is_some()),
+            ("--tube-id-mm", args.tube_id_mm.is_some()),
+            ("--tube-ei-n-mm2", args.tube_ei_n_mm2.is_some()),
+            ("--prestrain", args.prestrain.is_some()),
+            ("--fiber-diameter-mm", args.fiber_diameter_mm.is_some()),
+        ] {
+            if given {
+                bail!("{flag} applies to the statics: give --heat FIBER=DEGC,... too");
+            }
+        }
+    }
+    let statics = match &args.heat {
+        Some(spec) => Some(solve_statics(args, &act, &cfg, spec)?),
+        None => None,
+    };
     let needs_pose =
         args.view.is_some() || args.gltf.is_some() || (!args.reach && args.sweep.is_none());
     let pose_bend = match args.angle_deg {
+        _ if statics.is_some() => statics.as_ref().map(|(eq, _)| eq.bend),
         Some(t) => Some(Bend::new(
             args.axis_deg.to_radians(),
             angle(args.angle_kind, t),
@@ -240,7 +282,9 @@ pub fn run(args: &Args) -> Result<()> {
         )
     };
 
-    let (report, figure): (Report, Option<Figure>) = if args.reach {
+    let (report, figure): (Report, Option<Figure>) = if let Some((eq, model)) = &statics {
+        (statics_report(&act, eq, model, &name)?, None)
+    } else if args.reach {
         reach(args, &act, &name)?
     } else if let Some(over) = args.sweep {
         sweep(args, &act, &name, over)?
@@ -280,6 +324,145 @@ pub fn run(args: &Args) -> Result<()> {
     }
     out.plot = None;
     emit(&report, &out, None)
+}
+
+/// Parse `--heat NAME=C,...` into one temperature per fiber (ambient default).
+fn heat_temperatures(act: &Actuator, spec: &str, ambient_c: f64) -> Result<Vec<f64>> {
+    let weave = act.weave();
+    let names = || {
+        weave
+            .fibers()
+            .iter()
+            .map(|f| f.name.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let mut temps = vec![ambient_c; weave.fibers().len()];
+    let mut seen = vec![false; temps.len()];
+    for item in spec.split(',').map(str::trim).filter(|s| !s.is_empty()) {
+        let Some((name, value)) = item.split_once('=') else {
+            bail!("--heat \"{item}\": expected FIBER=DEGC, e.g. A1=120");
+        };
+        let name = name.trim();
+        let Some(f) = weave.fiber_index(name) else {
+            bail!("--heat: no fiber named \"{name}\"; fibers: {}", names());
+        };
+        if seen[f] {
+            bail!("--heat: fiber \"{name}\" is given twice");
+        }
+        seen[f] = true;
+        let t: f64 = value.trim().parse().with_context(|| {
+            format!(
+                "--heat {name}=\"{}\": not a temperature in degC",
+                value.trim()
+            )
+        })?;
+        if !(t.is_finite() && (-100.0..=500.0).contains(&t)) {
+            bail!("--heat {name} ({t} C) must be a temperature in [-100, 500] degC");
+        }
+        temps[f] = t;
+    }
+    if !seen.iter().any(|&s| s) {
+        bail!(
+            "--heat \"{spec}\" names no fiber; give FIBER=DEGC,... (fibers: {})",
+            names()
+        );
+    }
+    Ok(temps)
+}
+
+/// The statics model from the config's `[backbone]`/`[fibers]` with the
+/// flags' overrides, and the equilibrium.
+fn solve_statics(
+    args: &Args,
+    act: &Actuator,
+    cfg: &BendConfig,
+    spec: &str,
+) -> Result<(Equilibrium, StaticsModel)> {
+    let mut tube = cfg.backbone.clone().unwrap_or_default();
+    if let Some(v) = args.tube_modulus_mpa {
+        tube.youngs_modulus_mpa = positive("--tube-modulus-mpa", v)?;
+    }
+    if let Some(v) = args.tube_od_mm {
+        tube.outer_diameter_mm = positive("--tube-od-mm", v)?;
+    }
+    if let Some(v) = args.tube_id_mm {
+        tube.inner_diameter_mm = finite("--tube-id-mm", v)?;
+    }
+    if args.tube_modulus_mpa.is_some() || args.tube_od_mm.is_some() || args.tube_id_mm.is_some() {
+        // The tube flags describe the tube: a config's EI no longer applies.
+        tube.bending_stiffness_n_mm2 = None;
+    }
+    if let Some(v) = args.tube_ei_n_mm2 {
+        tube.bending_stiffness_n_mm2 = Some(positive("--tube-ei-n-mm2", v)?);
+    }
+    let mut mount = cfg.fibers.clone().unwrap_or_default();
+    if let Some(v) = args.prestrain {
+        mount.prestrain = finite("--prestrain", v)?;
+    }
+    if let Some(v) = args.fiber_diameter_mm {
+        mount.diameter_mm = positive("--fiber-diameter-mm", v)?;
+    }
+    let model = StaticsModel::new(&tube, &mount).context(
+        "statics (--tube-modulus-mpa/--tube-od-mm/--tube-id-mm/--tube-ei-n-mm2/--prestrain/--fiber-diameter-mm or the [backbone]/[fibers] tables)",
+    )?;
+    let temps = heat_temperatures(act, spec, model.ambient_c())?;
+    let eq = solve_equilibrium(act, &model, &temps).context("--heat")?;
+    Ok((eq, model))
+}
+
+fn statics_report(
+    act: &Actuator,
+    eq: &Equilibrium,
+    model: &StaticsModel,
+    name: &str,
+) -> Result<Report> {
+    let mut r = Report::new(format!("{name}: quasi-static bend with heated fibers"));
+    r.kv("psi_deg", eq.axis_rad().to_degrees());
+    r.kv("theta_deg", eq.angle_rad().to_degrees());
+    r.kv("angle_kind", "total");
+    r.kv("bend_toward_deg", eq.bend_direction_rad().to_degrees());
+    r.kv("capped", eq.capped);
+    r.kv("tube_moment_n_mm", eq.tube_moment_n_mm);
+    r.kv("bending_stiffness_n_mm2", model.bending_stiffness_n_mm2());
+    r.kv("backbone_length_mm", act.length_mm());
+    r.kv("prestrain", model.prestrain());
+    r.kv("fiber_area_mm2", model.fiber_area_mm2());
+    let bent = act.bend(&eq.bend)?;
+    let top = bent.disk_centre(act.disks().len() - 1);
+    r.kv("tip_x_mm", top.x);
+    r.kv("tip_y_mm", top.y);
+    r.kv("tip_z_mm", top.z);
+    let mut fibers = Table::new(
+        "fibers",
+        &[
+            "fiber",
+            "temperature_c",
+            "strain_change",
+            "strain",
+            "stress_mpa",
+            "tension_n",
+            "rm",
+        ],
+    );
+    for (f, load) in eq.fibers.iter().enumerate() {
+        fibers.push(vec![
+            act.weave().fibers()[f].name.clone().into(),
+            load.temperature_c.into(),
+            load.strain_change.into(),
+            load.strain.into(),
+            load.stress_mpa.into(),
+            load.tension_n.into(),
+            load.rm.into(),
+        ]);
+    }
+    r.tables.push(fibers);
+    r.note("equilibrium of the tube's moment EI theta/L with the fibers' tensions (work-conjugate moment), psi at least potential energy; see docs/MODEL-bend.md, Statics");
+    r.note("strain = prestrain + strain_change (kinematics); tension = max(stress, 0) * area, a slack fiber pulls nothing; rm = Martensite fraction");
+    if eq.capped {
+        r.note("capped: the fibers still out-pull the tube at 180 deg; theta is the search cap, not an equilibrium");
+    }
+    Ok(r)
 }
 
 fn pose_report(act: &Actuator, bent: &BentActuator, title: &str) -> Report {

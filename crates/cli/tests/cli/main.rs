@@ -3,6 +3,7 @@
 
 mod actuator;
 mod bend;
+mod bend_statics;
 mod compare;
 mod design;
 mod fiber;
