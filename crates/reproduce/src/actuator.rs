@@ -10,26 +10,15 @@
 use smact::actuator::compare::{Study, StudyOptions, microgripper_study, muscle_study};
 use smact::actuator::figures::{Chart, fig_4_3, fig_4_4, fig_4_5, fig_4_6, prototype_numbers};
 use smact::actuator::{ActuatorError, StrainModel};
-use smact_plot::{Figure, Panel, Series};
+use smact_plot::Figure;
 
+use crate::panels::chart_panel;
 use crate::{Claim, DataTable, FigureOut, Relation, ReproduceError, Reproduction};
 
 impl From<ActuatorError> for ReproduceError {
     fn from(e: ActuatorError) -> Self {
         ReproduceError::Other(format!("actuator model: {e}"))
     }
-}
-
-fn panel(c: &Chart) -> Panel {
-    let mut p = Panel::new(c.title.clone(), c.x_label.clone(), c.y_label.clone());
-    for curve in &c.curves {
-        p = p.with(if curve.dashed {
-            Series::dashed(curve.label.clone(), curve.points.clone())
-        } else {
-            Series::line(curve.label.clone(), curve.points.clone())
-        });
-    }
-    p
 }
 
 fn data(charts: &[Chart]) -> DataTable {
@@ -82,7 +71,7 @@ pub(crate) fn add(r: &mut Reproduction) -> Result<(), ReproduceError> {
             .into(),
         checks: vec![("every Martensite force-stroke curve rises with the stroke".into(), martensite_grows)],
         data: data(&f43),
-        figure: Figure::grid("Fig. 4.3: force-displacement curves with changing parameters", f43.iter().map(panel).collect(), 2).into(),
+        figure: Figure::grid("Fig. 4.3: force-displacement curves with changing parameters", f43.iter().map(chart_panel).collect(), 2).into(),
     });
 
     let f44 = fig_4_4(exact)?;
@@ -110,7 +99,7 @@ pub(crate) fn add(r: &mut Reproduction) -> Result<(), ReproduceError> {
         ),
         checks: vec![("a force below the peak (70 % of it) is reached at exactly two lengths".into(), two)],
         data: data(std::slice::from_ref(&f44)),
-        figure: Figure::single(panel(&f44)).into(),
+        figure: Figure::single(chart_panel(&f44)).into(),
     });
 
     let f45 = fig_4_5(exact)?;
@@ -125,7 +114,7 @@ pub(crate) fn add(r: &mut Reproduction) -> Result<(), ReproduceError> {
             .into(),
         checks: vec![("the curve has at least 5 integer points".into(), f45.curves.first().is_some_and(|c| c.points.len() >= 5))],
         data: data(std::slice::from_ref(&f45)),
-        figure: Figure::single(panel(&f45).log_y()).into(),
+        figure: Figure::single(chart_panel(&f45).log_y()).into(),
     });
 
     let f46 = fig_4_6(exact)?;
@@ -147,7 +136,7 @@ pub(crate) fn add(r: &mut Reproduction) -> Result<(), ReproduceError> {
             p.force_austenite_exact_n > p.force_martensite_exact_n,
         )],
         data: data(std::slice::from_ref(&f46)),
-        figure: Figure::single(panel(&f46)).into(),
+        figure: Figure::single(chart_panel(&f46)).into(),
     });
     prototype_claims(r, &p);
     count_claims(r)?;
@@ -192,7 +181,7 @@ fn study_figure(id: &str, number: &str, caption: &str, s: &Study, says: &str) ->
             beats,
         )],
         data: data(std::slice::from_ref(&s.chart)),
-        figure: Figure::single(panel(&s.chart)).into(),
+        figure: Figure::single(chart_panel(&s.chart)).into(),
     }
 }
 

@@ -14,6 +14,7 @@
 mod actuator;
 mod bend;
 mod fiber;
+pub mod panels;
 mod report;
 mod sim;
 

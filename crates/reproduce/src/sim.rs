@@ -2,30 +2,16 @@
 //! with both of Fig. 4.8's experiments: pulse amplitude and pulse width),
 //! from `smact::sim::thesis`.
 
-use smact::sim::thesis::{Family, ThermalReading, pulse_amplitude_family, pulse_width_family};
-use smact_plot::{Figure, Panel, Series};
+use smact::sim::thesis::{ThermalReading, pulse_amplitude_family, pulse_width_family};
+use smact_plot::Figure;
 
+use crate::panels::family_panel;
 use crate::{DataTable, FigureOut, ReproduceError, Reproduction};
 
 impl From<smact::sim::SimError> for ReproduceError {
     fn from(e: smact::sim::SimError) -> Self {
         ReproduceError::Other(format!("simulation: {e}"))
     }
-}
-
-fn panel(f: &Family, title: &str) -> Panel {
-    let mut p = Panel::new(title, "time_s", "contraction_mm");
-    for c in &f.curves {
-        p = p.with(Series::line(
-            c.label.clone(),
-            c.time_s
-                .iter()
-                .copied()
-                .zip(c.contraction_mm.iter().copied())
-                .collect(),
-        ));
-    }
-    p
 }
 
 /// Largest relative deviation from a straight line of the contraction
@@ -141,7 +127,7 @@ pub(crate) fn add(r: &mut Reproduction) -> Result<(), ReproduceError> {
         data,
         figure: Figure::row(
             "Fig. 4.9: simulated open-loop response of the prototype pair",
-            vec![panel(&amp, "50 ms pulses, 4.2-7.8 A"), panel(&width, "pulse width 20-65 ms")],
+            vec![family_panel(&amp, "50 ms pulses, 4.2-7.8 A"), family_panel(&width, "pulse width 20-65 ms")],
         )
         .into(),
     });

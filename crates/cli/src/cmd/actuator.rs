@@ -277,32 +277,20 @@ pub fn run(cmd: &Command) -> Result<()> {
     }
 }
 
-/// A chart of the library as a plot panel (dashed curves stay dashed).
-pub fn panel_of(chart: &Chart) -> Panel {
-    let mut p = Panel::new(
-        chart.title.clone(),
-        chart.x_label.clone(),
-        chart.y_label.clone(),
-    );
-    for c in &chart.curves {
-        let s = if c.dashed {
-            Series::dashed(c.label.clone(), c.points.clone())
-        } else {
-            Series::line(c.label.clone(), c.points.clone())
-        };
-        p = p.with(s);
-    }
-    p
-}
-
 /// Charts as a figure: one panel each, side by side.
 pub fn figure_of(title: &str, charts: &[Chart]) -> Figure {
     if charts.len() == 1 {
-        let mut f = Figure::single(panel_of(&charts[0]));
+        let mut f = Figure::single(smact_reproduce::panels::chart_panel(&charts[0]));
         f.title = title.into();
         f
     } else {
-        Figure::row(title, charts.iter().map(panel_of).collect())
+        Figure::row(
+            title,
+            charts
+                .iter()
+                .map(smact_reproduce::panels::chart_panel)
+                .collect(),
+        )
     }
 }
 

@@ -483,22 +483,6 @@ fn value_label(key: &str, v: f64) -> String {
     }
 }
 
-/// Plots a family of stroke-versus-time curves in a panel.
-fn family_panel(f: &Family, title: &str) -> Panel {
-    let mut p = Panel::new(title, "time_s", "contraction_mm");
-    for c in &f.curves {
-        p = p.with(Series::line(
-            c.label.clone(),
-            c.time_s
-                .iter()
-                .copied()
-                .zip(c.contraction_mm.iter().copied())
-                .collect(),
-        ));
-    }
-    p
-}
-
 fn family_table(f: &Family, name: &str, leaf: &str) -> Table {
     let mut t = Table::new(
         name,
@@ -590,8 +574,8 @@ pub fn prototype_pulse_summary() -> Result<(Report, Figure)> {
     let fig = Figure::row(
         "Prototype pair, open-loop pulse response (warm start)",
         vec![
-            family_panel(&amp, "50 ms pulses, 4.2-7.8 A"),
-            family_panel(&width, "7.8 A pulses, 20-65 ms"),
+            smact_reproduce::panels::family_panel(&amp, "50 ms pulses, 4.2-7.8 A"),
+            smact_reproduce::panels::family_panel(&width, "7.8 A pulses, 20-65 ms"),
         ],
     );
     Ok((r, fig))
