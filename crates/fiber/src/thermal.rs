@@ -84,6 +84,23 @@ impl ThermalModel {
         (-self.a * dt_s).exp()
     }
 
+    /// Temperature `t_s` seconds after the start of one current pulse of
+    /// `current_a` lasting `width_s`, from `start_c` (Eq. 3.2 in closed form:
+    /// heating during the pulse, free cooling after it), degC.
+    ///
+    /// ```
+    /// let t = smact_fiber::ThermalModel { c: 4180.0, a: 0.657, ambient_c: 25.0 };
+    /// assert_eq!(t.after_pulse(25.0, 1.1, 0.05, 0.03), t.step(25.0, 1.1, 0.03));
+    /// let peak = t.step(25.0, 1.1, 0.05);
+    /// assert_eq!(t.after_pulse(25.0, 1.1, 0.05, 0.2), t.step(peak, 0.0, 0.15));
+    /// ```
+    #[inline]
+    pub fn after_pulse(&self, start_c: f64, current_a: f64, width_s: f64, t_s: f64) -> f64 {
+        let on = t_s.min(width_s).max(0.0);
+        let end_of_pulse = self.step(start_c, current_a, on);
+        self.step(end_of_pulse, 0.0, (t_s - on).max(0.0))
+    }
+
     /// The constant current whose steady state is `temperature_c`, A.
     ///
     /// ```

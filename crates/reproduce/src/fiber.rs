@@ -38,13 +38,8 @@ fn fig_3_2(m: &Material, f: &FiberModel) -> FigureOut {
     let mut series = vec![Vec::new(); currents.len()];
     for k in 0..=n {
         let t = k as f64 * dt;
-        if k > 0 {
-            for (j, &i) in currents.iter().enumerate() {
-                let on = (pulse.min(t) - (t - dt)).max(0.0);
-                temps[j] = f
-                    .thermal
-                    .step(f.thermal.step(temps[j], i, on), 0.0, dt - on);
-            }
+        for (j, &i) in currents.iter().enumerate() {
+            temps[j] = f.thermal.after_pulse(m.ambient_c, i, pulse, t);
         }
         let mut row = vec![t];
         row.extend(temps.iter().copied());

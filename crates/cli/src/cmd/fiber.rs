@@ -222,15 +222,10 @@ pub fn heat(a: &HeatArgs) -> Result<(Report, Figure)> {
             .collect(),
     );
     for k in 1..=steps {
-        let t0 = (k - 1) as f64 * dt;
         let t1 = k as f64 * dt;
         for (j, &i) in a.current_a.iter().enumerate() {
-            // Split the step at the pulse end so the exact solution stays exact.
-            let on = (pulse_s.min(t1) - t0).max(0.0);
-            let mut temp = f.thermal.step(temps[j], i, on);
-            temp = f.thermal.step(temp, 0.0, dt - on);
-            temps[j] = temp;
-            series[j].push((t1, temp));
+            temps[j] = f.thermal.after_pulse(start, i, pulse_s, t1);
+            series[j].push((t1, temps[j]));
         }
         table.push(
             std::iter::once(Value::Num(t1))

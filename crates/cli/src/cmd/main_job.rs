@@ -71,12 +71,7 @@ fn fiber_summary() -> Result<(Report, Figure)> {
     let heat: Vec<(f64, f64)> = (0..=300)
         .map(|k| {
             let t = k as f64 * 1e-3;
-            let on = t.min(0.05);
-            (
-                t,
-                f.thermal
-                    .step(f.thermal.step(m.ambient_c, 1.1, on), 0.0, t - on),
-            )
+            (t, f.thermal.after_pulse(m.ambient_c, 1.1, 0.05, t))
         })
         .collect();
     let ts: Vec<f64> = (0..=400).map(|k| 40.0 + k as f64 * 0.2).collect();
