@@ -56,15 +56,20 @@ fn force_stroke_csv_and_stroke_at_force_round_trip() {
     ]);
     let rows = j["tables"]["force_stroke"].as_array().unwrap();
     let last = rows.last().unwrap();
-    // Austenite at 2.5 mm: 3.757 N by hand (crates/actuator/tests/force_stroke.rs).
-    assert!((last["force_n"].as_f64().unwrap() - 3.757173772).abs() < 1e-6);
+    // Austenite at 2.5 mm, Eq. 4.8 with the exact strain written out (as in
+    // crates/actuator/tests/force_stroke.rs): d = 16.5/7, l = sqrt(d^2 + 192),
+    // eps = l/14 - 1, F = 12 (d/l) 60000 eps pi 0.05^2 = 3.757 N.
+    let d: f64 = 16.5 / 7.0;
+    let l = (d * d + 192.0).sqrt();
+    let expected = 12.0 * (d / l) * 60000.0 * (l / 14.0 - 1.0) * std::f64::consts::PI * 0.05 * 0.05;
+    assert!((last["force_n"].as_f64().unwrap() - expected).abs() < 1e-6);
     let j = json(&[
         "actuator",
         "force-stroke",
         "--rm",
         "0",
         "--force-n",
-        "3.757173772",
+        &format!("{expected}"),
     ]);
     let x = j["tables"]["stroke_at_force"][0]["stroke_mm"]
         .as_f64()
