@@ -123,7 +123,7 @@ impl AppError {
                 ActuatorError::Material(f) => fiber_code(f),
                 _ => 1,
             },
-            AppError::Sim(e) => match e {
+            AppError::Sim(e) => match e.innermost() {
                 SimError::InvalidField { .. } => 2,
                 _ => 1,
             },

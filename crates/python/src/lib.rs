@@ -12,6 +12,8 @@
 //! * [`Simulator`]: a scenario's simulator with its state, stepped by a
 //!   Python controller through `Simulator::step_with_inputs` (the same
 //!   function a scheduled run uses), or run whole.
+//! * [`Batch`]: many simulators stepped in lockstep (`smact_sim::Batch`),
+//!   one current and force per lane as numpy arrays, samples as arrays.
 //! * [`study`]: any command's `Study` (`smact_app::study`) as a dict of the
 //!   one JSON schema the CLI prints with `--format json`.
 //!
@@ -878,6 +880,347 @@ impl Simulator {
     }
 }
 
+// ---------------------------------------------------------------- batch
+
+/// Most lanes a Python `Batch` builds (the engine's own limit).
+const MAX_BATCH_LANES: usize = smact::sim::MAX_LANES;
+
+/// Many actuators stepped in lockstep (`smact_sim::Batch`): one lane per
+/// simulator, each with its own parameters, load and state, all on one time
+/// grid; `step` takes one current (and force) per lane as numpy arrays and
+/// steps every lane in Rust, in parallel, with the GIL released. Each lane's
+/// states are bit-identical to its `Simulator` stepped alone.
+#[pyclass(module = "smact")]
+pub struct Batch {
+    inner: smact::sim::Batch,
+    /// Per-lane inputs of the last call (reused: no allocation per step).
+    inputs: Vec<Inputs>,
+    /// The sample's keys, as `Simulator.sample`'s.
+    names: Vec<String>,
+}
+
+/// One value per lane from a float or an array of `lanes` floats, named `what`.
+fn per_lane(
+    what: &str,
+    v: &PyArrayLikeDyn<'_, f64, AllowTypeChange>,
+    lanes: usize,
+) -> PyResult<Vec<f64>> {
+    let a = v.as_array();
+    match a.ndim() {
+        0 => Ok(vec![a.iter().copied().next().unwrap_or(0.0); lanes]),
+        1 if a.len() == lanes => Ok(a.iter().copied().collect()),
+        _ => Err(PyValueError::new_err(format!(
+            "{what}: give one float, or an array of one value per lane ({lanes}); got shape {:?}",
+            a.shape()
+        ))),
+    }
+}
+
+impl Batch {
+    fn build(
+        text: &str,
+        origin: &str,
+        base_dir: &Path,
+        lanes: Option<usize>,
+        per_lane_sets: Option<&Bound<'_, PyDict>>,
+        overrides: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Self> {
+        let mut common_sets = Vec::new();
+        if let Some(o) = overrides {
+            for (k, v) in o.iter() {
+                let key: String = k.extract()?;
+                common_sets.push((key.clone(), toml_value(&key, &v)?));
+            }
+        }
+        // Per-lane values: every sequence as long as the others (and `lanes`).
+        let mut columns: Vec<(String, Vec<toml::Value>)> = Vec::new();
+        let mut n = lanes;
+        if let Some(p) = per_lane_sets {
+            for (k, v) in p.iter() {
+                let key: String = k.extract()?;
+                let items: Vec<Bound<'_, PyAny>> = v
+                    .try_iter()
+                    .map_err(|_| {
+                        PyValueError::new_err(format!(
+                            "per_lane[{key:?}]: give a sequence of one value per lane"
+                        ))
+                    })?
+                    .collect::<PyResult<_>>()?;
+                match n {
+                    Some(m) if m != items.len() => {
+                        return Err(PyValueError::new_err(format!(
+                            "per_lane[{key:?}] has {} values, but the batch has {m} lanes",
+                            items.len()
+                        )));
+                    }
+                    _ => n = Some(items.len()),
+                }
+                let values = items
+                    .iter()
+                    .enumerate()
+                    .map(|(i, x)| toml_value(&format!("{key}[lane {i}]"), x))
+                    .collect::<PyResult<Vec<_>>>()?;
+                columns.push((key, values));
+            }
+        }
+        let n = n.unwrap_or(1);
+        if !(1..=MAX_BATCH_LANES).contains(&n) {
+            return Err(PyValueError::new_err(format!(
+                "lanes = {n} is invalid: a batch has 1 to {MAX_BATCH_LANES} lanes"
+            )));
+        }
+        let mut sims = Vec::with_capacity(n);
+        for i in 0..n {
+            let mut sets = common_sets.clone();
+            for (key, values) in &columns {
+                sets.push((key.clone(), values[i].clone()));
+            }
+            let (_, sim) =
+                smact_app::cmd::simulate::scenario_from_text(text, origin, base_dir, &sets)
+                    .map_err(|e| PyValueError::new_err(format!("lane {i}: {}", e.message())))?;
+            sims.push(sim);
+        }
+        Self::from_sims(sims)
+    }
+
+    fn from_sims(sims: Vec<smact::sim::Simulator>) -> PyResult<Self> {
+        let inner = smact::sim::Batch::new(sims).map_err(err)?;
+        let mut names = vec![
+            "time_s".to_string(),
+            "velocity_mm_s".to_string(),
+            "work_j".to_string(),
+        ];
+        for role in ROLE.iter().take(inner.simulators()[0].actuator_count()) {
+            names.extend(ACTUATOR_KEYS.iter().map(|k| format!("{role}{k}")));
+        }
+        let inputs = vec![Inputs::default(); inner.lanes()];
+        Ok(Batch {
+            inner,
+            inputs,
+            names,
+        })
+    }
+
+    fn set_inputs(
+        &mut self,
+        current_a: &PyArrayLikeDyn<'_, f64, AllowTypeChange>,
+        bias_current_a: &PyArrayLikeDyn<'_, f64, AllowTypeChange>,
+        external_force_n: &PyArrayLikeDyn<'_, f64, AllowTypeChange>,
+    ) -> PyResult<()> {
+        let n = self.inner.lanes();
+        let (i, b, f) = (
+            per_lane("current_a", current_a, n)?,
+            per_lane("bias_current_a", bias_current_a, n)?,
+            per_lane("external_force_n", external_force_n, n)?,
+        );
+        for (k, inp) in self.inputs.iter_mut().enumerate() {
+            *inp = Inputs {
+                supply_current_a: i[k],
+                bias_current_a: b[k],
+                external_force_n: f[k],
+            };
+        }
+        Ok(())
+    }
+
+    /// Every lane's sample as a dict of numpy arrays (one value per lane).
+    fn samples<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let n = self.inner.lanes();
+        let mut cols: Vec<Vec<f64>> = vec![Vec::with_capacity(n); self.names.len()];
+        for lane in 0..n {
+            let s = self.inner.sample(lane);
+            let mut c = cols.iter_mut();
+            let mut put = |v: f64| {
+                if let Some(col) = c.next() {
+                    col.push(v);
+                }
+            };
+            put(s.time_s);
+            put(s.velocity_mm_s);
+            put(s.work_j);
+            for a in s.actuators() {
+                for v in actuator_values(a) {
+                    put(v);
+                }
+            }
+        }
+        let d = PyDict::new(py);
+        for (name, col) in self.names.iter().zip(cols) {
+            d.set_item(name, col.into_pyarray(py))?;
+        }
+        Ok(d)
+    }
+}
+
+#[pymethods]
+impl Batch {
+    /// A batch of `lanes` simulators of one scenario (TOML text), lane `i`
+    /// with the `i`-th value of every `per_lane` sequence
+    /// (`{"load.force_n": numpy.linspace(2, 4, 100)}`, keys as `--set`), and
+    /// the `overrides` of every lane. `lanes` defaults to the sequences'
+    /// length (1 without them). A current table's `input.file` is read
+    /// relative to `base_dir`.
+    #[staticmethod]
+    #[pyo3(signature = (text, per_lane = None, overrides = None, lanes = None, base_dir = None))]
+    fn from_toml_str(
+        text: &str,
+        per_lane: Option<&Bound<'_, PyDict>>,
+        overrides: Option<&Bound<'_, PyDict>>,
+        lanes: Option<usize>,
+        base_dir: Option<PathBuf>,
+    ) -> PyResult<Self> {
+        let base = base_dir.unwrap_or_else(|| PathBuf::from("."));
+        Batch::build(text, "scenario", &base, lanes, per_lane, overrides)
+    }
+
+    /// As `from_toml_str`, from a scenario file.
+    #[staticmethod]
+    #[pyo3(signature = (path, per_lane = None, overrides = None, lanes = None))]
+    fn from_toml(
+        path: PathBuf,
+        per_lane: Option<&Bound<'_, PyDict>>,
+        overrides: Option<&Bound<'_, PyDict>>,
+        lanes: Option<usize>,
+    ) -> PyResult<Self> {
+        let text = read_text(&path)?;
+        let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        Batch::build(
+            &text,
+            &format!("scenario {}", path.display()),
+            &base,
+            lanes,
+            per_lane,
+            overrides,
+        )
+    }
+
+    /// A batch of the given simulators (their scenarios, not their current
+    /// states; every lane starts at its initial state).
+    #[staticmethod]
+    fn from_simulators(simulators: Vec<PyRef<'_, Simulator>>) -> PyResult<Self> {
+        Self::from_sims(simulators.iter().map(|s| s.sim.clone()).collect())
+    }
+
+    /// One step of `time.step_s` for every lane, with its supply current
+    /// `current_a` (A; a float for every lane or an array of one per lane),
+    /// a pair's `bias_current_a` and a single actuator's
+    /// `external_force_n` (N, extending) held over the step. Every lane's
+    /// inputs are checked before any lane steps. Returns `sample()`.
+    #[pyo3(signature = (current_a, bias_current_a = None, external_force_n = None))]
+    fn step<'py>(
+        &mut self,
+        py: Python<'py>,
+        current_a: PyArrayLikeDyn<'py, f64, AllowTypeChange>,
+        bias_current_a: Option<PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
+        external_force_n: Option<PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let zero = zero_like(py)?;
+        self.set_inputs(
+            &current_a,
+            bias_current_a.as_ref().unwrap_or(&zero),
+            external_force_n.as_ref().unwrap_or(&zero),
+        )?;
+        let (inner, inputs) = (&mut self.inner, &self.inputs);
+        py.detach(|| inner.step(inputs)).map_err(err)?;
+        self.samples(py)
+    }
+
+    /// Advances every lane `h_s` seconds with its inputs held (as
+    /// `Simulator.advance`). Returns `sample()`.
+    #[pyo3(signature = (h_s, current_a, bias_current_a = None, external_force_n = None))]
+    fn advance<'py>(
+        &mut self,
+        py: Python<'py>,
+        h_s: f64,
+        current_a: PyArrayLikeDyn<'py, f64, AllowTypeChange>,
+        bias_current_a: Option<PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
+        external_force_n: Option<PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let zero = zero_like(py)?;
+        self.set_inputs(
+            &current_a,
+            bias_current_a.as_ref().unwrap_or(&zero),
+            external_force_n.as_ref().unwrap_or(&zero),
+        )?;
+        let (inner, inputs) = (&mut self.inner, &self.inputs);
+        py.detach(|| inner.advance(inputs, h_s)).map_err(err)?;
+        self.samples(py)
+    }
+
+    /// `steps` steps of every lane with its scenario's own input (schedule
+    /// or controller). Returns `sample()` after the last.
+    #[pyo3(signature = (steps = 1))]
+    fn step_scheduled<'py>(&mut self, py: Python<'py>, steps: u64) -> PyResult<Bound<'py, PyDict>> {
+        let inner = &mut self.inner;
+        py.detach(|| {
+            for _ in 0..steps {
+                inner.step_scheduled()?;
+            }
+            Ok::<(), smact::sim::SimError>(())
+        })
+        .map_err(err)?;
+        self.samples(py)
+    }
+
+    /// Every lane's observable quantities now: a dict of numpy arrays, one
+    /// value per lane (the keys of `Simulator.sample`).
+    fn sample<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        self.samples(py)
+    }
+
+    /// Every lane back to its initial state.
+    fn reset(&mut self) -> PyResult<()> {
+        self.inner.reset().map_err(err)
+    }
+
+    /// Number of lanes.
+    #[getter]
+    fn lanes(&self) -> usize {
+        self.inner.lanes()
+    }
+
+    /// Time now, s (every lane's, while no lane failed).
+    #[getter]
+    fn time_s(&self) -> f64 {
+        self.inner.states()[0].time_s
+    }
+
+    /// The time step, s.
+    #[getter]
+    fn step_s(&self) -> f64 {
+        self.inner.simulators()[0].step_s()
+    }
+
+    /// Steps of a whole run.
+    #[getter]
+    fn steps(&self) -> u64 {
+        self.inner.simulators()[0].steps()
+    }
+
+    /// Number of actuators per lane (1, or 2 for an antagonistic pair).
+    #[getter]
+    fn actuator_count(&self) -> usize {
+        self.inner.simulators()[0].actuator_count()
+    }
+
+    fn __len__(&self) -> usize {
+        self.inner.lanes()
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Batch(lanes={}, time_s={})",
+            self.inner.lanes(),
+            self.inner.states()[0].time_s
+        )
+    }
+}
+
+/// A 0-d array of 0.0 (an input not given).
+fn zero_like(py: Python<'_>) -> PyResult<PyArrayLikeDyn<'_, f64, AllowTypeChange>> {
+    0.0_f64.into_pyobject(py)?.extract()
+}
+
 /// A scenario dict as TOML text.
 fn scenario_toml(scenario: &Bound<'_, PyDict>) -> PyResult<String> {
     let value = toml_value("scenario", scenario.as_any())?;
@@ -987,6 +1330,7 @@ fn _smact(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Actuator>()?;
     m.add_class::<Simulator>()?;
     m.add_class::<State>()?;
+    m.add_class::<Batch>()?;
     m.add_function(wrap_pyfunction!(materials, m)?)?;
     m.add_function(wrap_pyfunction!(actuators, m)?)?;
     m.add_function(wrap_pyfunction!(study, m)?)?;

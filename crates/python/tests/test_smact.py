@@ -258,6 +258,68 @@ def test_from_dict_equals_the_file_and_bad_fields_are_named():
         smact.Simulator.from_dict(d)
 
 
+# ---------------------------------------------------------------------- batch
+
+
+def test_batch_lanes_are_bit_identical_to_simulators_stepped_alone():
+    # Eight actuators lifting 2..4 N in rooms of 15..35 C, each under its own
+    # bang-bang controller (numpy, vectorised): lane by lane the batch must
+    # give exactly what one Simulator per lane gives with the same currents.
+    path = EXAMPLES / "constant-force-step.toml"
+    force = np.linspace(2.0, 4.0, 8)
+    room = np.linspace(15.0, 35.0, 8)
+    batch = smact.Batch.from_toml(
+        path, per_lane={"load.force_n": force, "actuator.ambient_c": room}
+    )
+    alone = [
+        smact.Simulator.from_toml(path, {"load.force_n": f, "actuator.ambient_c": t})
+        for f, t in zip(force, room)
+    ]
+    assert batch.lanes == len(batch) == 8 and batch.actuator_count == 1
+    target = np.linspace(0.4, 1.2, 8)
+    current = np.zeros(8)
+    for _ in range(3000):
+        out = batch.step(current)
+        ref = [sim.step(i) for sim, i in zip(alone, current)]
+        for key in ("contraction_mm", "temperature_c", "rm", "force_n"):
+            assert np.array_equal(out[key], [r[key] for r in ref]), key
+        current = np.where(out["contraction_mm"] < target, 8.0, 0.0)
+    # The lanes differ (a mix-up of lanes would show) and each holds its set
+    # point within the same 0.2 mm as the single controller's test.
+    assert len(set(out["temperature_c"])) == 8
+    assert np.all(np.abs(out["contraction_mm"] - target) < 0.2)
+    assert batch.time_s == pytest.approx(3000 * batch.step_s, rel=1e-12)
+
+
+def test_batch_scheduled_steps_equal_run_and_reset_rewinds():
+    path = EXAMPLES / "constant-force-step.toml"
+    batch = smact.Batch.from_toml(path, per_lane={"input.amplitude_a": [5.0, 6.0, 7.0]})
+    runs = [
+        smact.Simulator.from_toml(path, {"input.amplitude_a": a, "output.every": 1}).run()
+        for a in (5.0, 6.0, 7.0)
+    ]
+    out = batch.step_scheduled(batch.steps)
+    for lane, run in enumerate(runs):
+        assert out["contraction_mm"][lane] == run["contraction_mm"][-1]
+        assert out["energy_j"][lane] == run["energy_j"][-1]
+    batch.reset()
+    assert batch.time_s == 0.0
+
+
+def test_batch_refuses_bad_shapes_and_values_naming_them():
+    path = EXAMPLES / "constant-force-step.toml"
+    batch = smact.Batch.from_toml(path, lanes=3)
+    with pytest.raises(ValueError, match=r"current_a: give one float, or an array of one value per lane \(3\)"):
+        batch.step(np.ones(4))
+    with pytest.raises(ValueError, match="lane 1: supply_current_a = -1 is invalid"):
+        batch.step([1.0, -1.0, 1.0])
+    assert batch.time_s == 0.0
+    with pytest.raises(ValueError, match="has 2 values, but the batch has 3 lanes"):
+        smact.Batch.from_toml(path, per_lane={"load.force_n": [1.0, 2.0]}, lanes=3)
+    with pytest.raises(ValueError, match="lane 1: .*force_n"):
+        smact.Batch.from_toml(path, per_lane={"load.force_n": [1.0, -2.0]})
+
+
 # ----------------------------------------------------------------------- bend
 
 

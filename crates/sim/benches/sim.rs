@@ -35,9 +35,15 @@
 //!   rest stress, strain by the mixture rule), beside smact's own
 //!   `single_force/pulse_train`, in the same process: their ratio is
 //!   smact's speed as a fraction of the bare arithmetic (issue 13's goal: 0.6).
+//! * `batch/*`: 1024 lanes of the dead weight (load 2.5-3.5 N, room 15-35 C,
+//!   heating constant +-10 % across lanes), 2000 steps of 1e-4 s on the
+//!   pulse train (the first 0.2 s: lag and transformation, the costly part),
+//!   throughput in actuator-steps: `scalar_loop` steps the same simulators one
+//!   after another with `Simulator::step` (the reference), `serial` is
+//!   `Batch::step_scheduled` on one thread, `parallel` on rayon's pool.
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use smact_sim::{Inputs, NullSink, ScenarioDoc, Simulator};
+use smact_sim::{Batch, Inputs, NullSink, ScenarioDoc, Simulator};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -189,6 +195,54 @@ fn bench_reference(c: &mut Criterion) {
     g.finish();
 }
 
+fn bench_batch(c: &mut Criterion) {
+    const LANES: usize = 1024;
+    const STEPS: u64 = 2000;
+    let sims: Vec<Simulator> = (0..LANES)
+        .map(|i| {
+            let u = i as f64 / LANES as f64;
+            sim(
+                SINGLE,
+                &[
+                    &format!("load.force_n={}", 2.5 + u),
+                    &format!(
+                        "actuator.ambient_c={}",
+                        15.0 + 20.0 * ((7 * i) % LANES) as f64 / LANES as f64
+                    ),
+                    &format!(
+                        "actuator.thermal_c_c_per_a2s={}",
+                        2120.0 * (0.9 + 0.2 * ((13 * i) % LANES) as f64 / LANES as f64)
+                    ),
+                ],
+            )
+        })
+        .collect();
+    let mut g = c.benchmark_group("batch");
+    g.throughput(Throughput::Elements(LANES as u64 * STEPS));
+    g.bench_function("scalar_loop", |b| {
+        b.iter(|| {
+            let mut acc = 0.0;
+            for sim in &sims {
+                acc += steps(sim, STEPS);
+            }
+            black_box(acc)
+        })
+    });
+    for (name, parallel) in [("serial", false), ("parallel", true)] {
+        let batch = Batch::new(sims.clone()).unwrap().with_parallel(parallel);
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                let mut batch = batch.clone();
+                for _ in 0..STEPS {
+                    batch.step_scheduled().unwrap();
+                }
+                black_box(batch.states()[0].actuators[0].stroke_mm)
+            })
+        });
+    }
+    g.finish();
+}
+
 fn bench(c: &mut Criterion) {
     // One pulse period of the single case is 5000 steps; 50 000 = 10 periods.
     const N: u64 = 50_000;
@@ -240,6 +294,6 @@ fn bench(c: &mut Criterion) {
 criterion_group! {
     name = benches;
     config = Criterion::default().warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(2)).sample_size(20);
-    targets = bench, bench_external, bench_reference
+    targets = bench, bench_external, bench_reference, bench_batch
 }
 criterion_main!(benches);

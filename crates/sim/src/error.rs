@@ -72,6 +72,14 @@ pub enum SimError {
         /// Time, s.
         time_s: f64,
     },
+    /// The error of one lane of a [`crate::Batch`].
+    #[error("lane {lane}: {source}")]
+    Lane {
+        /// Index of the lane (0-based).
+        lane: usize,
+        /// The lane's own error.
+        source: Box<SimError>,
+    },
 }
 
 fn load_text(load_n: f64) -> String {
@@ -108,7 +116,17 @@ impl SimError {
             SimError::InvalidField { field, .. }
             | SimError::Actuator { field, .. }
             | SimError::LoadTooLarge { field, .. } => Some(field),
+            SimError::Lane { source, .. } => source.field(),
             _ => None,
+        }
+    }
+
+    /// The error itself, or for a lane's error the lane's own (what decides
+    /// whether it is a usage error).
+    pub fn innermost(&self) -> &SimError {
+        match self {
+            SimError::Lane { source, .. } => source.innermost(),
+            other => other,
         }
     }
 }

@@ -23,6 +23,9 @@
 //!   the caller's currents (and an external force) instead of the schedule,
 //!   with the same physics, bit for bit (see the engine's docs and
 //!   docs/MODEL-sim.md, "Stepping with an external current").
+//! * [`Batch`]: many actuators (lanes, each its own simulator and state)
+//!   stepped in lockstep on one time grid, with per-lane inputs, in parallel;
+//!   each lane bit-identical to its simulator stepped alone.
 //! * [`monte_carlo`]: tolerance analysis, the `[monte_carlo]` table of a
 //!   scenario (distributions of any numeric field, per-run seeding, percentiles).
 //! * [`thesis`]: the prototype pair's open-loop pulse experiments.
@@ -54,6 +57,7 @@
 
 #![warn(missing_docs)]
 
+mod batch;
 mod control;
 mod engine;
 mod error;
@@ -63,6 +67,7 @@ mod record;
 mod scenario;
 pub mod thesis;
 
+pub use batch::{BLOCK_LANES, Batch, MAX_LANES};
 pub use control::{ControlLaw, ControllerConfig, MAX_HORIZON_STEPS, SetPoint};
 pub use engine::{ActuatorState, FORCE_TOL, Inputs, PAIR_TOL, PAIR_X_TOL, SimState, Simulator};
 pub use error::SimError;

@@ -26,6 +26,7 @@ import numpy as np
 
 from ._smact import (  # noqa: F401  (re-exported)
     Actuator,
+    Batch,
     Fiber,
     Material,
     Simulator,
@@ -39,6 +40,7 @@ from ._smact import (  # noqa: F401  (re-exported)
 
 __all__ = [
     "Actuator",
+    "Batch",
     "Bend",
     "Fiber",
     "Material",

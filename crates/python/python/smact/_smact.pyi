@@ -1,7 +1,7 @@
 """Type stubs of the extension module smact._smact (see smact/__init__.py)."""
 
 from os import PathLike
-from typing import Any, Dict, List, Mapping, Optional, Union
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -97,6 +97,54 @@ class Simulator:
     def steps(self) -> int: ...
     @property
     def actuator_count(self) -> int: ...
+
+ArrayLike = Union[float, Sequence[float], np.ndarray]
+
+class Batch:
+    @staticmethod
+    def from_toml_str(
+        text: str,
+        per_lane: Optional[Mapping[str, Sequence[Any]]] = None,
+        overrides: Optional[Mapping[str, Any]] = None,
+        lanes: Optional[int] = None,
+        base_dir: Optional[Path] = None,
+    ) -> Batch: ...
+    @staticmethod
+    def from_toml(
+        path: Path,
+        per_lane: Optional[Mapping[str, Sequence[Any]]] = None,
+        overrides: Optional[Mapping[str, Any]] = None,
+        lanes: Optional[int] = None,
+    ) -> Batch: ...
+    @staticmethod
+    def from_simulators(simulators: Sequence[Simulator]) -> Batch: ...
+    def step(
+        self,
+        current_a: ArrayLike,
+        bias_current_a: Optional[ArrayLike] = None,
+        external_force_n: Optional[ArrayLike] = None,
+    ) -> Dict[str, np.ndarray]: ...
+    def advance(
+        self,
+        h_s: float,
+        current_a: ArrayLike,
+        bias_current_a: Optional[ArrayLike] = None,
+        external_force_n: Optional[ArrayLike] = None,
+    ) -> Dict[str, np.ndarray]: ...
+    def step_scheduled(self, steps: int = 1) -> Dict[str, np.ndarray]: ...
+    def sample(self) -> Dict[str, np.ndarray]: ...
+    def reset(self) -> None: ...
+    @property
+    def lanes(self) -> int: ...
+    @property
+    def time_s(self) -> float: ...
+    @property
+    def step_s(self) -> float: ...
+    @property
+    def steps(self) -> int: ...
+    @property
+    def actuator_count(self) -> int: ...
+    def __len__(self) -> int: ...
 
 def materials() -> List[str]: ...
 def actuators() -> List[str]: ...

@@ -1,0 +1,280 @@
+//! Many actuators stepped in lockstep: a [`Batch`] of lanes, each a
+//! compiled [`Simulator`] (its own parameters, load and schedule) with its
+//! own [`SimState`], all on one time grid. A step advances every lane by
+//! one step of that grid, with per-lane inputs ([`Batch::step`], the
+//! controller of many actuators in the loop: a vectorised Python
+//! environment, a fleet, a Monte Carlo population under closed-loop control)
+//! or with each lane's own schedule ([`Batch::step_scheduled`]).
+//!
+//! Each lane runs the scalar engine's one step function
+//! ([`Simulator::step_with_inputs`], [`Simulator::step`],
+//! [`Simulator::advance`]), so a lane's states are bit-identical to the same
+//! simulator stepped alone: there is one implementation of the physics.
+//! Lanes are stepped in parallel (rayon) in blocks of [`BLOCK_LANES`]; the
+//! block order does not change any result (lanes do not interact).
+//!
+//! Layout: an array of states, not a structure of arrays. The step's cost
+//! is the equilibrium (an iterative solve whose trials and branches depend
+//! on the lane: on the dead-weight pulse train half the steps hold their
+//! phase and the others take 2.4 fiber settles on average), which a
+//! lane-parallel SIMD kernel could only reproduce bit for bit by running
+//! every lane through every lane's branches; docs/PERFORMANCE.md, "The
+//! batch engine", has the measurements.
+//!
+//! Inputs are checked for every lane before any lane steps, so a bad input
+//! leaves every state unchanged; a lane whose physics fails mid-step
+//! ([`SimError::LoadTooLarge`], ...) stops at its failing step while the
+//! others complete theirs, and the error of the lowest failing lane is
+//! returned as [`SimError::Lane`] (save [`Batch::states`] beforehand to roll
+//! back).
+
+use rayon::prelude::*;
+
+use crate::engine::{Inputs, SimState, Simulator};
+use crate::error::SimError;
+use crate::record::Sample;
+
+/// Lanes per parallel task: enough that the task (~5-50 us of stepping)
+/// outweighs rayon's scheduling (~1 us).
+pub const BLOCK_LANES: usize = 256;
+
+/// Most lanes in one batch (each lane holds its compiled simulator, a few
+/// kilobytes).
+pub const MAX_LANES: usize = 1_000_000;
+
+/// Lanes stepped in lockstep. See the module docs.
+///
+/// ```
+/// use smact_sim::{Batch, Inputs, ScenarioDoc, Simulator};
+/// let text = r#"
+///     [actuator]
+///     preset = "thesis-prototype"
+///     [load]
+///     kind = "constant-force"
+///     force_n = 3.0
+///     [input]
+///     kind = "off"
+///     [time]
+///     duration_s = 1.0
+///     step_s = 1e-3
+/// "#;
+/// // Three actuators lifting 2, 3 and 4 N.
+/// let lanes = [2.0, 3.0, 4.0].map(|f| {
+///     let mut doc = ScenarioDoc::parse(text).unwrap();
+///     doc.set_assignment(&format!("load.force_n={f}")).unwrap();
+///     Simulator::new(&doc.scenario().unwrap()).unwrap()
+/// });
+/// let mut batch = Batch::new(lanes.to_vec())?;
+/// // Every lane at 6 A for 0.5 s.
+/// let inputs = vec![Inputs::current(6.0); batch.lanes()];
+/// for _ in 0..500 {
+///     batch.step(&inputs)?;
+/// }
+/// let c: Vec<f64> = (0..3).map(|i| batch.sample(i).actuators[0].contraction_mm).collect();
+/// // The heavier the load, the less the same current contracts it.
+/// assert!(c[0] > c[1] && c[1] > c[2] && c[2] > 0.0, "{c:?}");
+/// # Ok::<(), smact_sim::SimError>(())
+/// ```
+#[derive(Clone, Debug)]
+pub struct Batch {
+    sims: Vec<Simulator>,
+    states: Vec<SimState>,
+    parallel: bool,
+}
+
+impl Batch {
+    /// A batch of the given simulators, each at its initial state. They must
+    /// share the shape of their inputs (all single actuators, or all pairs)
+    /// and the time grid (`time.step_s`, `time.duration_s`): lanes step
+    /// together. 1 to [`MAX_LANES`] lanes.
+    pub fn new(sims: Vec<Simulator>) -> Result<Self, SimError> {
+        if sims.is_empty() || sims.len() > MAX_LANES {
+            return Err(SimError::invalid(
+                "lanes",
+                sims.len(),
+                format!("a batch has 1 to {MAX_LANES} lanes"),
+            ));
+        }
+        let first = &sims[0];
+        for (i, s) in sims.iter().enumerate().skip(1) {
+            let same = |field: &str, a: f64, b: f64| {
+                if a == b {
+                    Ok(())
+                } else {
+                    Err(SimError::Lane {
+                        lane: i,
+                        source: Box::new(SimError::invalid(
+                            field,
+                            b,
+                            format!("must equal lane 0's {a}: the lanes step on one time grid"),
+                        )),
+                    })
+                }
+            };
+            same("time.step_s", first.step_s(), s.step_s())?;
+            same("time.duration_s", first.duration_s(), s.duration_s())?;
+            if s.actuator_count() != first.actuator_count() {
+                return Err(SimError::Lane {
+                    lane: i,
+                    source: Box::new(SimError::invalid(
+                        "load.kind",
+                        if s.actuator_count() == 2 {
+                            "antagonist"
+                        } else {
+                            "a single actuator's load"
+                        },
+                        "every lane must be a single actuator, or every lane an antagonistic pair \
+                         (their inputs differ)",
+                    )),
+                });
+            }
+        }
+        let states = sims
+            .iter()
+            .enumerate()
+            .map(|(i, s)| s.initial_state().map_err(|e| lane_error(i, e)))
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(Batch {
+            sims,
+            states,
+            parallel: true,
+        })
+    }
+
+    /// The same batch stepped on the calling thread only (`false`) or on
+    /// rayon's pool (`true`, the default). Results are identical.
+    pub fn with_parallel(mut self, parallel: bool) -> Self {
+        self.parallel = parallel;
+        self
+    }
+
+    /// Number of lanes.
+    pub fn lanes(&self) -> usize {
+        self.sims.len()
+    }
+
+    /// The lanes' simulators.
+    pub fn simulators(&self) -> &[Simulator] {
+        &self.sims
+    }
+
+    /// The lanes' states.
+    pub fn states(&self) -> &[SimState] {
+        &self.states
+    }
+
+    /// Restores states saved from [`Batch::states`] (one per lane).
+    pub fn set_states(&mut self, states: &[SimState]) -> Result<(), SimError> {
+        self.check_len("states", states.len())?;
+        self.states.copy_from_slice(states);
+        Ok(())
+    }
+
+    /// Every lane back to its initial state.
+    pub fn reset(&mut self) -> Result<(), SimError> {
+        for (i, (sim, s)) in self.sims.iter().zip(self.states.iter_mut()).enumerate() {
+            *s = sim.initial_state().map_err(|e| lane_error(i, e))?;
+        }
+        Ok(())
+    }
+
+    /// What lane `lane` measures now ([`Simulator::sample`]). Panics if
+    /// `lane >= lanes()`.
+    pub fn sample(&self, lane: usize) -> Sample {
+        self.sims[lane].sample(&self.states[lane])
+    }
+
+    /// One step of the time grid for every lane with its own inputs held
+    /// over the step ([`Simulator::step_with_inputs`]): `inputs[i]` for lane
+    /// `i`. Every lane's inputs are checked first.
+    pub fn step(&mut self, inputs: &[Inputs]) -> Result<(), SimError> {
+        self.check_inputs(inputs)?;
+        self.each(|i, sim, s| sim.step_with_inputs(s, inputs[i]))
+    }
+
+    /// One step for every lane with its scenario's own input (schedule or
+    /// controller, [`Simulator::step`]).
+    pub fn step_scheduled(&mut self) -> Result<(), SimError> {
+        self.each(|_, sim, s| sim.step(s))
+    }
+
+    /// A communication step of `h_s` seconds for every lane with its inputs
+    /// held ([`Simulator::advance`]).
+    pub fn advance(&mut self, inputs: &[Inputs], h_s: f64) -> Result<(), SimError> {
+        if !(h_s.is_finite() && h_s >= 0.0) {
+            return Err(SimError::invalid(
+                "h_s",
+                h_s,
+                "must be a communication step of zero or more seconds",
+            ));
+        }
+        self.check_inputs(inputs)?;
+        self.each(|i, sim, s| sim.advance(s, inputs[i], h_s))
+    }
+
+    fn check_len(&self, what: &str, n: usize) -> Result<(), SimError> {
+        if n == self.lanes() {
+            Ok(())
+        } else {
+            Err(SimError::invalid(
+                what,
+                format!("{n} entries"),
+                format!("needs one entry per lane ({})", self.lanes()),
+            ))
+        }
+    }
+
+    fn check_inputs(&self, inputs: &[Inputs]) -> Result<(), SimError> {
+        self.check_len("inputs", inputs.len())?;
+        for (i, (sim, inp)) in self.sims.iter().zip(inputs).enumerate() {
+            sim.check_inputs(inp).map_err(|e| lane_error(i, e))?;
+        }
+        Ok(())
+    }
+
+    /// Runs `f(lane, simulator, state)` on every lane, in parallel blocks;
+    /// the error of the lowest failing lane.
+    fn each<F>(&mut self, f: F) -> Result<(), SimError>
+    where
+        F: Fn(usize, &Simulator, &mut SimState) -> Result<(), SimError> + Sync,
+    {
+        let block = |(b, (sims, states)): (usize, (&[Simulator], &mut [SimState]))| {
+            let base = b * BLOCK_LANES;
+            let mut first = None;
+            for (j, (sim, s)) in sims.iter().zip(states.iter_mut()).enumerate() {
+                if let Err(e) = f(base + j, sim, s)
+                    && first.is_none()
+                {
+                    first = Some((base + j, e));
+                }
+            }
+            first
+        };
+        let failed = if self.parallel && self.sims.len() > BLOCK_LANES {
+            self.sims
+                .par_chunks(BLOCK_LANES)
+                .zip(self.states.par_chunks_mut(BLOCK_LANES))
+                .enumerate()
+                .filter_map(block)
+                .min_by_key(|(i, _)| *i)
+        } else {
+            self.sims
+                .chunks(BLOCK_LANES)
+                .zip(self.states.chunks_mut(BLOCK_LANES))
+                .enumerate()
+                .filter_map(block)
+                .min_by_key(|(i, _)| *i)
+        };
+        match failed {
+            None => Ok(()),
+            Some((i, e)) => Err(lane_error(i, e)),
+        }
+    }
+}
+
+fn lane_error(lane: usize, e: SimError) -> SimError {
+    SimError::Lane {
+        lane,
+        source: Box::new(e),
+    }
+}
