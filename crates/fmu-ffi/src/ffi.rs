@@ -262,16 +262,19 @@ pub fn instantiate(
             comp.debug("instantiated");
             Box::into_raw(Box::new(comp)) as *mut c_void
         }
-        Err(msg) => {
-            logger.log(
-                &name,
-                ERROR,
-                "logStatusError",
-                &format!("instantiate: {msg}"),
-            );
-            std::ptr::null_mut()
-        }
+        Err(msg) => refuse(&name, logger, &msg),
     }
+}
+
+/// No instance: logs why (`instantiate: {msg}`) and returns null.
+pub fn refuse(name: &CStr, logger: Logger, msg: &str) -> *mut c_void {
+    logger.log(
+        name,
+        ERROR,
+        "logStatusError",
+        &format!("instantiate: {msg}"),
+    );
+    std::ptr::null_mut()
 }
 
 /// Frees a component made by [`instantiate`].

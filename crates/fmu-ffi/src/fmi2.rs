@@ -100,8 +100,12 @@ pub unsafe extern "C" fn fmi2Instantiate(
             )
         };
         if fmu_type != FMI2_CO_SIMULATION {
-            ffi::instantiate(name, guid, None, logger, false);
-            return std::ptr::null_mut();
+            let name = ffi::cstring(name.unwrap_or("smact"));
+            let msg = format!(
+                "fmuType {fmu_type} is not supported: this FMU is for co-simulation only \
+                 (fmi2CoSimulation = {FMI2_CO_SIMULATION}; no Model Exchange)"
+            );
+            return ffi::refuse(&name, logger, &msg);
         }
         ffi::instantiate(name, guid, res, logger, logging_on != 0)
     })

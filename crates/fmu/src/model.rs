@@ -277,16 +277,20 @@ impl FmuModel {
             "supply_current_a",
             InputKind::SupplyCurrent,
             "A",
-            "supply current into the driven actuator, held over each communication step \
-             (0 to 10000 A)",
+            &format!(
+                "supply current into the driven actuator, held over each communication step \
+                 (0 to {MAX_CURRENT_A} A)"
+            ),
         ));
         if pair {
             v.push(input(
                 "bias_current_a",
                 InputKind::BiasCurrent,
                 "A",
-                "supply current into the bias actuator, held over each communication step \
-                 (0 to 10000 A)",
+                &format!(
+                    "supply current into the bias actuator, held over each communication step \
+                     (0 to {MAX_CURRENT_A} A)"
+                ),
             ));
         } else {
             v.push(input(

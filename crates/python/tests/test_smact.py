@@ -162,8 +162,22 @@ def test_force_matches_the_cli_force_stroke_curve():
 
 def test_force_at_the_readme_point_and_shapes():
     a = smact.Actuator.preset("thesis-prototype")
-    # The README example: 3.76 N at 2.5 mm in Austenite (thesis: about 4 N).
-    assert float(a.force(2.5)) == pytest.approx(3.76, abs=0.01)
+    # The README example, 2.5 mm in Austenite, by hand from the prototype's
+    # spec (examples/actuators/thesis-prototype.toml, thesis Table 4.1):
+    # chord L = D sin(beta/2) = 16 sin 60 deg mm; disk spacing d = (La + x)/(Ns - 1)
+    # (d0 = 14/7 = 2 mm at x = 0); segment l = sqrt(d^2 + L^2); strain
+    # eps = l/l0 - 1 = 0.00396; Austenite is linear elastic in the thesis law,
+    # sigma = Ep eps with Ep = 60 GPa; force F = 2 Nn (d/l) sigma s (Eq. 4.8),
+    # s = pi 0.1^2/4 mm^2: 3.757 N (the thesis reads about 4 N off Fig. 4.4).
+    D, beta, La, Nn, Ns, Ep = 16.0, math.radians(120.0), 14.0, 6, 8, 60000.0
+    chord = D * math.sin(beta / 2)
+    l0 = math.hypot(La / (Ns - 1), chord)
+    d = (La + 2.5) / (Ns - 1)
+    l = math.hypot(d, chord)
+    hand = 2 * Nn * (d / l) * Ep * (l / l0 - 1) * math.pi * 0.1**2 / 4
+    assert hand == pytest.approx(3.757, abs=5e-4)
+    # Same formulas in another order: agreement to rounding (1e-12).
+    assert float(a.force(2.5)) == pytest.approx(hand, rel=1e-12)
     grid = np.linspace(0, 5, 12).reshape(3, 4)
     assert a.force(grid).shape == (3, 4)
     # Martensite is the softer phase: less force at every stroke.

@@ -71,8 +71,9 @@ pub const MAX_LANES: usize = 1_000_000;
 ///     batch.step(&inputs)?;
 /// }
 /// let c: Vec<f64> = (0..3).map(|i| batch.sample(i).actuators[0].contraction_mm).collect();
-/// // The heavier the load, the less the same current contracts it.
-/// assert!(c[0] > c[1] && c[1] > c[2] && c[2] > 0.0, "{c:?}");
+/// // A heavier load stretched the cold (Martensite) fibers further, so
+/// // heating them to Austenite recovers more stroke.
+/// assert!(0.0 < c[0] && c[0] < c[1] && c[1] < c[2], "{c:?}");
 /// # Ok::<(), smact_sim::SimError>(())
 /// ```
 #[derive(Clone, Debug)]

@@ -28,10 +28,13 @@ pub const MAX_SEGMENTS: usize = 20_000_000;
 /// step on the run's time grid.
 pub const GRID_SNAP: f64 = 1e-9;
 
-/// Largest supply current a scenario accepts, A: every current field of an
-/// input and of a controller, and the current given to
-/// [`crate::Simulator::step_with_current`], lies in `0..=MAX_CURRENT_A`.
-pub const MAX_CURRENT_A: f64 = 1.0e4;
+/// Largest current smact accepts anywhere, A: every current field of an
+/// input and of a controller, the current given to
+/// [`crate::Simulator::step_with_current`], and the front ends' current
+/// flags lie in `0..=MAX_CURRENT_A`. A 100 um fiber is past its melting
+/// point within microseconds long before this; the bound keeps the exact
+/// thermal solution (which squares the current) finite.
+pub const MAX_CURRENT_A: f64 = 1000.0;
 
 /// A supply-current waveform, A, as a function of time, s. The current that
 /// each fiber carries follows from the actuator's wiring (parallel: divided

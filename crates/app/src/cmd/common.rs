@@ -181,10 +181,9 @@ pub fn finite(flag: &str, value: f64) -> Result<f64> {
     }
 }
 
-/// Largest current any flag accepts, A. A 100 um fiber is past its melting
-/// point within microseconds long before this; the bound only keeps the
-/// exact thermal solution (which squares the current) finite.
-pub const MAX_CURRENT_A: f64 = 1000.0;
+/// Largest current any flag accepts, A: the one limit of every current,
+/// `smact_sim::MAX_CURRENT_A` (flags, scenario fields, a caller's inputs).
+pub const MAX_CURRENT_A: f64 = smact::sim::MAX_CURRENT_A;
 
 /// Temperatures any flag accepts, degC: absolute zero up to 2000 C (NiTi melts near 1310 C).
 pub const TEMPERATURE_RANGE_C: (f64, f64) = (-273.15, 2000.0);

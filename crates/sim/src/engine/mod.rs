@@ -707,7 +707,7 @@ mod tests {
             (
                 &single,
                 Inputs::current(MAX_CURRENT_A * 1.5),
-                ("supply_current_a", "15000"),
+                ("supply_current_a", "1500"),
             ),
             (
                 &single,
