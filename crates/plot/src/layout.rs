@@ -701,6 +701,74 @@ struct Drawn {
     runs: Vec<Vec<(f64, f64)>>,
     marks: Vec<(f64, f64)>,
     width: f64,
+    /// A band's outline clipped to the plot area (its `runs` are the
+    /// outline's edges, for the legend's placement only).
+    fill: Option<Vec<(f64, f64)>>,
+}
+
+/// The polygon `pts` clipped to the rectangle `r` (Sutherland-Hodgman: one
+/// pass per edge of the convex clip window).
+fn clip_polygon(pts: &[(f64, f64)], r: &Rect) -> Vec<(f64, f64)> {
+    type Inside = fn(&Rect, (f64, f64)) -> bool;
+    type Cut = fn(&Rect, (f64, f64), (f64, f64)) -> (f64, f64);
+    let edges: [(Inside, Cut); 4] = [
+        (
+            |r, q| q.0 >= r.x0,
+            |r, a, b| {
+                let t = (r.x0 - a.0) / (b.0 - a.0);
+                (r.x0, a.1 + t * (b.1 - a.1))
+            },
+        ),
+        (
+            |r, q| q.0 <= r.x1,
+            |r, a, b| {
+                let t = (r.x1 - a.0) / (b.0 - a.0);
+                (r.x1, a.1 + t * (b.1 - a.1))
+            },
+        ),
+        (
+            |r, q| q.1 >= r.y0,
+            |r, a, b| {
+                let t = (r.y0 - a.1) / (b.1 - a.1);
+                (a.0 + t * (b.0 - a.0), r.y0)
+            },
+        ),
+        (
+            |r, q| q.1 <= r.y1,
+            |r, a, b| {
+                let t = (r.y1 - a.1) / (b.1 - a.1);
+                (a.0 + t * (b.0 - a.0), r.y1)
+            },
+        ),
+    ];
+    let mut out = pts.to_vec();
+    for (inside, cut) in edges {
+        let input = std::mem::take(&mut out);
+        let Some(&last) = input.last() else {
+            break;
+        };
+        let mut prev = last;
+        for &cur in &input {
+            match (inside(r, cur), inside(r, prev)) {
+                (true, true) => out.push(cur),
+                (true, false) => {
+                    out.push(cut(r, prev, cur));
+                    out.push(cur);
+                }
+                (false, true) => out.push(cut(r, prev, cur)),
+                (false, false) => {}
+            }
+            prev = cur;
+        }
+    }
+    out
+}
+
+/// The light tint of a band's colour (a quarter of the colour on white,
+/// opaque, so that the bitmap and SVG renderers need no transparency).
+fn tint(c: Rgb) -> Rgb {
+    let t = |v: u8| ((v as u32 + 3 * 255) / 4) as u8;
+    (t(c.0), t(c.1), t(c.2))
 }
 
 fn draw_series(p: &Panel, x: &Axis, y: &Axis, plot: &Rect, z: &Sizes) -> Vec<Drawn> {
@@ -719,6 +787,20 @@ fn draw_series(p: &Panel, x: &Axis, y: &Axis, plot: &Rect, z: &Sizes) -> Vec<Dra
                     runs: Vec::new(),
                     marks: pts.into_iter().filter(|q| plot.contains(*q)).collect(),
                     width: 0.0,
+                    fill: None,
+                };
+            }
+            if s.style == Style::Band {
+                let mut outline = pts.clone();
+                if let Some(&first) = pts.first() {
+                    outline.push(first);
+                }
+                let fill = clip_polygon(&pts, plot);
+                return Drawn {
+                    runs: clip_polyline(&outline, plot),
+                    marks: Vec::new(),
+                    width: 0.0,
+                    fill: (fill.len() >= 3).then_some(fill),
                 };
             }
             // A dense, jagged series (a switching current) is thinned to an
@@ -733,6 +815,7 @@ fn draw_series(p: &Panel, x: &Axis, y: &Axis, plot: &Rect, z: &Sizes) -> Vec<Dra
                 runs: clip_polyline(&pts, plot),
                 marks: Vec::new(),
                 width: if dense { 1.0 } else { z.line },
+                fill: None,
             }
         })
         .collect()
@@ -1193,7 +1276,19 @@ fn lay_panel(
         }
     }
     let drawn = draw_series(p, &fr.x, &fr.y, &pl, z);
+    // Bands first, beneath every line.
+    for (d, c) in drawn.iter().zip(&colours) {
+        if let Some(pts) = &d.fill {
+            prims.push(Prim::Polygon {
+                pts: pts.clone(),
+                fill: tint(*c),
+            });
+        }
+    }
     for ((s, d), c) in p.series.iter().zip(&drawn).zip(&colours) {
+        if s.style == Style::Band {
+            continue;
+        }
         for run in &d.runs {
             prims.push(Prim::Path {
                 pts: run.clone(),
@@ -1323,6 +1418,16 @@ fn lay_panel(
                     c: (ex + sample / 2.0, mid),
                     r: z.marker,
                     fill: e.colour,
+                }),
+                Some(Style::Band) => prims.push(Prim::Rect {
+                    r: Rect {
+                        x0: ex,
+                        x1: ex + sample,
+                        y0: mid - 0.3 * z.legend,
+                        y1: mid + 0.3 * z.legend,
+                    },
+                    fill: Some(tint(e.colour)),
+                    stroke: None,
                 }),
                 Some(style) => prims.push(Prim::Path {
                     pts: vec![(ex, mid), (ex + sample, mid)],
@@ -1476,6 +1581,63 @@ pub(crate) fn build(fig: &Figure) -> Result<(Layout, Vec<Prim>), PlotError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::{Figure, ImageFormat, Panel, Series};
+
+    /// Shoelace area of a polygon.
+    fn area(p: &[(f64, f64)]) -> f64 {
+        let n = p.len();
+        (0..n)
+            .map(|i| {
+                let (a, b) = (p[i], p[(i + 1) % n]);
+                a.0 * b.1 - b.0 * a.1
+            })
+            .sum::<f64>()
+            .abs()
+            / 2.0
+    }
+
+    #[test]
+    fn a_band_is_clipped_to_the_plot_area() {
+        let r = Rect {
+            x0: 0.0,
+            x1: 10.0,
+            y0: 0.0,
+            y1: 10.0,
+        };
+        // A square from (5, 5) to (15, 15): a quarter (25) lies inside.
+        let sq = [(5.0, 5.0), (15.0, 5.0), (15.0, 15.0), (5.0, 15.0)];
+        let c = clip_polygon(&sq, &r);
+        assert!((area(&c) - 25.0).abs() < 1e-12, "{c:?}");
+        assert!(c.iter().all(|&q| r.contains(q)));
+        // The triangle (0, -10), (20, 10), (0, 10) is the region x >= 0,
+        // y <= 10, y >= x - 10; inside the square x - 10 <= 0 <= y, so the
+        // clip is the whole square: area 100.
+        let tri = [(0.0, -10.0), (20.0, 10.0), (0.0, 10.0)];
+        let c = clip_polygon(&tri, &r);
+        assert!((area(&c) - 100.0).abs() < 1e-9, "{c:?}: {}", area(&c));
+        // Entirely outside: nothing.
+        let out = [(20.0, 20.0), (30.0, 20.0), (30.0, 30.0)];
+        assert!(clip_polygon(&out, &r).len() < 3);
+    }
+
+    #[test]
+    fn a_band_is_drawn_beneath_the_lines_in_a_tint_and_has_a_swatch() {
+        let x: Vec<f64> = (0..20).map(|k| k as f64).collect();
+        let lo: Vec<(f64, f64)> = x.iter().map(|&t| (t, t - 1.0)).collect();
+        let hi: Vec<(f64, f64)> = x.iter().map(|&t| (t, t + 1.0)).collect();
+        let mid: Vec<(f64, f64)> = x.iter().map(|&t| (t, t)).collect();
+        let p = Panel::new("t", "Time (s)", "Stroke (mm)")
+            .with(Series::band("band", &lo, &hi).color(200, 0, 0))
+            .with(Series::line("mid", mid).color(200, 0, 0));
+        let svg = String::from_utf8(Figure::single(p).render(ImageFormat::Svg).unwrap()).unwrap();
+        let poly = svg.find("<polygon").expect("a polygon");
+        // The median's line, in the series colour (200, 0, 0).
+        let line = svg.find("stroke=\"#c80000\"").expect("the line");
+        assert!(poly < line, "the band is drawn first");
+        // A quarter of (200, 0, 0) on white, rounded down: ((200 + 3*255)/4, 765/4, 765/4) = (241, 191, 191).
+        assert!(svg.contains("fill=\"#f1bfbf\" stroke=\"none\""));
+        assert!(svg.matches("#f1bfbf").count() >= 2, "swatch in the legend");
+    }
 
     #[test]
     fn envelope_keeps_the_extremes_and_the_ends_of_each_column() {

@@ -102,6 +102,10 @@ pub enum Style {
     Dashed,
     /// Markers only (for measured or sampled points).
     Points,
+    /// A filled area (a percentile band): the points are a closed outline,
+    /// filled in a light tint of the series colour beneath every line of
+    /// the panel, and shown in the legend as a filled swatch.
+    Band,
 }
 
 /// One named curve.
@@ -143,6 +147,27 @@ impl Series {
     /// Markers only.
     pub fn points(label: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
         Series::new(label, points, Style::Points)
+    }
+    /// The filled area between a `lower` and an `upper` curve (a band of
+    /// percentiles), each given as `(x, y)` points in the same x order: the
+    /// outline runs along `lower` and back along `upper`.
+    ///
+    /// ```
+    /// use smact_plot::{Figure, ImageFormat, Panel, Series};
+    /// let x: Vec<f64> = (0..50).map(|k| k as f64 / 49.0).collect();
+    /// let lo: Vec<(f64, f64)> = x.iter().map(|&t| (t, t * t - 0.1)).collect();
+    /// let hi: Vec<(f64, f64)> = x.iter().map(|&t| (t, t * t + 0.1)).collect();
+    /// let mid: Vec<(f64, f64)> = x.iter().map(|&t| (t, t * t)).collect();
+    /// let p = Panel::new("Band", "Time (s)", "Stroke (mm)")
+    ///     .with(Series::band("5-95 %", &lo, &hi).color(31, 119, 180))
+    ///     .with(Series::line("median", mid).color(31, 119, 180));
+    /// let svg = String::from_utf8(Figure::single(p).render(ImageFormat::Svg).unwrap()).unwrap();
+    /// assert!(svg.contains("<polygon"));
+    /// ```
+    pub fn band(label: impl Into<String>, lower: &[(f64, f64)], upper: &[(f64, f64)]) -> Self {
+        let mut outline = lower.to_vec();
+        outline.extend(upper.iter().rev());
+        Series::new(label, outline, Style::Band)
     }
     /// The same series in a fixed colour.
     pub fn color(mut self, r: u8, g: u8, b: u8) -> Self {

@@ -36,6 +36,8 @@ pub(crate) enum Prim {
     },
     /// A filled circle (a marker).
     Circle { c: (f64, f64), r: f64, fill: Rgb },
+    /// A filled polygon (a band), no outline.
+    Polygon { pts: Vec<(f64, f64)>, fill: Rgb },
     /// A line of text.
     Text(TextBox),
     /// A vertical colour gradient, `stops[0]` at the bottom.
@@ -110,6 +112,17 @@ pub(crate) fn svg(prims: &[Prim], w: u32, h: u32) -> String {
                     s += &format!(" stroke-dasharray=\"{} {}\"", num(*on), num(*off));
                 }
                 s += "/>\n";
+            }
+            Prim::Polygon { pts, fill } => {
+                let points: Vec<String> = pts
+                    .iter()
+                    .map(|(x, y)| format!("{},{}", num(*x), num(*y)))
+                    .collect();
+                s += &format!(
+                    "<polygon points=\"{}\" fill=\"{}\" stroke=\"none\"/>\n",
+                    points.join(" "),
+                    hex(*fill)
+                );
             }
             Prim::Circle { c, r, fill } => {
                 s += &format!(
@@ -414,6 +427,11 @@ fn draw_prim(be: &mut BitMapBackend<'_>, p: &Prim, k: f64) -> BeResult {
             }
             None => thick_line(be, pts, *color, *width, k)?,
         },
+        Prim::Polygon { pts, fill } => {
+            let style = RGBColor(fill.0, fill.1, fill.2).filled();
+            be.fill_polygon(pts.iter().map(|&q| ipt(q, k)), &style)
+                .map_err(err)?;
+        }
         Prim::Circle { c, r, fill } => {
             let style = RGBColor(fill.0, fill.1, fill.2).filled();
             be.draw_circle(ipt(*c, k), (r * k).round() as u32, &style, true)

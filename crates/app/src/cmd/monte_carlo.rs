@@ -288,22 +288,23 @@ pub fn study(
 
 fn band_figure(name: &str, times: &[f64], cb: &[[f64; 3]], tb: &[[f64; 3]]) -> Figure {
     let panel = |title: &str, y: &str, b: &[[f64; 3]], rgb: (u8, u8, u8)| {
-        let pts = |k: usize| times.iter().zip(b).map(|(&t, q)| (t, q[k])).collect();
-        Panel::new(title, "time_s", y)
+        let pts = |k: usize| -> Vec<(f64, f64)> {
+            times.iter().zip(b).map(|(&t, q)| (t, q[k])).collect()
+        };
+        Panel::new(title, "Time (s)", y)
+            .with(Series::band("5-95 % of runs", &pts(0), &pts(2)).color(rgb.0, rgb.1, rgb.2))
             .with(Series::line("median", pts(1)).color(rgb.0, rgb.1, rgb.2))
-            .with(Series::dashed("5 %", pts(0)).color(rgb.0, rgb.1, rgb.2))
-            .with(Series::dashed("95 %", pts(2)).color(rgb.0, rgb.1, rgb.2))
     };
     Figure::row(
         format!("{name}: 5/50/95 % bands"),
         vec![
             panel(
                 "Contraction of the driven actuator",
-                "contraction_mm",
+                "Contraction (mm)",
                 cb,
                 (31, 119, 180),
             ),
-            panel("Fiber temperature", "temperature_C", tb, (214, 39, 40)),
+            panel("Fiber temperature", "Temperature (°C)", tb, (214, 39, 40)),
         ],
     )
 }
