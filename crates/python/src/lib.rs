@@ -1148,17 +1148,12 @@ impl Batch {
     }
 
     /// `steps` steps of every lane with its scenario's own input (schedule
-    /// or controller). Returns `sample()` after the last.
+    /// or controller; each block of lanes runs all its steps in turn,
+    /// `Batch::run_scheduled`). Returns `sample()` after the last.
     #[pyo3(signature = (steps = 1))]
     fn step_scheduled<'py>(&mut self, py: Python<'py>, steps: u64) -> PyResult<Bound<'py, PyDict>> {
         let inner = &mut self.inner;
-        py.detach(|| {
-            for _ in 0..steps {
-                inner.step_scheduled()?;
-            }
-            Ok::<(), smact::sim::SimError>(())
-        })
-        .map_err(err)?;
+        py.detach(|| inner.run_scheduled(steps)).map_err(err)?;
         self.samples(py)
     }
 

@@ -40,7 +40,9 @@
 //!   pulse train (the first 0.2 s: lag and transformation, the costly part),
 //!   throughput in actuator-steps: `scalar_loop` steps the same simulators one
 //!   after another with `Simulator::step` (the reference), `serial` is
-//!   `Batch::step_scheduled` on one thread, `parallel` on rayon's pool.
+//!   `Batch::step_scheduled` on one thread (all lanes swept once per step),
+//!   `parallel` on rayon's pool, `run_serial`/`run_parallel` are
+//!   `Batch::run_scheduled` (each block of lanes runs all its steps).
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use smact_sim::{Batch, Inputs, NullSink, ScenarioDoc, Simulator};
@@ -228,6 +230,16 @@ fn bench_batch(c: &mut Criterion) {
             black_box(acc)
         })
     });
+    for (name, parallel) in [("run_serial", false), ("run_parallel", true)] {
+        let batch = Batch::new(sims.clone()).unwrap().with_parallel(parallel);
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                let mut batch = batch.clone();
+                batch.run_scheduled(STEPS).unwrap();
+                black_box(batch.states()[0].actuators[0].stroke_mm)
+            })
+        });
+    }
     for (name, parallel) in [("serial", false), ("parallel", true)] {
         let batch = Batch::new(sims.clone()).unwrap().with_parallel(parallel);
         g.bench_function(name, |b| {

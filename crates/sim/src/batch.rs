@@ -4,7 +4,8 @@
 //! one step of that grid, with per-lane inputs ([`Batch::step`], the
 //! controller of many actuators in the loop: a vectorised Python
 //! environment, a fleet, a Monte Carlo population under closed-loop control)
-//! or with each lane's own schedule ([`Batch::step_scheduled`]).
+//! or with each lane's own schedule ([`Batch::step_scheduled`], or
+//! [`Batch::run_scheduled`] for many steps at once).
 //!
 //! Each lane runs the scalar engine's one step function
 //! ([`Simulator::step_with_inputs`], [`Simulator::step`],
@@ -197,6 +198,21 @@ impl Batch {
     /// controller, [`Simulator::step`]).
     pub fn step_scheduled(&mut self) -> Result<(), SimError> {
         self.each(|_, sim, s| sim.step(s))
+    }
+
+    /// `steps` steps of every lane with its own input, as many
+    /// [`Batch::step_scheduled`] calls, but each block of lanes takes all
+    /// its steps before the next block starts (lanes do not interact, so
+    /// the states are the same bit for bit): each lane's simulator stays in
+    /// cache for the whole run instead of the batch being swept once per
+    /// step. On an error the lanes are at different times.
+    pub fn run_scheduled(&mut self, steps: u64) -> Result<(), SimError> {
+        self.each(|_, sim, s| {
+            for _ in 0..steps {
+                sim.step(s)?;
+            }
+            Ok(())
+        })
     }
 
     /// A communication step of `h_s` seconds for every lane with its inputs

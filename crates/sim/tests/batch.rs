@@ -129,6 +129,10 @@ fn scheduled_and_advanced_lanes_match_the_scalar_engine() {
         }
     }
     assert_eq!(batch.states(), &alone[..]);
+    // Many steps at once, block by block: the same states.
+    let mut blocks = Batch::new(sims.clone()).unwrap();
+    blocks.run_scheduled(800).unwrap();
+    assert_eq!(blocks.states(), &alone[..]);
     // Communication steps of 2.5 ms (two grid steps and a half).
     let inputs: Vec<Inputs> = (0..20).map(|i| Inputs::current(i as f64 * 0.5)).collect();
     for _ in 0..40 {
