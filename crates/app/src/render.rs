@@ -11,10 +11,12 @@
 //!   "notes": [str], "charts": [str], "files": [str], "parts": {name: <same schema>} }
 //! ```
 
+use std::io::{self, Write};
+
 use serde_json::{Map, Value as Json};
 
 use crate::format::{COLUMN_NOISE, number};
-use crate::study::{Study, Table, Value};
+use crate::study::{StreamedTable, Study, Table, Value};
 
 /// Output format of a study.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
@@ -48,19 +50,87 @@ impl Format {
     }
 }
 
-/// Renders a study in a format.
+/// Renders a study in a format. A streamed table ([`Study::stream`]) is
+/// replayed into the text; [`render_to`] writes it to a writer instead, in
+/// memory independent of its length (CSV), and reports failures.
 pub fn render(study: &Study, format: Format) -> String {
+    if let Some(doc) = &study.document {
+        return doc.clone();
+    }
+    if !has_stream(study) {
+        return render_kept(study, format);
+    }
+    let mut bytes = Vec::new();
+    if let Err(e) = render_to(study, format, &mut bytes) {
+        // Only the source can fail on a Vec: a replay the first pass ran
+        // without error (the stepping is deterministic), so not seen in
+        // practice; the text says so rather than ending silently short.
+        bytes.extend_from_slice(format!("\nerror: the streamed table stopped: {e}\n").as_bytes());
+    }
+    String::from_utf8(bytes).unwrap_or_default()
+}
+
+/// Writes a study in a format to `w`. CSV streams a streamed table
+/// ([`Study::stream`]) row by row, so the memory does not grow with its
+/// length, with the same bytes as [`render`] of the study with the rows kept;
+/// aligned text and JSON need every row at once and gather them first.
+/// Errors: the writer's, or a failure of the table's source (kind `Other`).
+pub fn render_to(study: &Study, format: Format, w: &mut dyn Write) -> io::Result<()> {
+    if let Some(doc) = &study.document {
+        return w.write_all(doc.as_bytes());
+    }
+    match format {
+        Format::Csv => csv_to(study, w),
+        _ if !has_stream(study) => w.write_all(render_kept(study, format).as_bytes()),
+        _ => {
+            let (kept, result) = gathered(study);
+            result?;
+            w.write_all(render_kept(&kept, format).as_bytes())
+        }
+    }
+}
+
+fn render_kept(study: &Study, format: Format) -> String {
     if let Some(doc) = &study.document {
         return doc.clone();
     }
     match format {
         Format::Table => text(study),
-        Format::Csv => csv_text(study),
+        Format::Csv => {
+            let mut v = Vec::new();
+            // Writing to a Vec cannot fail, and a study without a stream has no source to fail.
+            let _ = csv_to(study, &mut v);
+            String::from_utf8(v).unwrap_or_default()
+        }
         Format::Json => {
             // Serialising a serde_json::Value cannot fail.
             serde_json::to_string_pretty(&json(study)).unwrap_or_default() + "\n"
         }
     }
+}
+
+fn has_stream(study: &Study) -> bool {
+    study.stream.is_some() || study.parts.iter().any(|(_, p)| has_stream(p))
+}
+
+/// The study with every streamed table gathered into its tables (as its
+/// last), and the first failure of a source.
+fn gathered(study: &Study) -> (Study, io::Result<()>) {
+    let mut s = study.clone();
+    let mut result = Ok(());
+    if let Some(st) = s.stream.take() {
+        let (t, r) = st.to_table();
+        s.tables.push(t);
+        result = r;
+    }
+    for (_, p) in &mut s.parts {
+        let (q, r) = gathered(p);
+        *p = q;
+        if result.is_ok() {
+            result = r;
+        }
+    }
+    (s, result)
 }
 
 fn cell_text(v: &Value) -> String {
@@ -183,31 +253,52 @@ fn text(study: &Study) -> String {
     s
 }
 
-fn csv_text(study: &Study) -> String {
-    let mut s = String::new();
+fn csv_to(study: &Study, w: &mut dyn Write) -> io::Result<()> {
     for (k, v) in &study.summary {
-        s += &format!("# {k} = {}\n", cell_text(v));
+        writeln!(w, "# {k} = {}", cell_text(v))?;
     }
-    for w in &study.warnings {
-        s += &format!("# warning: {}\n", w.message);
+    for x in &study.warnings {
+        writeln!(w, "# warning: {}", x.message)?;
     }
     for n in &study.notes {
-        s += &format!("# note: {n}\n");
+        writeln!(w, "# note: {n}")?;
     }
-    for (i, t) in study.tables.iter().enumerate() {
+    let count = study.tables.len() + usize::from(study.stream.is_some());
+    let names = study
+        .tables
+        .iter()
+        .map(|t| &t.name)
+        .chain(study.stream.as_ref().map(|t| &t.name));
+    for (i, name) in names.enumerate() {
         if i > 0 {
-            s.push('\n');
+            w.write_all(b"\n")?;
         }
-        if study.tables.len() > 1 {
-            s += &format!("# table: {}\n", t.name);
+        if count > 1 {
+            writeln!(w, "# table: {name}")?;
         }
-        s += &table_csv(t);
+        match study.tables.get(i) {
+            Some(t) => w.write_all(table_csv(t).as_bytes())?,
+            None => {
+                if let Some(st) = &study.stream {
+                    stream_csv(st, w)?;
+                }
+            }
+        }
     }
     for (name, part) in &study.parts {
-        s += &format!("\n# part: {name}\n");
-        s += &csv_text(part);
+        write!(w, "\n# part: {name}\n")?;
+        csv_to(part, w)?;
     }
-    s
+    Ok(())
+}
+
+/// The text of a CSV cell of a number (NaN and infinities as an empty cell).
+fn csv_number(x: f64) -> String {
+    if x.is_finite() {
+        format!("{x}")
+    } else {
+        String::new()
+    }
 }
 
 /// One table as CSV (header and rows; NaN as an empty cell).
@@ -217,16 +308,50 @@ pub fn table_csv(t: &Table) -> String {
     let _ = w.write_record(&t.columns);
     for r in snapped(t) {
         let _ = w.write_record(r.iter().map(|v| match v {
-            Value::Num(x) if !x.is_finite() => String::new(),
-            Value::Num(x) => format!("{x}"),
+            Value::Num(x) => csv_number(*x),
             other => cell_text(other),
         }));
     }
     String::from_utf8(w.into_inner().unwrap_or_default()).unwrap_or_default()
 }
 
+/// A streamed table as CSV, row by row: the bytes of [`table_csv`] of the
+/// same rows (the same writer, the same noise rule from the table's column
+/// scales), in memory independent of the number of rows.
+fn stream_csv(t: &StreamedTable, w: &mut dyn Write) -> io::Result<()> {
+    let mut out = csv::Writer::from_writer(w);
+    out.write_record(&t.columns).map_err(csv_io)?;
+    let limit: Vec<f64> = t.scale.iter().map(|s| COLUMN_NOISE * s).collect();
+    t.source.each_row(&mut |row| {
+        out.write_record(row.iter().zip(&limit).map(|(&x, &lim)| {
+            // As `snapped`: within the noise of its column's scale, a 0.
+            csv_number(if x.abs() <= lim { 0.0 } else { x })
+        }))
+        .map_err(csv_io)
+    })?;
+    out.flush()
+}
+
+fn csv_io(e: csv::Error) -> io::Error {
+    match e.into_kind() {
+        csv::ErrorKind::Io(e) => e,
+        other => io::Error::other(format!("{other:?}")),
+    }
+}
+
 /// The study as a JSON value (the schema in the module doc).
 pub fn json(study: &Study) -> Json {
+    if has_stream(study) {
+        let (mut kept, result) = gathered(study);
+        if let Err(e) = result {
+            // Not seen in practice (see `render`); said rather than silent.
+            kept.warnings.push(crate::study::Warning {
+                code: "stream-stopped".into(),
+                message: format!("the streamed table stopped short: {e}"),
+            });
+        }
+        return json(&kept);
+    }
     let mut summary = Map::new();
     for (k, v) in &study.summary {
         summary.insert(k.clone(), value_json(v));

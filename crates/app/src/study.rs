@@ -6,6 +6,7 @@
 //! (artifacts), which the front end writes.
 
 use std::path::PathBuf;
+use std::sync::Arc;
 
 use smact_plot::Figure;
 
@@ -161,6 +162,63 @@ impl Table {
     }
 }
 
+/// The rows of a [`StreamedTable`], produced on demand (a simulation
+/// replayed step by step), so that a table of any length is written without
+/// being held in memory.
+pub trait RowSource: Send + Sync {
+    /// Calls `row` with every row of the table, in order, each as many
+    /// numbers as the table has columns; stops at the first error `row`
+    /// returns and returns it. A failure of the source itself comes back as
+    /// an `io::Error` of kind `Other` carrying its message.
+    fn each_row(&self, row: &mut dyn FnMut(&[f64]) -> std::io::Result<()>) -> std::io::Result<()>;
+}
+
+/// A numeric table whose rows are not kept: they come from a [`RowSource`]
+/// each time the table is rendered (the time series of a long run, written
+/// to its file row by row). Its size and the largest magnitude of each
+/// column (for the renderers' noise rule, [`crate::format::COLUMN_NOISE`])
+/// are known before any row is rendered, so a streamed table renders to the
+/// same bytes as the [`Table`] of the same rows.
+#[derive(Clone)]
+pub struct StreamedTable {
+    /// Table name.
+    pub name: String,
+    /// Column names, with units.
+    pub columns: Vec<String>,
+    /// Number of rows the source gives.
+    pub rows: u64,
+    /// The largest finite magnitude of each column over every row (0 for a
+    /// column without a finite entry).
+    pub scale: Vec<f64>,
+    /// Where the rows come from.
+    pub source: Arc<dyn RowSource>,
+}
+
+impl std::fmt::Debug for StreamedTable {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("StreamedTable")
+            .field("name", &self.name)
+            .field("columns", &self.columns)
+            .field("rows", &self.rows)
+            .finish_non_exhaustive()
+    }
+}
+
+impl StreamedTable {
+    /// The rows gathered into a [`Table`] in memory (for the renderers that
+    /// need every row at once: aligned text, JSON). Rows given before a
+    /// failure of the source come back with the error.
+    pub fn to_table(&self) -> (Table, std::io::Result<()>) {
+        let cols: Vec<&str> = self.columns.iter().map(String::as_str).collect();
+        let mut t = Table::new(&self.name, &cols);
+        let r = self.source.each_row(&mut |row| {
+            t.push_nums(row);
+            Ok(())
+        });
+        (t, r)
+    }
+}
+
 /// A warning: something the numbers mean that an engineer must not miss
 /// (a limit exceeded, an optimum on a search bound), with its reason.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -201,6 +259,9 @@ pub struct Study {
     pub summary: Vec<(String, Value)>,
     /// Data tables.
     pub tables: Vec<Table>,
+    /// A table streamed from its source rather than kept (a long run's time
+    /// series): every renderer puts it after `tables`, as their last.
+    pub stream: Option<StreamedTable>,
     /// Figures; the first is the one `--plot` draws.
     pub charts: Vec<Chart>,
     /// Warnings with their reasons.
