@@ -1,7 +1,8 @@
-//! `smact simulate` without the time series uses memory independent of the
-//! number of steps: a counting global allocator (this test binary only)
-//! records the peak of the bytes live during the study of the same scenario
-//! at 10^5 and 10^6 steps.
+//! `smact simulate` without the time series, and with the time series
+//! streamed as CSV, uses memory independent of the number of steps: a
+//! counting global allocator (this test binary only) records the peak of the
+//! bytes live during the study of the same scenario at 10^5 and 10^6 steps
+//! (and, for the series, its rendering into a writer).
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -27,6 +28,9 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
+/// The counter is global: the tests of this binary take turns.
+static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 const SCENARIO: &str = r#"
 [actuator]
 preset = "thesis-prototype"
@@ -42,6 +46,35 @@ period_s = 0.2
 duration_s = 0.5
 step_s = 1e-4
 "#;
+
+/// The peak of `simulate --series --format csv` (every step a row) and of
+/// rendering the study into a writer that drops the bytes, and the bytes
+/// rendered.
+fn peak_of_streamed_series(path: &str, steps: u64) -> (usize, u64) {
+    let step = format!("time.step_s={}", 0.5 / steps as f64);
+    let cmd = Command::from_args([
+        "simulate", path, "--set", &step, "--every", "1", "--series", "--format", "csv", "--quiet",
+    ])
+    .unwrap();
+    struct Counted(u64);
+    impl std::io::Write for Counted {
+        fn write(&mut self, b: &[u8]) -> std::io::Result<usize> {
+            self.0 += b.len() as u64;
+            Ok(b.len())
+        }
+        fn flush(&mut self) -> std::io::Result<()> {
+            Ok(())
+        }
+    }
+    let base = LIVE.load(Ordering::SeqCst);
+    PEAK.store(base, Ordering::SeqCst);
+    let study = smact_app::study(&cmd).unwrap();
+    let mut out = Counted(0);
+    smact_app::render::render_to(&study, smact_app::render::Format::Csv, &mut out).unwrap();
+    let peak = PEAK.load(Ordering::SeqCst) - base;
+    assert_eq!(study.stream.as_ref().map(|t| t.rows), Some(steps + 1));
+    (peak, out.0)
+}
 
 fn peak_of_study(path: &str, steps: u64) -> usize {
     let step = format!("time.step_s={}", 0.5 / steps as f64);
@@ -70,6 +103,7 @@ fn peak_of_study(path: &str, steps: u64) -> usize {
 
 #[test]
 fn a_summary_only_simulation_uses_memory_independent_of_its_length() {
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     let dir = std::env::temp_dir().join(format!("smact-app-memory-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("scenario.toml");
@@ -84,6 +118,36 @@ fn a_summary_only_simulation_uses_memory_independent_of_its_length() {
     // slack, 256 kB, covers the 82 more blocks of the longer run and the
     // allocator's rounding of the reserved vectors.
     assert!(long < 8_000_000, "10^6 steps peaked at {long} bytes");
+    assert!(
+        long.abs_diff(medium) < 256 * 1024,
+        "{medium} vs {long} bytes"
+    );
+}
+
+#[test]
+fn a_streamed_time_series_uses_memory_independent_of_its_length() {
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let dir = std::env::temp_dir().join(format!("smact-app-memory-series-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("scenario.toml");
+    std::fs::write(&path, SCENARIO).unwrap();
+    let p = path.to_str().unwrap();
+    let (medium, medium_bytes) = peak_of_streamed_series(p, 100_000);
+    let (long, long_bytes) = peak_of_streamed_series(p, 1_000_000);
+    std::fs::remove_dir_all(&dir).ok();
+    // Every step is a row of some 250 bytes of CSV.
+    assert!(
+        long_bytes > 9 * medium_bytes && long_bytes > 200_000_000,
+        "{long_bytes} bytes"
+    );
+    // Both hold the same: the summary tracker's ~4000 blocks (twice in
+    // turn: the run and its replay), the figure's samples (at most 6002 of
+    // 208 bytes, 1.25 MB: the extremes of 1000 spans of time) and the CSV
+    // writer's buffer; keeping the rows would take 208 bytes a step as
+    // samples and some 600 as table values, 0.8 GB at 10^6 steps. The
+    // slack, 256 kB, covers the 82 more blocks of the longer run and the
+    // allocator's rounding of the reserved vectors.
+    assert!(long < 12_000_000, "10^6 rows peaked at {long} bytes");
     assert!(
         long.abs_diff(medium) < 256 * 1024,
         "{medium} vs {long} bytes"

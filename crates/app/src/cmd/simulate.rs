@@ -5,20 +5,36 @@
 //! response for the main job ([`prototype_pulse_summary`]).
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 #[allow(unused_imports)]
 use crate::prelude::*;
 use rayon::prelude::*;
 use smact::sim::thesis::{self, Family, ThermalReading};
-use smact::sim::{CurrentInput, Recorder, RunSummary, Sample, Scenario, ScenarioDoc, Simulator};
+use smact::sim::{
+    CurrentInput, Recorder, RunSummary, Sample, Scenario, ScenarioDoc, Simulator, Sink,
+};
 use smact_plot::{Figure, Panel, Series};
 
 use super::common::MaterialArgs;
 use crate::output::OutputArgs;
-use crate::study::{Study, Table, Value};
+use crate::render::Format;
+use crate::study::{RowSource, StreamedTable, Study, Table, Value};
 
-/// Most time-series rows one command keeps (each row holds some 25 numbers).
-const MAX_ROWS: u64 = 5_000_000;
+/// Most time-series rows one command keeps in memory, for the aligned-text
+/// and JSON reports (each row holds some 25 numbers: 5e6 rows are about 1 GB
+/// as values, more as JSON); a CSV report streams its rows instead.
+pub const MAX_ROWS: u64 = 5_000_000;
+/// Most time-series rows of a streamed (CSV) report. A row is 350-650 bytes
+/// of CSV (one actuator or a pair), so 10^9 rows are 0.35-0.65 TB: beyond
+/// that a run is a mistyped step or duration that would fill the disk for
+/// hours before failing, and is refused before any work.
+pub const MAX_STREAMED_ROWS: u64 = 1_000_000_000;
+/// Time spans of a streamed run's figure: each keeps the samples at its
+/// lowest and highest contraction, temperature and current (see
+/// [`FigurePoints`]), some 500 per panel's width in pixels, so no peak of
+/// the series is lost from the figure.
+const FIGURE_SPANS: usize = 1_000;
 /// Most samples per run kept for the figure of a summary-only run (the
 /// summary figures are streamed from every step, whatever is kept), so its
 /// memory does not grow with the number of steps.
@@ -79,6 +95,24 @@ impl Args {
     pub fn wants_series(&self) -> bool {
         !self.summary_only && (self.series || self.output.out.is_some())
     }
+    /// Whether the time series is streamed ([`Study::stream`]) rather than
+    /// kept: a CSV report, whose rows a front end writes one by one (the
+    /// aligned text and JSON need every row at once).
+    pub fn streams_series(&self) -> bool {
+        self.wants_series() && self.output.format == Format::Csv
+    }
+}
+
+/// What a run keeps of its time series.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Keep {
+    /// The summary only, and at most [`PLOT_POINTS`] samples for the figure.
+    Summary,
+    /// Every row of the series, as samples.
+    Rows,
+    /// The series' size and column scales, and [`FigurePoints`] for the figure:
+    /// the rows themselves are streamed later by replaying the run.
+    Stream,
 }
 
 /// A run that is ready: its label (sweep value) and its simulator.
@@ -94,6 +128,8 @@ struct Done {
     sim: Simulator,
     samples: Vec<Sample>,
     summary: RunSummary,
+    /// For a streamed series: the run's rows and its columns' largest magnitudes.
+    scan: Option<(u64, Vec<f64>)>,
 }
 
 /// Runs `smact simulate`.
@@ -175,21 +211,35 @@ pub fn study(args: &Args) -> Result<Study> {
         });
     }
     let with_series = args.wants_series();
+    let keep = match (with_series, args.streams_series()) {
+        (false, _) => Keep::Summary,
+        (true, false) => Keep::Rows,
+        (true, true) => Keep::Stream,
+    };
     if with_series {
         let rows: u64 = prepared
             .iter()
             .map(|p| p.sim.steps() / p.sim.every() + 2)
             .sum();
-        if rows > MAX_ROWS {
+        let runs = prepared.len();
+        if keep == Keep::Rows && rows > MAX_ROWS {
             bail!(
-                "the time series would have {rows} rows (steps / output.every, over {} run(s)), more than \
-                 {MAX_ROWS}: raise output.every (--every N) or use --summary-only",
-                prepared.len()
+                "the time series would have {rows} rows (steps / output.every, over {runs} run(s)), more than \
+                 {MAX_ROWS} kept in memory for --format {}: use --format csv (streamed, up to \
+                 {MAX_STREAMED_ROWS:.0e} rows), raise output.every (--every N) or use --summary-only",
+                args.output.format.name()
+            );
+        }
+        if keep == Keep::Stream && rows > MAX_STREAMED_ROWS {
+            bail!(
+                "the time series would have {rows} rows (steps / output.every, over {runs} run(s)), more than \
+                 {MAX_STREAMED_ROWS:.0e} (some 0.5 TB of CSV): raise output.every (--every N) or use \
+                 --summary-only"
             );
         }
     }
-    let done = execute(prepared, args.quiet, with_series)?;
-    let (mut report, figure) = build_report(&done, path, sweep_key.as_deref(), !with_series);
+    let done = execute(prepared, args.quiet, keep, sweep_key.is_some())?;
+    let (mut report, figure) = build_report(&done, path, sweep_key.as_deref(), keep, args.quiet);
     life_of_runs(&mut report, &done, sweep_key.is_none(), args.cycles.get()?)?;
     if let Some((sh, start)) = first_run {
         report
@@ -315,36 +365,41 @@ fn load_table(scenario: &mut Scenario, base_dir: &Path, cache: &TableCache) -> R
     Ok(())
 }
 
+/// A progress bar on standard error when `total` (steps x substeps x
+/// actuators) is long (above ~2 s in a release build) and not `quiet`.
+fn progress_bar(quiet: bool, total: u64, len: u64, what: &str) -> Option<indicatif::ProgressBar> {
+    if quiet || total <= 20_000_000 {
+        return None;
+    }
+    let b = indicatif::ProgressBar::new(len);
+    b.set_style(
+        indicatif::ProgressStyle::with_template(&format!(
+            "{{bar:40}} {{pos}}/{{len}} {what} ({{eta}} left)"
+        ))
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    Some(b)
+}
+
+/// The work of a run's steps, for the progress bar's threshold.
+fn work(sim: &Simulator) -> u64 {
+    sim.steps() * sim.substeps() as u64 * sim.actuator_count() as u64
+}
+
 /// Runs every prepared run (in parallel). Without the time series, each run
-/// keeps at most about [`PLOT_POINTS`] samples for its figure.
-fn execute(prepared: Vec<Prepared>, quiet: bool, with_series: bool) -> Result<Vec<Done>> {
-    let total: u64 = prepared
-        .iter()
-        .map(|p| p.sim.steps() * p.sim.substeps() as u64 * p.sim.actuator_count() as u64)
-        .sum();
-    // A progress bar when the run is long (above ~2 s in a release build).
-    let bar = if !quiet && total > 20_000_000 {
-        let b = indicatif::ProgressBar::new(prepared.iter().map(|p| p.sim.steps()).sum());
-        b.set_style(
-            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} steps ({eta} left)")
-                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-        );
-        Some(b)
-    } else {
-        None
-    };
+/// keeps at most about [`PLOT_POINTS`] samples for its figure; a streamed
+/// series keeps its size, its columns' scales and [`FigurePoints`].
+fn execute(prepared: Vec<Prepared>, quiet: bool, keep: Keep, sweep: bool) -> Result<Vec<Done>> {
+    let total: u64 = prepared.iter().map(|p| work(&p.sim)).sum();
+    let bar = progress_bar(
+        quiet,
+        total,
+        prepared.iter().map(|p| p.sim.steps()).sum(),
+        "steps",
+    );
     let results: Vec<Result<Done>> = prepared
         .into_par_iter()
         .map(|p| {
-            let every = if with_series {
-                p.scenario.output.every
-            } else {
-                p.scenario
-                    .output
-                    .every
-                    .max(p.sim.steps().div_ceil(PLOT_POINTS))
-            };
-            let mut rec = Recorder::new(every, p.sim.steps());
             let mut last = 0u64;
             let mut progress = |done: u64, _total: u64| {
                 if let Some(b) = &bar {
@@ -352,16 +407,46 @@ fn execute(prepared: Vec<Prepared>, quiet: bool, with_series: bool) -> Result<Ve
                 }
                 last = done;
             };
-            let summary = p
-                .sim
-                .run_with_progress(&mut rec, &mut progress)
-                .with_context(|| format!("simulation{}", sweep_label(&p.scenario, p.value)))?;
+            let context = || format!("simulation{}", sweep_label(&p.scenario, p.value));
+            let (samples, summary, scan) = match keep {
+                Keep::Summary | Keep::Rows => {
+                    let every = if keep == Keep::Rows {
+                        p.scenario.output.every
+                    } else {
+                        p.scenario
+                            .output
+                            .every
+                            .max(p.sim.steps().div_ceil(PLOT_POINTS))
+                    };
+                    let mut rec = Recorder::new(every, p.sim.steps());
+                    let summary = p
+                        .sim
+                        .run_with_progress(&mut rec, &mut progress)
+                        .with_context(context)?;
+                    (rec.samples, summary, None)
+                }
+                Keep::Stream => {
+                    let layout = SeriesLayout::new(
+                        &p.sim,
+                        &p.scenario,
+                        sweep.then(|| p.value.unwrap_or(f64::NAN)),
+                    );
+                    let mut scan = Scan::new(&p.sim, layout, p.scenario.output.every);
+                    let summary = p
+                        .sim
+                        .run_with_progress(&mut scan, &mut progress)
+                        .with_context(context)?;
+                    let (rows, scale, samples) = scan.finish();
+                    (samples, summary, Some((rows, scale)))
+                }
+            };
             Ok(Done {
                 value: p.value,
                 scenario: p.scenario,
                 sim: p.sim,
-                samples: rec.samples,
+                samples,
                 summary,
+                scan,
             })
         })
         .collect();
@@ -369,6 +454,313 @@ fn execute(prepared: Vec<Prepared>, quiet: bool, with_series: bool) -> Result<Ve
         b.finish_and_clear();
     }
     results.into_iter().collect()
+}
+
+/// The columns of a run's time series and how a sample becomes a row: the
+/// one definition of the series, for the kept table and the streamed one.
+#[derive(Clone, Debug)]
+struct SeriesLayout {
+    /// The sweep value of the run, as the first column of a sweep's series.
+    value: Option<f64>,
+    actuators: usize,
+    dynamic: bool,
+    controlled: bool,
+}
+
+impl SeriesLayout {
+    fn new(sim: &Simulator, scenario: &Scenario, value: Option<f64>) -> Self {
+        SeriesLayout {
+            value,
+            actuators: sim.actuator_count(),
+            dynamic: scenario.dynamics.is_some(),
+            controlled: sim.target_mm_at(0.0).is_some(),
+        }
+    }
+
+    /// The column names; `key` names the sweep value's column.
+    fn columns(&self, key: &str) -> Vec<String> {
+        let mut cols: Vec<String> = Vec::new();
+        if self.value.is_some() {
+            cols.push(key.to_string());
+        }
+        cols.push("time_s".into());
+        if self.controlled {
+            cols.push("target_mm".into());
+        }
+        for (i, prefix) in ["", "bias_"].iter().enumerate().take(self.actuators) {
+            if i == 0 {
+                cols.extend(["supply_current_a", "fiber_current_a"].map(String::from));
+            }
+            for c in [
+                "temperature_c",
+                "rm",
+                "stress_mpa",
+                "strain",
+                "force_n",
+                "stroke_mm",
+                "length_mm",
+                "contraction_mm",
+                "resistance_ohm",
+            ] {
+                cols.push(format!("{prefix}{c}"));
+            }
+        }
+        cols.extend(["energy_j", "work_j"].map(String::from));
+        if self.dynamic {
+            cols.push("velocity_mm_s".into());
+        }
+        cols
+    }
+
+    /// The row of sample `s` into `row` (cleared first).
+    fn row(&self, sim: &Simulator, s: &Sample, row: &mut Vec<f64>) {
+        row.clear();
+        if let Some(v) = self.value {
+            row.push(v);
+        }
+        row.push(s.time_s);
+        if let Some(target) = sim.target_mm_at(s.time_s) {
+            row.push(target);
+        }
+        for (i, a) in s.actuators().iter().enumerate() {
+            if i == 0 {
+                row.extend([a.supply_current_a, a.fiber_current_a]);
+            }
+            row.extend([
+                a.temperature_c,
+                a.rm,
+                a.stress_mpa,
+                a.strain,
+                a.force_n,
+                a.stroke_mm,
+                a.length_mm,
+                a.contraction_mm,
+                a.resistance_ohm,
+            ]);
+        }
+        row.extend([s.actuators().iter().map(|a| a.energy_j).sum(), s.work_j]);
+        if self.dynamic {
+            row.push(s.velocity_mm_s);
+        }
+    }
+}
+
+/// Whether step `step` of `total` is a row of a series kept every `every`
+/// steps (the rule of [`Recorder`]: every `every`-th step, and the last).
+fn is_row(step: u64, total: u64, every: u64) -> bool {
+    step % every == 0 || step == total
+}
+
+/// The first pass of a streamed series: counts its rows, takes the largest
+/// magnitude of each column (the renderers' noise rule needs it before the
+/// first row is written) and the samples of the figure, in memory
+/// independent of the run's length.
+struct Scan<'a> {
+    sim: &'a Simulator,
+    layout: SeriesLayout,
+    every: u64,
+    row: Vec<f64>,
+    rows: u64,
+    scale: Vec<f64>,
+    figure: FigurePoints,
+}
+
+impl<'a> Scan<'a> {
+    fn new(sim: &'a Simulator, layout: SeriesLayout, every: u64) -> Self {
+        let every = every.max(1);
+        let expected = sim.steps() / every + 2;
+        Scan {
+            sim,
+            layout,
+            every,
+            row: Vec::new(),
+            rows: 0,
+            scale: Vec::new(),
+            figure: FigurePoints::new(sim.duration_s(), expected <= PLOT_POINTS),
+        }
+    }
+
+    fn finish(self) -> (u64, Vec<f64>, Vec<Sample>) {
+        (self.rows, self.scale, self.figure.finish())
+    }
+}
+
+impl Sink for Scan<'_> {
+    #[inline]
+    fn wants(&self, step: u64, total: u64) -> bool {
+        is_row(step, total, self.every)
+    }
+    fn record(&mut self, sample: &Sample) {
+        self.layout.row(self.sim, sample, &mut self.row);
+        if self.scale.len() < self.row.len() {
+            self.scale.resize(self.row.len(), 0.0);
+        }
+        for (m, v) in self.scale.iter_mut().zip(&self.row) {
+            if v.is_finite() {
+                *m = m.max(v.abs());
+            }
+        }
+        self.rows += 1;
+        self.figure.push(sample);
+    }
+}
+
+/// The samples of a streamed run's figure, from the rows of its series:
+/// every row of a short series (at most [`PLOT_POINTS`]); of a longer one,
+/// the first and the last row and, in each of [`FIGURE_SPANS`] equal spans
+/// of time, the rows of the lowest and highest contraction, temperature and
+/// supply current of the driven actuator (the three panels), in time order.
+/// The figure thus keeps every peak and trough the series has, in at most
+/// `6 * FIGURE_SPANS + 2` samples whatever the run's length.
+struct FigurePoints {
+    keep_all: bool,
+    duration_s: f64,
+    span: usize,
+    /// Lowest and highest of each panel's quantity in the open span.
+    extremes: [Option<(f64, Sample)>; 6],
+    last: Option<Sample>,
+    out: Vec<Sample>,
+}
+
+impl FigurePoints {
+    fn new(duration_s: f64, keep_all: bool) -> Self {
+        FigurePoints {
+            keep_all,
+            duration_s,
+            span: 0,
+            extremes: [None; 6],
+            last: None,
+            out: Vec::new(),
+        }
+    }
+
+    fn push(&mut self, s: &Sample) {
+        if self.keep_all || self.out.is_empty() {
+            self.out.push(*s);
+            return;
+        }
+        let frac = if self.duration_s > 0.0 {
+            s.time_s / self.duration_s
+        } else {
+            0.0
+        };
+        let span = ((frac * FIGURE_SPANS as f64) as usize).min(FIGURE_SPANS - 1);
+        if span != self.span {
+            self.flush();
+            self.span = span;
+        }
+        let a = &s.actuators[0];
+        for (k, v) in [a.contraction_mm, a.temperature_c, a.supply_current_a]
+            .into_iter()
+            .enumerate()
+        {
+            let (lo, hi) = (2 * k, 2 * k + 1);
+            if self.extremes[lo].is_none_or(|(m, _)| v < m) {
+                self.extremes[lo] = Some((v, *s));
+            }
+            if self.extremes[hi].is_none_or(|(m, _)| v > m) {
+                self.extremes[hi] = Some((v, *s));
+            }
+        }
+        self.last = Some(*s);
+    }
+
+    /// The open span's extremes, in time order, into the figure's samples.
+    fn flush(&mut self) {
+        let mut picked: Vec<Sample> = self
+            .extremes
+            .iter_mut()
+            .filter_map(|e| e.take())
+            .map(|(_, s)| s)
+            .collect();
+        picked.sort_by(|a, b| a.time_s.total_cmp(&b.time_s));
+        for s in picked {
+            if self.out.last().is_none_or(|p| s.time_s > p.time_s) {
+                self.out.push(s);
+            }
+        }
+    }
+
+    fn finish(mut self) -> Vec<Sample> {
+        self.flush();
+        if let Some(s) = self.last
+            && self.out.last().is_none_or(|p| s.time_s > p.time_s)
+        {
+            self.out.push(s);
+        }
+        self.out
+    }
+}
+
+/// The second pass of a streamed series: replays each run (the stepping is
+/// deterministic, so the replay gives the first pass's states bit for bit)
+/// and hands each row to the renderer as it is made.
+struct SeriesRows {
+    runs: Vec<(Simulator, SeriesLayout, u64)>,
+    quiet: bool,
+}
+
+/// The sink of the replay: each row to `out`; after `out`'s first error,
+/// no more rows (the error is kept and returned).
+struct RowSink<'a, 'b> {
+    sim: &'a Simulator,
+    layout: &'a SeriesLayout,
+    every: u64,
+    row: Vec<f64>,
+    out: &'b mut dyn FnMut(&[f64]) -> std::io::Result<()>,
+    error: Option<std::io::Error>,
+}
+
+impl Sink for RowSink<'_, '_> {
+    #[inline]
+    fn wants(&self, step: u64, total: u64) -> bool {
+        self.error.is_none() && is_row(step, total, self.every)
+    }
+    fn record(&mut self, sample: &Sample) {
+        self.layout.row(self.sim, sample, &mut self.row);
+        if let Err(e) = (self.out)(&self.row) {
+            self.error = Some(e);
+        }
+    }
+}
+
+impl RowSource for SeriesRows {
+    fn each_row(&self, row: &mut dyn FnMut(&[f64]) -> std::io::Result<()>) -> std::io::Result<()> {
+        let total: u64 = self.runs.iter().map(|(sim, _, _)| work(sim)).sum();
+        let len = self.runs.iter().map(|(sim, _, _)| sim.steps()).sum();
+        let bar = progress_bar(self.quiet, total, len, "steps written");
+        let mut result = Ok(());
+        for (sim, layout, every) in &self.runs {
+            let mut sink = RowSink {
+                sim,
+                layout,
+                every: (*every).max(1),
+                row: Vec::new(),
+                out: &mut *row,
+                error: None,
+            };
+            let mut last = 0u64;
+            let mut progress = |done: u64, _total: u64| {
+                if let Some(b) = &bar {
+                    b.inc(done - last);
+                }
+                last = done;
+            };
+            let run = sim.run_with_progress(&mut sink, &mut progress);
+            if let Some(e) = sink.error {
+                result = Err(e);
+                break;
+            }
+            if let Err(e) = run {
+                result = Err(std::io::Error::other(format!("simulation: {e}")));
+                break;
+            }
+        }
+        if let Some(b) = bar {
+            b.finish_and_clear();
+        }
+        result
+    }
 }
 
 fn opt(v: Option<f64>) -> Value {
@@ -432,73 +824,48 @@ fn all_pairs(s: &RunSummary) -> Vec<(&'static str, Value)> {
 }
 
 fn series_table(d: &Done, with_value: Option<(&str, f64)>) -> Table {
-    let n = d.sim.actuator_count();
-    let dynamic = d.scenario.dynamics.is_some();
-    let mut cols: Vec<String> = Vec::new();
-    if let Some((key, _)) = with_value {
-        cols.push(key.to_string());
-    }
-    cols.push("time_s".into());
-    let controlled = d.sim.target_mm_at(0.0).is_some();
-    if controlled {
-        cols.push("target_mm".into());
-    }
-    for (i, prefix) in ["", "bias_"].iter().enumerate().take(n) {
-        if i == 0 {
-            cols.extend(["supply_current_a", "fiber_current_a"].map(String::from));
-        }
-        for c in [
-            "temperature_c",
-            "rm",
-            "stress_mpa",
-            "strain",
-            "force_n",
-            "stroke_mm",
-            "length_mm",
-            "contraction_mm",
-            "resistance_ohm",
-        ] {
-            cols.push(format!("{prefix}{c}"));
-        }
-    }
-    cols.extend(["energy_j", "work_j"].map(String::from));
-    if dynamic {
-        cols.push("velocity_mm_s".into());
-    }
+    let layout = SeriesLayout::new(&d.sim, &d.scenario, with_value.map(|(_, v)| v));
+    let cols = layout.columns(with_value.map_or("", |(k, _)| k));
     let col_refs: Vec<&str> = cols.iter().map(String::as_str).collect();
     let mut t = Table::new("time_series", &col_refs);
+    let mut row = Vec::with_capacity(cols.len());
     for s in &d.samples {
-        let mut row: Vec<f64> = Vec::with_capacity(cols.len());
-        if let Some((_, v)) = with_value {
-            row.push(v);
-        }
-        row.push(s.time_s);
-        if let Some(target) = d.sim.target_mm_at(s.time_s) {
-            row.push(target);
-        }
-        for (i, a) in s.actuators().iter().enumerate() {
-            if i == 0 {
-                row.extend([a.supply_current_a, a.fiber_current_a]);
-            }
-            row.extend([
-                a.temperature_c,
-                a.rm,
-                a.stress_mpa,
-                a.strain,
-                a.force_n,
-                a.stroke_mm,
-                a.length_mm,
-                a.contraction_mm,
-                a.resistance_ohm,
-            ]);
-        }
-        row.extend([s.actuators().iter().map(|a| a.energy_j).sum(), s.work_j]);
-        if dynamic {
-            row.push(s.velocity_mm_s);
-        }
+        layout.row(&d.sim, s, &mut row);
         t.push_nums(&row);
     }
     t
+}
+
+/// The streamed time series of the runs (in order, as the kept table's rows
+/// would be), from the first pass's sizes and scales.
+fn series_stream(done: &[Done], key: Option<&str>, quiet: bool) -> StreamedTable {
+    let runs: Vec<(Simulator, SeriesLayout, u64)> = done
+        .iter()
+        .map(|d| {
+            let value = key.map(|_| d.value.unwrap_or(f64::NAN));
+            (
+                d.sim.clone(),
+                SeriesLayout::new(&d.sim, &d.scenario, value),
+                d.scenario.output.every,
+            )
+        })
+        .collect();
+    let columns = runs[0].1.columns(key.unwrap_or(""));
+    let mut scale = vec![0.0_f64; columns.len()];
+    let mut rows = 0;
+    for (n, s) in done.iter().filter_map(|d| d.scan.as_ref()) {
+        rows += n;
+        for (m, v) in scale.iter_mut().zip(s) {
+            *m = m.max(*v);
+        }
+    }
+    StreamedTable {
+        name: "time_series".into(),
+        columns,
+        rows,
+        scale,
+        source: Arc::new(SeriesRows { runs, quiet }),
+    }
 }
 
 fn sweep_column(key: &str) -> String {
@@ -510,7 +877,8 @@ fn build_report(
     done: &[Done],
     path: &Path,
     sweep_key: Option<&str>,
-    summary_only: bool,
+    keep: Keep,
+    quiet: bool,
 ) -> (Study, Figure) {
     let first = &done[0];
     let name = if first.scenario.name.is_empty() {
@@ -543,8 +911,10 @@ fn build_report(
             for (k, v) in all_pairs(&first.summary) {
                 r.kv(k, v);
             }
-            if !summary_only {
-                r.tables.push(series_table(first, None));
+            match keep {
+                Keep::Summary => {}
+                Keep::Rows => r.tables.push(series_table(first, None)),
+                Keep::Stream => r.stream = Some(series_stream(done, None, quiet)),
             }
         }
         Some(key) => {
@@ -560,7 +930,9 @@ fn build_report(
                 t.push(row);
             }
             r.tables.push(t);
-            if !summary_only {
+            if keep == Keep::Stream {
+                r.stream = Some(series_stream(done, Some(&leaf), quiet));
+            } else if keep == Keep::Rows {
                 let mut all: Option<Table> = None;
                 for d in done {
                     let part = series_table(d, Some((&leaf, d.value.unwrap_or(f64::NAN))));
