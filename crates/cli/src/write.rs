@@ -2,12 +2,15 @@
 //! render the study in the requested format, write the report, the figure
 //! and the artifacts atomically (a temporary file, then a rename, so a
 //! failure never leaves a half-written file), print warnings to standard
-//! error. The only module of smact that writes files.
+//! error. The only module of smact that writes files. A report with a
+//! streamed table (a long run's time series as CSV) is rendered straight
+//! into the temporary file, row by row, so its memory does not grow with
+//! its length.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use smact_app::render::{Format, render};
+use smact_app::render::{Format, render_to};
 use smact_app::{AppError, Command, OutputArgs, Result, usage};
 use smact_plot::{Figure, ImageFormat};
 
@@ -78,15 +81,19 @@ pub fn run(command: &Command, global: &GlobalArgs) -> Result<u8> {
         }
         write_atomic(&a.path, &a.bytes)?;
     }
-    let mut text = render(&study, format);
+    let mut tail = String::new();
     if matches!(command, Command::Run(_)) && format == Format::Table {
         for a in study.all_artifacts() {
-            text += &format!("figure: {}\n", a.path.display());
+            tail += &format!("figure: {}\n", a.path.display());
         }
     }
+    let report = |w: &mut dyn Write| -> std::io::Result<()> {
+        render_to(&study, format, w)?;
+        w.write_all(tail.as_bytes())
+    };
     match out.as_ref().and_then(|o| o.out.as_ref()) {
-        Some(path) => write_atomic(path, text.as_bytes())?,
-        None => print_stdout(&text)?,
+        Some(path) => write_atomic_with(path, report)?,
+        None => print_stdout(report)?,
     }
     let warnings = study.all_warnings();
     for w in &warnings {
@@ -197,10 +204,12 @@ pub fn check_output_path(flag: &str, path: &Path) -> Result<()> {
     Ok(())
 }
 
-fn print_stdout(text: &str) -> Result<()> {
+/// Writes the report to standard output (buffered; a reader that closed
+/// the pipe, `smact ... | head`, ends the output without an error).
+fn print_stdout(report: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> Result<()> {
     let stdout = std::io::stdout();
-    let mut lock = stdout.lock();
-    match lock.write_all(text.as_bytes()) {
+    let mut w = std::io::BufWriter::with_capacity(1 << 16, stdout.lock());
+    match report(&mut w).and_then(|()| w.flush()) {
         Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(io_error(Path::new("-"), e)),
         _ => Ok(()),
     }
@@ -229,6 +238,17 @@ pub fn save_figure(fig: &Figure, path: &Path) -> Result<()> {
 
 /// Writes a file atomically: a temporary file beside it, then a rename.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    write_atomic_with(path, |w| w.write_all(bytes))
+}
+
+/// Writes a file atomically from `content`, which writes into the
+/// temporary file beside it (buffered); the rename follows only when
+/// `content` and the flush succeed. On any error the temporary file is
+/// removed, so the path keeps what it held before (or stays absent).
+pub fn write_atomic_with(
+    path: &Path,
+    content: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> Result<()> {
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
         _ => PathBuf::from("."),
@@ -248,9 +268,54 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
         name.to_string_lossy(),
         std::process::id()
     ));
-    std::fs::write(&tmp, bytes).map_err(|e| io_error(&tmp, e))?;
+    let written = std::fs::File::create(&tmp).and_then(|f| {
+        let mut w = std::io::BufWriter::with_capacity(1 << 16, f);
+        content(&mut w)?;
+        w.into_inner().map(drop).map_err(|e| e.into_error())
+    });
+    if let Err(e) = written {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(match e.kind() {
+            // A failure of a streamed table's source, not of the file.
+            std::io::ErrorKind::Other => {
+                AppError::Failure(format!("{} not written: {e}", path.display()))
+            }
+            _ => io_error(path, e),
+        });
+    }
     std::fs::rename(&tmp, path).map_err(|e| {
         let _ = std::fs::remove_file(&tmp);
         io_error(path, e)
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_report_that_fails_midway_leaves_no_file_and_keeps_the_old_one() {
+        let dir = std::env::temp_dir().join(format!("smact-write-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("run.csv");
+        let fail = |w: &mut dyn Write| -> std::io::Result<()> {
+            w.write_all(&[b'x'; 200_000])?;
+            Err(std::io::Error::other("the source stopped"))
+        };
+        let e = write_atomic_with(&path, fail).unwrap_err();
+        assert_eq!(e.exit_code(), 1);
+        assert!(
+            e.message().contains("the source stopped"),
+            "{}",
+            e.message()
+        );
+        assert!(!path.exists(), "a half-written file was left");
+        // An existing file is kept as it was.
+        write_atomic(&path, b"old").unwrap();
+        assert!(write_atomic_with(&path, fail).is_err());
+        assert_eq!(std::fs::read(&path).unwrap(), b"old");
+        let left: Vec<_> = std::fs::read_dir(&dir).unwrap().collect();
+        assert_eq!(left.len(), 1, "stray temporary files: {left:?}");
+        std::fs::remove_dir_all(&dir).ok();
+    }
 }

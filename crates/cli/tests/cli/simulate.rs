@@ -470,3 +470,97 @@ fn monte_carlo_reports_distributions_bands_and_bad_tables_by_key() {
         "monte_carlo.vary[0].sd",
     );
 }
+
+#[test]
+fn a_csv_series_is_streamed_to_its_file_as_printed() {
+    // `--out run.csv` renders the rows straight into the temporary file; the
+    // file is the report `--series` prints, and nothing else is left beside it.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run.csv");
+    let ex = examples().join("prototype-pulse-amplitude.toml");
+    let args = [
+        "simulate",
+        ex.to_str().unwrap(),
+        "--set",
+        "time.duration_s=0.05",
+        "--format",
+        "csv",
+        "--quiet",
+    ];
+    smact()
+        .args(args)
+        .args(["--out", out.to_str().unwrap()])
+        .assert()
+        .success();
+    let printed = smact().args(args).arg("--series").output().unwrap();
+    assert!(printed.status.success());
+    let written = std::fs::read(&out).unwrap();
+    assert!(written == printed.stdout, "file and print differ");
+    let text = String::from_utf8(written).unwrap();
+    assert!(text.contains("# table: time_series\namplitude_a,time_s,"));
+    assert_eq!(
+        std::fs::read_dir(dir.path()).unwrap().count(),
+        1,
+        "stray files"
+    );
+    // Piped into a reader that stops early: no error.
+    let head = std::process::Command::new("sh")
+        .arg("-c")
+        .arg(format!(
+            "{} {} --series | head -c 100 > /dev/null",
+            env!("CARGO_BIN_EXE_smact"),
+            args.join(" ")
+        ))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&head.stderr);
+    assert!(!err.contains("panicked") && !err.contains("error"), "{err}");
+}
+
+#[test]
+fn a_failed_csv_run_leaves_no_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("never.csv");
+    let ex = examples().join("constant-force-step.toml");
+    smact()
+        .args([
+            "simulate",
+            ex.to_str().unwrap(),
+            "--set",
+            "load.force_n=500",
+        ])
+        .args(["--format", "csv", "--out", out.to_str().unwrap()])
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("load.force_n"));
+    assert_eq!(
+        std::fs::read_dir(dir.path()).unwrap().count(),
+        0,
+        "a file was left"
+    );
+}
+
+#[test]
+fn a_series_beyond_the_in_memory_limit_names_csv_and_the_limit() {
+    let ex = examples().join("constant-force-step.toml");
+    let base = [
+        "simulate",
+        ex.to_str().unwrap(),
+        "--set",
+        "time.duration_s=1000",
+        "--every",
+        "1",
+        "--series",
+    ];
+    let out = smact()
+        .args(base)
+        .args(["--format", "json"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("5000000") && err.contains("--format csv"),
+        "{err}"
+    );
+}
