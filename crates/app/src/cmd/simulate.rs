@@ -1233,3 +1233,51 @@ pub fn scenario_from_text(
     let sim = Simulator::new(&scenario).with_context(|| origin.to_string())?;
     Ok((scenario, sim))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample(t: f64, c: f64) -> Sample {
+        let mut s = Sample {
+            time_s: t,
+            count: 1,
+            ..Sample::default()
+        };
+        s.actuators[0].contraction_mm = c;
+        s.actuators[0].temperature_c = 25.0 + c;
+        s
+    }
+
+    #[test]
+    fn the_figure_of_a_long_series_keeps_its_peaks_in_bounded_samples() {
+        // 10^6 rows, flat but for a one-row spike up and one down: an
+        // every-n-th decimation to a few thousand points would miss both.
+        let n = 1_000_000u64;
+        let mut f = FigurePoints::new(1.0, false);
+        for k in 0..=n {
+            let c = match k {
+                123_457 => 2.5,
+                654_321 => -1.5,
+                _ => 0.0,
+            };
+            f.push(&sample(k as f64 / n as f64, c));
+        }
+        let pts = f.finish();
+        assert!(pts.len() <= 6 * FIGURE_SPANS + 2, "{} samples", pts.len());
+        assert!(
+            pts.windows(2).all(|w| w[0].time_s < w[1].time_s),
+            "time order"
+        );
+        assert_eq!(pts[0].time_s, 0.0);
+        assert_eq!(pts.last().map(|s| s.time_s), Some(1.0));
+        let c: Vec<f64> = pts.iter().map(|s| s.actuators[0].contraction_mm).collect();
+        assert!(c.contains(&2.5) && c.contains(&-1.5), "a peak was lost");
+        // A short series keeps every row.
+        let mut f = FigurePoints::new(1.0, true);
+        for k in 0..=10 {
+            f.push(&sample(k as f64 / 10.0, 0.0));
+        }
+        assert_eq!(f.finish().len(), 11);
+    }
+}
