@@ -61,6 +61,8 @@ pub struct Args {
     pub summary_only: bool,
     /// Include the time series in the printed report (it is included anyway
     /// when the report goes to a file with --out). Default: the summary only.
+    /// As CSV the series is streamed, row by row, in memory independent of
+    /// its length (up to 1e9 rows); as text or JSON it is kept, up to 5e6 rows.
     #[arg(long)]
     pub series: bool,
     /// Never show a progress bar.
