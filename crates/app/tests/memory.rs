@@ -135,7 +135,7 @@ fn a_streamed_time_series_uses_memory_independent_of_its_length() {
     let (medium, medium_bytes) = peak_of_streamed_series(p, 100_000);
     let (long, long_bytes) = peak_of_streamed_series(p, 1_000_000);
     std::fs::remove_dir_all(&dir).ok();
-    // Every step is a row of some 250 bytes of CSV.
+    // Every step is a row of some 210 bytes of CSV.
     assert!(
         long_bytes > 9 * medium_bytes && long_bytes > 200_000_000,
         "{long_bytes} bytes"

@@ -25,15 +25,15 @@ use crate::study::{RowSource, StreamedTable, Study, Table, Value};
 /// and JSON reports (each row holds some 25 numbers: 5e6 rows are about 1 GB
 /// as values, more as JSON); a CSV report streams its rows instead.
 pub const MAX_ROWS: u64 = 5_000_000;
-/// Most time-series rows of a streamed (CSV) report. A row is 350-650 bytes
-/// of CSV (one actuator or a pair), so 10^9 rows are 0.35-0.65 TB: beyond
-/// that a run is a mistyped step or duration that would fill the disk for
-/// hours before failing, and is refused before any work.
+/// Most time-series rows of a streamed (CSV) report. A row is some 210 bytes
+/// of CSV for one actuator, 390 for a pair, so 10^9 rows are 0.2-0.4 TB:
+/// beyond that a run is a mistyped step or duration that would fill the disk
+/// for hours before failing, and is refused before any work.
 pub const MAX_STREAMED_ROWS: u64 = 1_000_000_000;
 /// Time spans of a streamed run's figure: each keeps the samples at its
 /// lowest and highest contraction, temperature and current (see
-/// [`FigurePoints`]), some 500 per panel's width in pixels, so no peak of
-/// the series is lost from the figure.
+/// [`FigurePoints`]). More spans than a panel is pixels wide (some 500 at
+/// the default size), so no peak of the series is lost from the figure.
 const FIGURE_SPANS: usize = 1_000;
 /// Most samples per run kept for the figure of a summary-only run (the
 /// summary figures are streamed from every step, whatever is kept), so its
@@ -235,7 +235,7 @@ pub fn study(args: &Args) -> Result<Study> {
         if keep == Keep::Stream && rows > MAX_STREAMED_ROWS {
             bail!(
                 "the time series would have {rows} rows (steps / output.every, over {runs} run(s)), more than \
-                 {MAX_STREAMED_ROWS:.0e} (some 0.5 TB of CSV): raise output.every (--every N) or use \
+                 {MAX_STREAMED_ROWS:.0e} (0.2-0.4 TB of CSV): raise output.every (--every N) or use \
                  --summary-only"
             );
         }
