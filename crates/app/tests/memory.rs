@@ -147,7 +147,8 @@ fn a_streamed_time_series_uses_memory_independent_of_its_length() {
     // samples and some 600 as table values, 0.8 GB at 10^6 steps. The
     // slack, 256 kB, covers the 82 more blocks of the longer run and the
     // allocator's rounding of the reserved vectors.
-    assert!(long < 12_000_000, "10^6 rows peaked at {long} bytes");
+    // Measured: 2.78 MB and 2.79 MB (2026-12-16).
+    assert!(long < 8_000_000, "10^6 rows peaked at {long} bytes");
     assert!(
         long.abs_diff(medium) < 256 * 1024,
         "{medium} vs {long} bytes"
