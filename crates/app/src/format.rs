@@ -10,7 +10,8 @@
 
 pub use smact_plot::number;
 
-/// A number as the user would read it back in an error: plain for ordinary
+/// A number as the user would read it back in an error (the one formatter,
+/// `smact_fiber::range::show`): plain for ordinary
 /// magnitudes, in exponent form for huge or tiny ones (1e308 rather than its
 /// 309 digits).
 ///
@@ -20,12 +21,7 @@ pub use smact_plot::number;
 /// assert_eq!(quote(1e308), "1e308");
 /// ```
 pub fn quote(value: f64) -> String {
-    let a = value.abs();
-    if value == 0.0 || !value.is_finite() || (1e-4..1e9).contains(&a) {
-        format!("{value}")
-    } else {
-        format!("{value:e}")
-    }
+    smact::fiber::range::show(value)
 }
 
 /// `v`, or 0 when it lies within `tol` of zero (a solver's tolerance).

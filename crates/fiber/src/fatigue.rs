@@ -220,7 +220,7 @@ impl FatigueTable {
     /// `[[points]]`, as in `data/flexinol-fatigue.toml`). Errors name the
     /// key as it sits in a material file (`fatigue.points[2].strain`).
     pub fn from_toml_str(text: &str) -> Result<Self, FiberError> {
-        let t: FatigueTable = toml::from_str(text).map_err(|e| FiberError::Parse(e.to_string()))?;
+        let t: FatigueTable = crate::toml_path::from_str(text).map_err(FiberError::Parse)?;
         t.validate()?;
         Ok(t)
     }

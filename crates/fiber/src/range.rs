@@ -100,7 +100,7 @@ pub const MEASURED_STRESS_MPA: Range = Range::new(-1e4, 1e4, "MPa", "NiTi breaks
 /// ```
 pub fn show(v: f64) -> String {
     let a = v.abs();
-    if v == 0.0 || !v.is_finite() || (1e-4..1e15).contains(&a) {
+    if v == 0.0 || !v.is_finite() || (1e-4..1e9).contains(&a) {
         format!("{v}")
     } else {
         format!("{v:e}")

@@ -360,6 +360,20 @@ fn table_toml_round_trip_and_integer_cycles() {
 }
 
 #[test]
+fn fatigue_table_parse_errors_name_the_key_path() {
+    // Regression: the table's own parser said only "invalid type" without
+    // saying where; now the key path and the line, as a material file's.
+    let e = FatigueTable::from_toml_str(
+        "[[points]]\ncycles = 100\nstress_mpa = 300\nstrain = 0.05\n\
+         [[points]]\ncycles = 1000\nstress_mpa = \"high\"\nstrain = 0.04\n",
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("points[1].stress_mpa"), "{e}");
+    assert!(e.contains("line 7"), "{e}");
+}
+
+#[test]
 fn presets_carry_the_dynalloy_table_or_none() {
     let table = FatigueTable::flexinol();
     for name in [
