@@ -1001,17 +1001,20 @@ impl Batch {
         })
     }
 
-    fn set_inputs(
+    /// The per-lane inputs of a call (an input not given is 0 for every lane).
+    fn set_inputs<'py>(
         &mut self,
-        current_a: &PyArrayLikeDyn<'_, f64, AllowTypeChange>,
-        bias_current_a: &PyArrayLikeDyn<'_, f64, AllowTypeChange>,
-        external_force_n: &PyArrayLikeDyn<'_, f64, AllowTypeChange>,
+        py: Python<'py>,
+        current_a: &PyArrayLikeDyn<'py, f64, AllowTypeChange>,
+        bias_current_a: Option<&PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
+        external_force_n: Option<&PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
     ) -> PyResult<()> {
         let n = self.inner.lanes();
+        let zero = zero_like(py)?;
         let (i, b, f) = (
             per_lane("current_a", current_a, n)?,
-            per_lane("bias_current_a", bias_current_a, n)?,
-            per_lane("external_force_n", external_force_n, n)?,
+            per_lane("bias_current_a", bias_current_a.unwrap_or(&zero), n)?,
+            per_lane("external_force_n", external_force_n.unwrap_or(&zero), n)?,
         );
         for (k, inp) in self.inputs.iter_mut().enumerate() {
             *inp = Inputs {
@@ -1114,11 +1117,11 @@ impl Batch {
         bias_current_a: Option<PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
         external_force_n: Option<PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let zero = zero_like(py)?;
         self.set_inputs(
+            py,
             &current_a,
-            bias_current_a.as_ref().unwrap_or(&zero),
-            external_force_n.as_ref().unwrap_or(&zero),
+            bias_current_a.as_ref(),
+            external_force_n.as_ref(),
         )?;
         let (inner, inputs) = (&mut self.inner, &self.inputs);
         py.detach(|| inner.step(inputs)).map_err(err)?;
@@ -1136,11 +1139,11 @@ impl Batch {
         bias_current_a: Option<PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
         external_force_n: Option<PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let zero = zero_like(py)?;
         self.set_inputs(
+            py,
             &current_a,
-            bias_current_a.as_ref().unwrap_or(&zero),
-            external_force_n.as_ref().unwrap_or(&zero),
+            bias_current_a.as_ref(),
+            external_force_n.as_ref(),
         )?;
         let (inner, inputs) = (&mut self.inner, &self.inputs);
         py.detach(|| inner.advance(inputs, h_s)).map_err(err)?;
