@@ -154,3 +154,105 @@ sd_rel = 0.02
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn optimize_tolerances_scale_each_designs_force_with_the_fiber_area() {
+    // In Austenite a design's force at the stroke is Ep * strain * factor *
+    // area: the strain and factor are fixed by its geometry, so under drawn
+    // fiber diameters d_i around the design's own d0 the forces are exactly
+    // F_nom * (d_i / d0)^2. With 41 runs the 5, 50 and 95 % percentiles are
+    // order statistics (h = 0.05 * 40 = 2, 20, 38), so they are the nominal
+    // force scaled by the drawn diameter of the same rank (to rounding,
+    // 1e-12), and p_meets_force is the fraction of draws with
+    // F_nom (d_i/d0)^2 >= the required force.
+    let dir = std::env::temp_dir().join(format!("smact-app-opt-tol-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("tol.toml");
+    let tol = "[monte_carlo]\nruns = 41\nseed = 3\n[[monte_carlo.vary]]\n\
+               key = \"actuator.spec.fiber_diameter_mm\"\ndist = \"normal\"\nsd_rel = 0.15\n";
+    std::fs::write(&path, tol).unwrap();
+    // The lightest designs of this grid pull 4.4-5.3 N; a 15 % spread of
+    // the diameter (30 % of the area) takes some runs below 3.3 N.
+    let required = 3.3;
+    let cmd = Command::from_args([
+        "optimize",
+        "--preset",
+        "microgripper-a",
+        "--envelope-diameter-mm",
+        "6",
+        "--envelope-length-mm",
+        "13",
+        "--stroke-mm",
+        "0.3",
+        "--goal",
+        "min-mass",
+        "--force-n",
+        &required.to_string(),
+        "--top",
+        "3",
+        "--notches-max",
+        "6",
+        "--disks-max",
+        "6",
+        "--diameter-points",
+        "6",
+        "--length-points",
+        "6",
+        "--beta-points",
+        "6",
+        "--quiet",
+        "--tolerances",
+        path.to_str().unwrap(),
+    ])
+    .unwrap();
+    let study = smact_app::study(&cmd).unwrap();
+    let designs = study.table("designs").unwrap();
+    let t = study.table("tolerance_analysis").unwrap();
+    assert_eq!(t.rows.len(), designs.rows.len());
+    let num = |v: &smact_app::Value| match v {
+        smact_app::Value::Num(x) => *x,
+        smact_app::Value::Int(i) => *i as f64,
+        other => panic!("{other:?}"),
+    };
+    let col = |tab: &smact_app::Table, name: &str| tab.column(name).unwrap();
+    let mut strictly_between = 0;
+    for (drow, trow) in designs.rows.iter().zip(&t.rows) {
+        let f_nom = num(&drow[col(designs, "force_n")]);
+        let d0 = num(&drow[col(designs, "fiber_diameter_mm")]);
+        assert_eq!(num(&trow[col(t, "force_n")]), f_nom);
+        // The reference draws: the same table on a description whose
+        // fiber_diameter_mm is the design's.
+        let doc = ScenarioDoc::parse(&format!(
+            "fiber_diameter_mm = {d0}\n{}",
+            tol.replace("actuator.spec.", "")
+        ))
+        .unwrap();
+        let mc = MonteCarlo::from_doc(&doc).unwrap().unwrap();
+        let mut f: Vec<f64> = (0..41)
+            .map(|i| f_nom * (mc.values(i)[0] / d0).powi(2))
+            .collect();
+        f.sort_by(f64::total_cmp);
+        for (name, p) in [
+            ("force_p5_n", 0.05),
+            ("force_p50_n", 0.5),
+            ("force_p95_n", 0.95),
+        ] {
+            let got = num(&trow[col(t, name)]);
+            let want = percentile(&f, p);
+            assert!(
+                (got - want).abs() <= 1e-12 * want,
+                "{name}: {got} vs {want}"
+            );
+        }
+        let meets = f.iter().filter(|&&x| x >= required).count() as f64 / 41.0;
+        let p = num(&trow[col(t, "p_meets_force")]);
+        assert_eq!(p, meets, "design of {f_nom} N");
+        if p > 0.0 && p < 1.0 {
+            strictly_between += 1;
+        }
+    }
+    // At least one design close enough to the requirement that the
+    // tolerances matter (else the test would not test the threshold).
+    assert!(strictly_between >= 1, "{:?}", t.rows);
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -611,9 +611,8 @@ fn solve_figure(
 }
 
 /// The probability that each solution still meets the requirement under the
-/// distributions of `--tolerances` (smact_sim::monte_carlo: per-run streams,
-/// so the result does not depend on the thread count): each run redraws the
-/// actuator description, rebuilds the design problem and evaluates the
+/// distributions of `--tolerances` ([`super::tolerance`]): each run redraws
+/// the actuator description, rebuilds the design problem and evaluates the
 /// solution's design exactly as the solver does; it meets the requirement if
 /// its force at the stroke is at least the required force (to the solver's
 /// relative 1e-12).
@@ -626,136 +625,26 @@ fn tolerance_table(
     var: DesignVariable,
     candidates: &[Candidate],
 ) -> Result<Table> {
-    use rayon::prelude::*;
-    use smact::actuator::MaterialChoice;
-    use smact::sim::ScenarioDoc;
-    use smact::sim::monte_carlo::{MonteCarlo, percentile};
-    let ctx = || format!("--tolerances {}", path.display());
-    let text = crate::error::read_text(path)?;
-    let file: toml::Table = match text.parse() {
-        Ok(t) => t,
-        Err(e) => {
-            let e: toml::de::Error = e;
-            bail!("{}: {}", ctx(), e.message());
-        }
-    };
-    let Some(toml::Value::Table(mut mc_table)) = file.get("monte_carlo").cloned() else {
-        bail!(
-            "{}: no [monte_carlo] table (runs, seed, [[monte_carlo.vary]])",
-            ctx()
-        );
-    };
-    // A scenario's keys name the actuator description under actuator.spec.
-    if let Some(toml::Value::Array(list)) = mc_table.get_mut("vary") {
-        for (i, item) in list.iter_mut().enumerate() {
-            if let Some(toml::Value::String(k)) = item.get_mut("key") {
-                if let Some(rest) = k.strip_prefix("actuator.spec.") {
-                    *k = rest.to_string();
-                } else if ["actuator.", "load.", "input.", "dynamics."]
-                    .iter()
-                    .any(|p| k.starts_with(p))
-                {
-                    bail!(
-                        "{}: monte_carlo.vary[{i}].key = \"{k}\" is a field of a scenario, not of the \
-                         actuator description that a design varies (use the description's keys, such as \
-                         fiber_diameter_mm or material.as_c, or a scenario's actuator.spec.*)",
-                        ctx()
-                    );
-                }
-            }
-        }
-    }
-
-    // The description with its material written out, so that the
-    // material's numbers are fields the table can vary.
-    let mut inline = spec.clone();
-    inline.material = MaterialChoice::Inline(Box::new(spec.fiber_material()?));
-    let mut table = match toml::Value::try_from(&inline) {
-        Ok(toml::Value::Table(t)) => t,
-        _ => bail!(
-            "{}: the actuator description cannot be written as TOML",
-            ctx()
-        ),
-    };
-    table.insert("monte_carlo".into(), toml::Value::Table(mc_table));
-    let Ok(text) = toml::to_string(&table) else {
-        bail!(
-            "{}: the actuator description cannot be written as TOML",
-            ctx()
-        );
-    };
-    let mut doc = ScenarioDoc::parse(&text)?;
-    if let Some(n) = a.monte_carlo {
-        doc.set(
-            "monte_carlo.runs",
-            toml::Value::Integer(n.min(i64::MAX as u64) as i64),
-        )?;
-    }
-    let mc = MonteCarlo::from_doc(&doc)
-        .with_context(|| format!("{} (keys are fields of the actuator description)", ctx()))?
-        .context("no [monte_carlo] table")?;
+    use super::tolerance::ToleranceFile;
+    let file = ToleranceFile::read(path, a.monte_carlo)?;
     let strain = a.actuator.strain.into();
-    let mut t = Table::new(
-        "tolerance_analysis",
-        &[
-            var.key(),
-            "runs",
-            "runs_failed",
-            "p_meets_force",
-            "force_p5_n",
-            "force_p50_n",
-            "force_p95_n",
-        ],
-    );
+    let mut cols = vec![var.key()];
+    cols.extend(&ToleranceFile::FORCE_COLUMNS[..2]);
+    cols.push("p_meets_force");
+    cols.extend(&ToleranceFile::FORCE_COLUMNS[2..]);
+    let mut t = Table::new("tolerance_analysis", &cols);
     for c in candidates {
-        let forces: Vec<std::result::Result<f64, String>> = (0..mc.runs)
-            .into_par_iter()
-            .map(|i| {
-                let (_, d) = mc.run_doc(&doc, i).map_err(|e| e.to_string())?;
-                let spec_i: smact::actuator::ActuatorSpec =
-                    toml::from_str(&d.to_toml_string()).map_err(|e| e.message().to_string())?;
-                let p = DesignProblem::new(&spec_i, strain, req, constraints)
-                    .map_err(|e| e.to_string())?;
-                let f = p.evaluate(var, c.value).force_n;
-                if f.is_finite() {
-                    Ok(f)
-                } else {
-                    Err(format!("the force is {f}"))
-                }
-            })
-            .collect();
-        let mut ok: Vec<f64> = forces
-            .iter()
-            .filter_map(|f| f.as_ref().ok())
-            .copied()
-            .collect();
-        let failed = forces.len() - ok.len();
-        if ok.is_empty() {
-            let first = forces
-                .iter()
-                .find_map(|f| f.as_ref().err())
-                .cloned()
-                .unwrap_or_default();
-            bail!("{}: every run failed; the first: {first}", ctx());
-        }
-        let meets = ok
-            .iter()
-            .filter(|&&f| f >= req.force_n * (1.0 - 1e-12))
-            .count();
-        ok.sort_by(f64::total_cmp);
-        t.push(vec![
-            Value::Num(c.value),
-            (mc.runs as i64).into(),
-            (failed as i64).into(),
-            Value::Num(if ok.is_empty() {
-                f64::NAN
-            } else {
-                meets as f64 / ok.len() as f64
-            }),
-            Value::Num(percentile(&ok, 0.05)),
-            Value::Num(percentile(&ok, 0.5)),
-            Value::Num(percentile(&ok, 0.95)),
-        ]);
+        let f = file.forces(spec, |spec_i| {
+            let p =
+                DesignProblem::new(spec_i, strain, req, constraints).map_err(|e| e.to_string())?;
+            Ok(p.evaluate(var, c.value).force_n)
+        })?;
+        let mut row = vec![Value::Num(c.value)];
+        let cells = f.cells();
+        row.extend(cells[..2].iter().cloned());
+        row.push(Value::Num(f.p_at_least(req.force_n)));
+        row.extend(cells[2..].iter().cloned());
+        t.push(row);
     }
     Ok(t)
 }

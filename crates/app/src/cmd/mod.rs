@@ -16,3 +16,4 @@ pub mod monte_carlo;
 pub mod optimize;
 pub mod reproduce;
 pub mod simulate;
+pub mod tolerance;

@@ -143,6 +143,18 @@ pub struct Args {
     /// Designs to list (max-force, min-mass).
     #[arg(long, default_value_t = 5)]
     pub top: usize,
+    /// Tolerance analysis of every listed design: a TOML file with a
+    /// [monte_carlo] table (runs, seed, [[monte_carlo.vary]]) whose keys are
+    /// fields of the actuator description (`fiber_diameter_mm`,
+    /// `material.as_c`, ...; a scenario's `actuator.spec.` prefix is
+    /// accepted), drawn around each design's own values: the spread of its
+    /// force at --stroke-mm and, with --goal min-mass, the probability that
+    /// it still pulls --force-n.
+    #[arg(long, value_name = "FILE")]
+    pub tolerances: Option<std::path::PathBuf>,
+    /// Runs of the tolerance analysis (overrides monte_carlo.runs of --tolerances).
+    #[arg(long, value_name = "N", requires = "tolerances", value_parser = clap::value_parser!(u64).range(1..))]
+    pub monte_carlo: Option<u64>,
     /// Study the grid optimum without refining D, La and beta.
     #[arg(long = "no-refine")]
     pub no_refine: bool,
@@ -589,12 +601,62 @@ fn finish_report(
             );
         }
     }
+    if let Some(path) = &a.tolerances {
+        r.tables
+            .push(tolerance_table(a, path, prep, goal, &res.designs)?);
+    }
     if let Some(cl) = &cycle_limits {
         super::common::CyclesArg::report(cl, &mut r);
     }
     crate::warn::life_and_stress(&mut r, "optimum", base.fiber_material()?.fatigue.as_ref());
     let fig = figure(opt, p, goal, res)?;
     Ok((r, fig))
+}
+
+/// `--tolerances`: each listed design's force at the stroke under the
+/// file's distributions ([`super::tolerance`]), evaluated as the search
+/// evaluates a design (the same model, strain model and drive), and for
+/// `--goal min-mass` the probability that it still pulls the required force.
+fn tolerance_table(
+    a: &Args,
+    path: &std::path::Path,
+    prep: &Prepared,
+    goal: Goal,
+    ds: &[OptimizedDesign],
+) -> Result<Table> {
+    use super::tolerance::ToleranceFile;
+    let file = ToleranceFile::read(path, a.monte_carlo)?;
+    let p = &prep.p;
+    let mut cols = vec!["rank", "force_n"];
+    cols.extend(&ToleranceFile::FORCE_COLUMNS[..2]);
+    let required = match goal {
+        Goal::MinMass { force_n } => Some(force_n),
+        _ => None,
+    };
+    if required.is_some() {
+        cols.push("p_meets_force");
+    }
+    cols.extend(&ToleranceFile::FORCE_COLUMNS[2..]);
+    let mut t = Table::new("tolerance_analysis", &cols);
+    for (k, d) in ds.iter().enumerate() {
+        let spec = prep.opt.spec_of(d);
+        let f = file.forces(&spec, |spec_i| {
+            let m = ActuatorModel::new(spec_i)
+                .map_err(|e| e.to_string())?
+                .with_strain_model(p.strain_model);
+            let phase = m.phase(&p.drive).map_err(|e| e.to_string())?;
+            Ok(m.force_at(p.stroke_mm, &phase))
+        })?;
+        let cells = f.cells();
+        let mut row = vec![((k + 1) as i64).into(), Value::Num(d.force_n)];
+        row.extend(cells[..2].iter().cloned());
+        if let Some(req) = required {
+            row.push(Value::Num(f.p_at_least(req)));
+        }
+        row.extend(cells[2..].iter().cloned());
+        t.push(row);
+    }
+    Ok(t)
 }
 
 fn design_table(name: &str, p: &OptimizeProblem, goal: Goal, ds: &[OptimizedDesign]) -> Table {

@@ -1,0 +1,177 @@
+//! Tolerance analysis of a design (`design --tolerances`, `optimize
+//! --tolerances`): a `[monte_carlo]` table (smact_sim::monte_carlo: per-run
+//! streams, so the result does not depend on the thread count) whose keys
+//! are fields of the actuator description; each run redraws the description
+//! around the design's own values and evaluates its force at the stroke
+//! with the caller's evaluation (the solver's own). The one home of the
+//! file's reading, the key rule, the runs and the table's statistics.
+
+use rayon::prelude::*;
+use smact::actuator::{ActuatorSpec, MaterialChoice};
+use smact::sim::ScenarioDoc;
+use smact::sim::monte_carlo::{MonteCarlo, percentile};
+
+use crate::prelude::*;
+use crate::study::Value;
+
+/// A `--tolerances` file, read and checked: its `[monte_carlo]` table with
+/// a scenario's `actuator.spec.` prefix stripped.
+pub struct ToleranceFile {
+    mc_table: toml::Table,
+    runs: Option<u64>,
+    ctx: String,
+}
+
+/// The forces of one design over the runs.
+pub struct Forces {
+    /// Runs drawn.
+    pub runs: u64,
+    /// Forces of the runs that evaluated, N, sorted.
+    pub forces_n: Vec<f64>,
+    /// Runs whose description or force failed.
+    pub failed: usize,
+}
+
+impl Forces {
+    /// The fraction of evaluated runs pulling at least `required_n` (to the
+    /// solvers' relative 1e-12).
+    pub fn p_at_least(&self, required_n: f64) -> f64 {
+        let meets = self
+            .forces_n
+            .iter()
+            .filter(|&&f| f >= required_n * (1.0 - 1e-12))
+            .count();
+        meets as f64 / self.forces_n.len() as f64
+    }
+
+    /// `runs`, `runs_failed`, then the 5/50/95 % forces (the columns of
+    /// [`ToleranceFile::FORCE_COLUMNS`]).
+    pub fn cells(&self) -> Vec<Value> {
+        vec![
+            (self.runs as i64).into(),
+            (self.failed as i64).into(),
+            Value::Num(percentile(&self.forces_n, 0.05)),
+            Value::Num(percentile(&self.forces_n, 0.5)),
+            Value::Num(percentile(&self.forces_n, 0.95)),
+        ]
+    }
+}
+
+impl ToleranceFile {
+    /// The columns of [`Forces::cells`].
+    pub const FORCE_COLUMNS: [&'static str; 5] = [
+        "runs",
+        "runs_failed",
+        "force_p5_n",
+        "force_p50_n",
+        "force_p95_n",
+    ];
+
+    /// Reads `path`; `runs` overrides `monte_carlo.runs` (`--monte-carlo N`).
+    pub fn read(path: &std::path::Path, runs: Option<u64>) -> Result<Self> {
+        let ctx = format!("--tolerances {}", path.display());
+        let text = crate::error::read_text(path)?;
+        let file: toml::Table = match text.parse() {
+            Ok(t) => t,
+            Err(e) => {
+                let e: toml::de::Error = e;
+                bail!("{ctx}: {}", e.message());
+            }
+        };
+        let Some(toml::Value::Table(mut mc_table)) = file.get("monte_carlo").cloned() else {
+            bail!("{ctx}: no [monte_carlo] table (runs, seed, [[monte_carlo.vary]])");
+        };
+        // A scenario's keys name the actuator description under actuator.spec.
+        if let Some(toml::Value::Array(list)) = mc_table.get_mut("vary") {
+            for (i, item) in list.iter_mut().enumerate() {
+                if let Some(toml::Value::String(k)) = item.get_mut("key") {
+                    if let Some(rest) = k.strip_prefix("actuator.spec.") {
+                        *k = rest.to_string();
+                    } else if ["actuator.", "load.", "input.", "dynamics."]
+                        .iter()
+                        .any(|p| k.starts_with(p))
+                    {
+                        bail!(
+                            "{ctx}: monte_carlo.vary[{i}].key = \"{k}\" is a field of a scenario, not of the \
+                             actuator description that a design varies (use the description's keys, such as \
+                             fiber_diameter_mm or material.as_c, or a scenario's actuator.spec.*)"
+                        );
+                    }
+                }
+            }
+        }
+        Ok(ToleranceFile {
+            mc_table,
+            runs,
+            ctx,
+        })
+    }
+
+    /// The forces of the design `spec` over the runs: run `i` draws the
+    /// description (its material written out inline, so that the material's
+    /// numbers are fields the table can vary; means default to the design's
+    /// own values) and `force` evaluates it. Fails when every run fails.
+    pub fn forces<F>(&self, spec: &ActuatorSpec, force: F) -> Result<Forces>
+    where
+        F: Fn(&ActuatorSpec) -> std::result::Result<f64, String> + Sync,
+    {
+        let ctx = &self.ctx;
+        let mut inline = spec.clone();
+        inline.material = MaterialChoice::Inline(Box::new(spec.fiber_material()?));
+        let mut table = match toml::Value::try_from(&inline) {
+            Ok(toml::Value::Table(t)) => t,
+            _ => bail!("{ctx}: the actuator description cannot be written as TOML"),
+        };
+        table.insert(
+            "monte_carlo".into(),
+            toml::Value::Table(self.mc_table.clone()),
+        );
+        let Ok(text) = toml::to_string(&table) else {
+            bail!("{ctx}: the actuator description cannot be written as TOML");
+        };
+        let mut doc = ScenarioDoc::parse(&text)?;
+        if let Some(n) = self.runs {
+            doc.set(
+                "monte_carlo.runs",
+                toml::Value::Integer(n.min(i64::MAX as u64) as i64),
+            )?;
+        }
+        let mc = MonteCarlo::from_doc(&doc)
+            .with_context(|| format!("{ctx} (keys are fields of the actuator description)"))?
+            .context("no [monte_carlo] table")?;
+        let all: Vec<std::result::Result<f64, String>> = (0..mc.runs)
+            .into_par_iter()
+            .map(|i| {
+                let (_, d) = mc.run_doc(&doc, i).map_err(|e| e.to_string())?;
+                let spec_i: ActuatorSpec =
+                    toml::from_str(&d.to_toml_string()).map_err(|e| e.message().to_string())?;
+                let f = force(&spec_i)?;
+                if f.is_finite() {
+                    Ok(f)
+                } else {
+                    Err(format!("the force is {f}"))
+                }
+            })
+            .collect();
+        let mut forces_n: Vec<f64> = all
+            .iter()
+            .filter_map(|f| f.as_ref().ok())
+            .copied()
+            .collect();
+        let failed = all.len() - forces_n.len();
+        if forces_n.is_empty() {
+            let first = all
+                .iter()
+                .find_map(|f| f.as_ref().err())
+                .cloned()
+                .unwrap_or_default();
+            bail!("{ctx}: every run failed; the first: {first}");
+        }
+        forces_n.sort_by(f64::total_cmp);
+        Ok(Forces {
+            runs: mc.runs,
+            forces_n,
+            failed,
+        })
+    }
+}
