@@ -14,6 +14,39 @@
 //!   grid and every sign change, and every interior extremum that crosses
 //!   zero between grid points, is refined by Brent's method
 //!   ([`crate::root::all_roots`]), so both lengths of Fig. 4.4 are found.
+//!   For `La` at a fixed Martensite fraction the same grid is searched by
+//!   branch and bound (below).
+//!
+//! # The length scan
+//!
+//! At a fixed fraction the force at stroke `x` is
+//! `F(La) = factor(La) * sigma(eps(La)) * s - springs(La)`, and on any range
+//! `[a, b]` of lengths it is bounded from the ends alone:
+//!
+//! * the factor `2 Nn d/l` (exact: `d = (La + x)/(Ns-1)`; linear: `d0`)
+//!   grows with `La`, the chord being fixed;
+//! * the springs' push `max(0, rate (free - gap))` falls as the gaps open;
+//! * the stress never falls as the strain grows (checked: a non-negative
+//!   modulus on every branch of the thesis law, or the transformation law,
+//!   whose strain grows with stress);
+//! * the strain is unimodal in `La`: with `u = La/(Ns-1)`, `s = x/(Ns-1)`
+//!   and `h(u) = u/(u^2 + L^2)`, `d ln(1 + eps)/du = h(u + s) - h(u)`, which
+//!   is positive exactly for `u^2 + s u < L^2`; its largest strain is at
+//!   `u* = (sqrt(s^2 + 4 L^2) - s)/2` (exact) or `u* = L` (Eq. 4.8).
+//!
+//! So `F <= factor(b) sigma_max s - springs(b)` and
+//! `F >= factor(a) sigma_min s - springs(a)`, `sigma_max` the larger end
+//! stress (or the stress at `u*` when it lies inside), `sigma_min` the
+//! smaller. [`smact_root::all_roots_bounded`] splits the grid's index
+//! ranges until each is root-free and unable to hold the largest grid
+//! force, or is one grid cell: below `u*` the bounds are the end values
+//! and the search is a bisection. A cell with a sign change is solved by
+//! Brent on the same bracket as the full scan, so the roots are the same
+//! bits; the peak is refined by Brent's parabolic search, not golden
+//! section, and moves within its `sqrt(EPSILON)` relative noise (about
+//! 4e-8 of `La` on the prototype; its force by ~1e-15 relative). About 45
+//! forces instead of 220 (docs/PERFORMANCE.md). Other drives (a
+//! temperature, a current: stress-induced Martensite) keep the full scan.
 //!
 //! When nothing in the range reaches `F`, the solver fails with
 //! [`ActuatorError::NoSolution`], which carries the best force reachable and
@@ -30,9 +63,11 @@ use serde::{Deserialize, Serialize};
 use crate::drive::Drive;
 use crate::error::ActuatorError;
 use crate::geometry::{Geometry, StrainModel};
-use crate::model::ActuatorModel;
+use crate::model::{ActuatorModel, ForceParts};
 use crate::root::{Spacing, all_roots};
 use crate::spec::ActuatorSpec;
+use smact_fiber::StrainLaw;
+use smact_root::all_roots_bounded;
 
 /// A design variable of the woven actuator.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -290,6 +325,44 @@ pub struct DesignProblem {
     pub constraints: Constraints,
 }
 
+/// Bounds of the net force over a range of contracted lengths
+/// `[a, b]` (module doc, "The length scan").
+#[derive(Clone, Copy, Debug)]
+struct LengthBound {
+    /// The length of largest fiber strain, mm.
+    peak_length: f64,
+    /// The fiber stress there, MPa.
+    peak_stress: f64,
+    /// Rounding allowance of the force, N.
+    slack: f64,
+}
+
+impl LengthBound {
+    /// `(lower, upper)` of `force - f_req` on `[a, b]`: the factor grows
+    /// with the length, the springs' push falls, and the stress follows the
+    /// strain, which rises up to `peak_length` and falls after it.
+    #[inline]
+    fn bounds(
+        &self,
+        a: f64,
+        pa: &ForceParts,
+        b: f64,
+        pb: &ForceParts,
+        area: f64,
+        f_req: f64,
+    ) -> (f64, f64) {
+        let mut s_max = pa.stress_mpa.max(pb.stress_mpa);
+        if a < self.peak_length && self.peak_length < b {
+            s_max = s_max.max(self.peak_stress);
+        }
+        let s_min = pa.stress_mpa.min(pb.stress_mpa);
+        (
+            pa.factor * s_min * area - pa.spring_force_n - f_req,
+            pb.factor * s_max * area - pb.spring_force_n - f_req,
+        )
+    }
+}
+
 const GRID_POINTS: usize = 160;
 const ANGLE_GRID_POINTS: usize = 181;
 const INTEGER_SCAN_MAX: f64 = 400.0;
@@ -490,18 +563,44 @@ impl DesignProblem {
             };
             let mut roots = Vec::with_capacity(4);
             // The force of `evaluate` (the same model, phase and arithmetic,
-            // so the same bits) without the constraint bookkeeping.
+            // so the same bits) without the constraint bookkeeping, and with
+            // what does not depend on `v` computed once: the drive resolves
+            // against the geometry only through Nn (the current split), an
+            // integer variable, so its phase is the base design's; a trial
+            // length keeps the base chord (`Geometry::with_length`, no
+            // trigonometry); the model is not copied per trial
+            // (`ActuatorModel::force_at_geometry`).
             let x = self.requirement.stroke_mm;
+            let base = self.params.geometry();
+            let phase = self
+                .model
+                .with_geometry(base)
+                .phase(&self.requirement.drive)
+                .unwrap_or(crate::Phase::Fraction(1.0));
             let force = |v: f64| {
-                let m = self
-                    .model
-                    .with_geometry(self.params.with(var, v).geometry());
-                let phase = m
-                    .phase(&self.requirement.drive)
-                    .unwrap_or(crate::Phase::Fraction(1.0));
-                m.force_at(x, &phase)
+                let g = match var {
+                    DesignVariable::Length => base.with_length(v),
+                    _ => self.params.with(var, v).geometry(),
+                };
+                self.model.force_at_geometry(&g, x, &phase)
             };
-            let peak = all_roots(|v| force(v) - f_req, lo, hi, n, spacing, 1e-12, &mut roots);
+            let peak = match (var, self.length_bound(&phase)) {
+                (DesignVariable::Length, Some(b)) => {
+                    let eval = |v: f64| {
+                        let p = self
+                            .model
+                            .force_parts_at_geometry(&base.with_length(v), x, &phase);
+                        let f =
+                            p.factor * p.stress_mpa * self.model.fiber.area_mm2 - p.spring_force_n;
+                        (f - f_req, p)
+                    };
+                    let bound = |a: f64, pa: &ForceParts, b_: f64, pb: &ForceParts| {
+                        b.bounds(a, pa, b_, pb, self.model.fiber.area_mm2, f_req)
+                    };
+                    all_roots_bounded(eval, bound, lo, hi, n, spacing, 1e-12, b.slack, &mut roots)
+                }
+                _ => all_roots(|v| force(v) - f_req, lo, hi, n, spacing, 1e-12, &mut roots),
+            };
             let found: Vec<Candidate> = roots.iter().map(|&v| self.evaluate(var, v)).collect();
             (found, self.evaluate(var, peak.x))
         };
@@ -536,6 +635,57 @@ impl DesignProblem {
             candidates,
             best,
             eq_4_10_notches,
+        })
+    }
+
+    /// The bound of the force over a range of lengths, when it is proven
+    /// (module doc, "The length scan"): a fixed Martensite fraction and a
+    /// stress law whose stress does not fall as the strain grows.
+    fn length_bound(&self, phase: &crate::Phase) -> Option<LengthBound> {
+        let crate::Phase::Fraction(rm) = *phase else {
+            return None;
+        };
+        let mech = &self.model.fiber.mech;
+        let monotone = (0.0..=1.0).contains(&rm)
+            && match mech.law {
+                StrainLaw::ThesisMixture => {
+                    mech.ep >= 0.0
+                        && mech.em >= 0.0
+                        && mech.et >= 0.0
+                        && mech.ed >= 0.0
+                        && mech.eps_y <= mech.eps_d
+                }
+                StrainLaw::Transformation => {
+                    mech.ep > 0.0 && mech.em > 0.0 && mech.h_sat >= 0.0 && mech.sigma_t > 0.0
+                }
+            };
+        let springs = self.model.springs;
+        if !(monotone && springs.rate_n_per_mm >= 0.0 && springs.free_gap_mm.is_finite()) {
+            return None;
+        }
+        let base = self.params.geometry();
+        let (c, gaps, x) = (base.chord_mm, base.gaps(), self.requirement.stroke_mm);
+        // The length of largest strain: d0 solving d0^2 + (x/gaps) d0 = c^2
+        // (exact strain), d0 = c (Eq. 4.8's linear strain).
+        let d0 = match self.model.strain_model {
+            StrainModel::Exact => {
+                let s = x / gaps;
+                0.5 * ((s * s + 4.0 * c * c).sqrt() - s)
+            }
+            StrainModel::Linear => c,
+        };
+        let peak_length = gaps * d0;
+        let peak_stress = self
+            .model
+            .force_parts_at_geometry(&base.with_length(peak_length), x, phase)
+            .stress_mpa;
+        // Rounding: near a root the fibers pull about the requirement plus
+        // the springs' push, at most rate * free gap.
+        let max_spring = springs.rate_n_per_mm * springs.free_gap_mm.max(0.0);
+        Some(LengthBound {
+            peak_length,
+            peak_stress,
+            slack: 1e-12 * (2.0 * self.requirement.force_n + 2.0 * max_spring),
         })
     }
 

@@ -89,6 +89,27 @@ impl Geometry {
         }
     }
 
+    /// The same geometry with another contracted length `La` (the chord
+    /// does not depend on it): the fields [`Geometry::from_parts`] computes
+    /// for `length_mm`, by the same formulas (so the same bits), without its
+    /// trigonometry.
+    ///
+    /// ```
+    /// use smact_actuator::Geometry;
+    /// let g = Geometry::from_parts(6, 8, 14.0, 16.0, 120.0);
+    /// assert_eq!(g.with_length(37.5), Geometry::from_parts(6, 8, 37.5, 16.0, 120.0));
+    /// ```
+    #[inline]
+    pub fn with_length(&self, length_mm: f64) -> Self {
+        let d0 = length_mm / (self.disks - 1) as f64;
+        Geometry {
+            length_mm,
+            spacing0_mm: d0,
+            segment0_mm: (d0 * d0 + self.chord_mm * self.chord_mm).sqrt(),
+            ..*self
+        }
+    }
+
     /// Number of fibers, `2*Nn` (one per segment position between two disks).
     #[inline]
     pub fn fibers(&self) -> u32 {

@@ -51,8 +51,8 @@ pub use drive::{DEFAULT_RATED_MARGIN_C, Drive, Phase};
 pub use error::ActuatorError;
 pub use geometry::{Geometry, StrainModel};
 pub use model::{
-    ActuatorModel, AlloyData, HeatingTimes, MassBreakdown, OperatingPoint, Recovery, SpringBack,
-    Springs, holds_strain,
+    ActuatorModel, AlloyData, ForceParts, HeatingTimes, MassBreakdown, OperatingPoint, Recovery,
+    SpringBack, Springs, holds_strain,
 };
 pub use spec::{
     ActuatorSpec, MaterialChoice, PRESET_NAMES, PROTOTYPE_DISK_MASS_G, SPEC_RANGES, Wiring,

@@ -125,6 +125,18 @@ pub struct OperatingPoint {
     pub gain: f64,
 }
 
+/// The parts of the net force at one stroke
+/// ([`ActuatorModel::force_parts_at_geometry`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ForceParts {
+    /// Geometric factor `2*Nn*sin(alpha)` under the strain model.
+    pub factor: f64,
+    /// Fiber stress, MPa (0 when slack).
+    pub stress_mpa: f64,
+    /// Push of the preloading springs, N.
+    pub spring_force_n: f64,
+}
+
 /// Result of [`ActuatorModel::strain_recover`]: pre-stretch cold, unload to an
 /// external force, heat under it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -422,8 +434,41 @@ impl ActuatorModel {
     /// Allocation-free; with a [`Phase::Fraction`] a handful of flops.
     #[inline]
     pub fn force_at(&self, stroke_mm: f64, phase: &Phase) -> f64 {
-        let (sigma, _) = self.stress_rm(self.strain(stroke_mm), phase);
-        self.factor(stroke_mm) * sigma * self.fiber.area_mm2 - self.spring_force_n(stroke_mm)
+        self.force_at_geometry(&self.geometry, stroke_mm, phase)
+    }
+
+    /// [`ActuatorModel::force_at`] of this actuator with `geometry` in place
+    /// of its own: the value of `self.with_geometry(*geometry).force_at(..)`
+    /// (the same code, so the same bits) without copying the model. The
+    /// design solvers evaluate trial geometries with it.
+    #[inline]
+    pub fn force_at_geometry(&self, geometry: &Geometry, stroke_mm: f64, phase: &Phase) -> f64 {
+        let p = self.force_parts_at_geometry(geometry, stroke_mm, phase);
+        p.factor * p.stress_mpa * self.fiber.area_mm2 - p.spring_force_n
+    }
+
+    /// The parts of [`ActuatorModel::force_at_geometry`]: the net force is
+    /// `factor * stress_mpa * fiber area - spring_force_n` (in that order of
+    /// operations).
+    #[inline]
+    pub fn force_parts_at_geometry(
+        &self,
+        geometry: &Geometry,
+        stroke_mm: f64,
+        phase: &Phase,
+    ) -> ForceParts {
+        let eps = geometry.strain_in(self.strain_model, stroke_mm);
+        let (sigma, _) = self.stress_rm(eps, phase);
+        let spring = if self.springs.rate_n_per_mm == 0.0 {
+            0.0
+        } else {
+            self.springs.push_n(geometry.spacing_mm(stroke_mm))
+        };
+        ForceParts {
+            factor: geometry.factor_in(self.strain_model, stroke_mm),
+            stress_mpa: sigma,
+            spring_force_n: spring,
+        }
     }
 
     /// Everything at stroke `x`.

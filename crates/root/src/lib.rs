@@ -13,12 +13,17 @@
 //!   solves and strain limits).
 //! * [`golden_max`] and [`all_roots`]: golden-section maximisation and a
 //!   grid scan that finds every root and the peak of a function.
+//! * [`brent_max`] and [`all_roots_bounded`]: Brent's parabolic
+//!   maximisation, and the same grid searched by branch and bound where the
+//!   caller can bound the function over a range (the actuator's length
+//!   design).
 //!
 //! Every solver returns what it found with its cost ([`Root`]: argument,
 //! value, evaluations, whether the tolerance was met), takes the function
 //! as a closure, and allocates nothing (except [`all_roots`]'s list of
 //! roots, the caller's). The algorithms were moved here unchanged from the
-//! crates that wrote them, so their results are bit-identical to before.
+//! crates that wrote them, so their results are bit-identical to before
+//! (the two added later are new algorithms, used where documented).
 
 /// A point of a function: argument and value.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -334,6 +339,90 @@ pub fn golden_max(f: impl Fn(f64) -> f64, a: f64, b: f64, tol: f64) -> (f64, f64
     if f1 > f2 { (x1, f1) } else { (x2, f2) }
 }
 
+/// Maximum of `f` on `[a, b]` by Brent's method (parabolic interpolation
+/// safeguarded by golden section; Brent 1973, `localmin`), to an absolute
+/// width `tol` plus `sqrt(EPSILON)` relative (below it the rounding of `f`,
+/// not its shape, decides where its maximum is); returns `(x, f(x))`. A
+/// smooth maximum takes about a dozen evaluations where [`golden_max`]
+/// takes ~45 to the same width.
+///
+/// ```
+/// let (x, fx) = smact_root::brent_max(|x| -(x - 1.5) * (x - 1.5) + 2.0, 0.0, 4.0, 1e-10);
+/// assert!((x - 1.5).abs() < 1e-7 && (fx - 2.0).abs() < 1e-14);
+/// ```
+pub fn brent_max(f: impl Fn(f64) -> f64, a: f64, b: f64, tol: f64) -> (f64, f64) {
+    const CGOLD: f64 = 0.381_966_011_250_105_1; // (3 - sqrt 5)/2
+    let (mut a, mut b) = (a.min(b), a.max(b));
+    let mut x = a + CGOLD * (b - a);
+    let (mut w, mut v) = (x, x);
+    // Minimise -f.
+    let mut fx = -f(x);
+    let (mut fw, mut fv) = (fx, fx);
+    let (mut d, mut e) = (0.0f64, 0.0f64);
+    for _ in 0..200 {
+        let xm = 0.5 * (a + b);
+        let tol1 = f64::EPSILON.sqrt() * x.abs() + 0.5 * tol;
+        let tol2 = 2.0 * tol1;
+        if (x - xm).abs() <= tol2 - 0.5 * (b - a) {
+            break;
+        }
+        let mut golden = true;
+        if e.abs() > tol1 {
+            let r = (x - w) * (fx - fv);
+            let mut q = (x - v) * (fx - fw);
+            let mut p = (x - v) * q - (x - w) * r;
+            q = 2.0 * (q - r);
+            if q > 0.0 {
+                p = -p;
+            }
+            q = q.abs();
+            let e_prev = e;
+            e = d;
+            if p.abs() < (0.5 * q * e_prev).abs() && p > q * (a - x) && p < q * (b - x) {
+                d = p / q;
+                let u = x + d;
+                if u - a < tol2 || b - u < tol2 {
+                    d = tol1.copysign(xm - x);
+                }
+                golden = false;
+            }
+        }
+        if golden {
+            e = if x >= xm { a - x } else { b - x };
+            d = CGOLD * e;
+        }
+        let u = if d.abs() >= tol1 {
+            x + d
+        } else {
+            x + tol1.copysign(d)
+        };
+        let fu = -f(u);
+        if fu <= fx {
+            if u >= x {
+                a = x;
+            } else {
+                b = x;
+            }
+            (v, fv) = (w, fw);
+            (w, fw) = (x, fx);
+            (x, fx) = (u, fu);
+        } else {
+            if u < x {
+                a = u;
+            } else {
+                b = u;
+            }
+            if fu <= fw || w == x {
+                (v, fv) = (w, fw);
+                (w, fw) = (u, fu);
+            } else if fu <= fv || v == x || v == w {
+                (v, fv) = (u, fu);
+            }
+        }
+    }
+    (x, -fx)
+}
+
 /// Spacing of the scan grid of [`all_roots`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Spacing {
@@ -449,6 +538,251 @@ pub fn all_roots(
     roots.sort_by(|a, b| a.total_cmp(b));
     roots.dedup_by(|a, b| (*a - *b).abs() <= 4.0 * abs_tol(*b));
     peak
+}
+
+/// Every root of `g` on `[lo, hi]` and its peak, as [`all_roots`] on the
+/// same `n`-point grid, but evaluating only the grid points that a bound
+/// cannot settle (branch and bound on the grid's index ranges).
+///
+/// `eval(x)` returns `g(x)` and whatever the caller's bound needs of `x`;
+/// `bound(a, ta, b, tb)` returns `(lower, upper)` with
+/// `lower <= g(x) <= upper` for every `x` in `[a, b]` (exact arithmetic;
+/// `slack` absorbs the rounding: a range counts as root-free when
+/// `upper < -slack` or `lower > slack`). A bound of
+/// `(-inf, inf)` makes this the plain grid scan.
+///
+/// An index range `[i, j]` is split at its middle grid point unless the
+/// bound shows it root-free and unable to hold a grid value above the best
+/// one found so far. A single grid cell with a sign change is solved by
+/// Brent exactly as [`all_roots`] does (the same bracket, so the same
+/// root); a cell without one that the bound cannot clear is bisected (up
+/// to 12 times) for a hump or dip crossing zero, whose two roots are then
+/// solved in their own sub-cells. The largest grid value is refined
+/// between its grid neighbours, as [`all_roots`] does, but by
+/// [`brent_max`] (to `sqrt(EPSILON)` relative, within which the rounding of
+/// `g` decides; [`all_roots`]'s golden section goes on to `16 tol` through
+/// that noise). Hence the roots are those of [`all_roots`] wherever that finds
+/// them by a sign change of the grid, and a hump that [`all_roots`] finds
+/// at an interior grid extremum is found here too (its roots to `tol`,
+/// from other brackets). Roots in increasing order, pushed to `roots`.
+///
+/// ```
+/// # use smact_root::{all_roots_bounded, Spacing};
+/// // g = 1 - x^2 / 2 is decreasing on [0.1, 10]: the bound from the ends
+/// // of a range is exact, and the scan needs only a bisection's points.
+/// let g = |x: f64| 1.0 - 0.5 * x * x;
+/// let evals = std::cell::Cell::new(0);
+/// let mut roots = Vec::new();
+/// let peak = all_roots_bounded(
+///     |x| { evals.set(evals.get() + 1); (g(x), ()) },
+///     |a, _, b, _| (g(b), g(a)),
+///     0.1, 10.0, 160, Spacing::Log, 1e-12, 1e-14, &mut roots,
+/// );
+/// assert_eq!(roots.len(), 1);
+/// assert!((roots[0] - 2f64.sqrt()).abs() < 1e-11);
+/// assert_eq!(peak.x, 0.1);
+/// assert!(evals.get() < 40, "{}", evals.get());
+/// ```
+#[allow(clippy::too_many_arguments)]
+pub fn all_roots_bounded<T: Copy>(
+    eval: impl Fn(f64) -> (f64, T),
+    bound: impl Fn(f64, &T, f64, &T) -> (f64, f64),
+    lo: f64,
+    hi: f64,
+    n: usize,
+    spacing: Spacing,
+    tol: f64,
+    slack: f64,
+    roots: &mut Vec<f64>,
+) -> Peak {
+    let n = n.max(3);
+    let g = |x: f64| eval(x).0;
+    let mut s = BoundedScan {
+        eval: &eval,
+        bound: &bound,
+        lo,
+        hi,
+        ln_lo: lo.ln(),
+        ln_hi: hi.ln(),
+        n,
+        spacing,
+        tol,
+        slack,
+        peak: Peak {
+            x: lo,
+            value: f64::NEG_INFINITY,
+        },
+        best_index: 0,
+        best_grid: f64::NEG_INFINITY,
+        roots,
+        point_data: std::marker::PhantomData,
+    };
+    let (x_first, x_last) = (s.x(0), s.x(n - 1));
+    let first = s.grid_point(0, x_first);
+    let last = s.grid_point(n - 1, x_last);
+    s.range(0, x_first, first, n - 1, x_last, last);
+    // The largest grid value, refined between its neighbours (by Brent's
+    // parabolic search where `all_roots` uses golden section: the same
+    // maximum to sqrt(EPSILON) relative, in a quarter of the evaluations).
+    let k = s.best_index;
+    if k > 0 && k < n - 1 {
+        let (xm, x1) = (s.x(k - 1), s.x(k + 1));
+        let x0 = s.x(k);
+        let (xe, ge) = brent_max(g, xm, x1, s.abs_tol(x0) * 16.0);
+        if ge > s.peak.value {
+            s.peak = Peak { x: xe, value: ge };
+        }
+    }
+    let peak = s.peak;
+    let abs_tol = |x: f64| tol * x.abs().max(f64::MIN_POSITIVE) + f64::MIN_POSITIVE;
+    roots.sort_by(|a, b| a.total_cmp(b));
+    roots.dedup_by(|a, b| (*a - *b).abs() <= 4.0 * abs_tol(*b));
+    peak
+}
+
+/// The state of [`all_roots_bounded`]'s branch and bound.
+struct BoundedScan<'a, T, E, B> {
+    eval: &'a E,
+    bound: &'a B,
+    lo: f64,
+    hi: f64,
+    /// `lo.ln()` and `hi.ln()`, once.
+    ln_lo: f64,
+    ln_hi: f64,
+    n: usize,
+    spacing: Spacing,
+    tol: f64,
+    slack: f64,
+    peak: Peak,
+    best_index: usize,
+    best_grid: f64,
+    roots: &'a mut Vec<f64>,
+    point_data: std::marker::PhantomData<T>,
+}
+
+/// Bisections of a grid cell searched for a hump crossing zero.
+const CELL_DEPTH: u32 = 12;
+
+impl<T: Copy, E: Fn(f64) -> (f64, T), B: Fn(f64, &T, f64, &T) -> (f64, f64)>
+    BoundedScan<'_, T, E, B>
+{
+    /// Grid point `i`: the lower end itself, then [`all_roots`]'s grid.
+    fn x(&self, i: usize) -> f64 {
+        if i == 0 {
+            return self.lo;
+        }
+        // `grid`'s arithmetic with its logarithms taken once: the same bits.
+        let t = i as f64 / (self.n - 1) as f64;
+        match self.spacing {
+            Spacing::Linear => self.lo + (self.hi - self.lo) * t,
+            Spacing::Log => (self.ln_lo + (self.ln_hi - self.ln_lo) * t).exp(),
+        }
+    }
+
+    fn abs_tol(&self, x: f64) -> f64 {
+        self.tol * x.abs().max(f64::MIN_POSITIVE) + f64::MIN_POSITIVE
+    }
+
+    fn g(&self, x: f64) -> f64 {
+        (self.eval)(x).0
+    }
+
+    /// Evaluates at `x`, keeping the peak (and a zero as a root).
+    fn point(&mut self, x: f64) -> (f64, T) {
+        let (v, t) = (self.eval)(x);
+        if v > self.peak.value {
+            self.peak = Peak { x, value: v };
+        }
+        if v == 0.0 {
+            self.roots.push(x);
+        }
+        (v, t)
+    }
+
+    fn grid_point(&mut self, i: usize, x: f64) -> (f64, T) {
+        let p = self.point(x);
+        if p.0 > self.best_grid {
+            self.best_grid = p.0;
+            self.best_index = i;
+        }
+        p
+    }
+
+    /// Whether `[a, b]` holds no root by the bound.
+    fn root_free(&self, a: f64, ta: &T, b: f64, tb: &T) -> (bool, f64) {
+        let (lower, upper) = (self.bound)(a, ta, b, tb);
+        (upper < -self.slack || lower > self.slack, upper)
+    }
+
+    fn range(&mut self, i: usize, xi: f64, pi: (f64, T), j: usize, xj: f64, pj: (f64, T)) {
+        let (free, upper) = self.root_free(xi, &pi.1, xj, &pj.1);
+        if free && upper <= self.best_grid {
+            return;
+        }
+        if j == i + 1 {
+            let (g0, g1) = (pi.0, pj.0);
+            if g0 != 0.0
+                && g1 != 0.0
+                && (g0 > 0.0) != (g1 > 0.0)
+                && g0.is_finite()
+                && g1.is_finite()
+            {
+                let r = brent(|x| self.g(x), xi, xj, g0, g1, self.abs_tol(xj)).x;
+                self.roots.push(r);
+            } else if !free && g0 != 0.0 && g1 != 0.0 && g0.is_finite() && g1.is_finite() {
+                self.cell(xi, pi, xj, pj, CELL_DEPTH);
+            }
+            return;
+        }
+        let m = (i + j) / 2;
+        let xm = self.x(m);
+        let pm = self.grid_point(m, xm);
+        self.range(i, xi, pi, m, xm, pm);
+        self.range(m, xm, pm, j, xj, pj);
+    }
+
+    /// A cell whose ends have one sign but whose bound allows a crossing:
+    /// bisect it for the crossing (a hump or dip between grid points).
+    fn cell(&mut self, a: f64, pa: (f64, T), b: f64, pb: (f64, T), depth: u32) {
+        let (free, _) = self.root_free(a, &pa.1, b, &pb.1);
+        if free {
+            return;
+        }
+        if depth == 0 {
+            // Unresolved by the bound: the extremum between, as `all_roots`.
+            let sign = if pa.0 < 0.0 { 1.0 } else { -1.0 };
+            let (xe, ge) = golden_max(|x| sign * self.g(x), a, b, self.abs_tol(a) * 16.0);
+            let ge = sign * ge;
+            if ge > self.peak.value {
+                self.peak = Peak { x: xe, value: ge };
+            }
+            if ge == 0.0 {
+                self.roots.push(xe);
+            } else if ge.signum() != pa.0.signum() {
+                let r1 = brent(|x| self.g(x), a, xe, pa.0, ge, self.abs_tol(xe)).x;
+                let r2 = brent(|x| self.g(x), xe, b, ge, pb.0, self.abs_tol(xe)).x;
+                self.roots.push(r1);
+                self.roots.push(r2);
+            }
+            return;
+        }
+        let m = match self.spacing {
+            Spacing::Linear => 0.5 * (a + b),
+            Spacing::Log => (a * b).sqrt(),
+        };
+        let pm = self.point(m);
+        if pm.0 == 0.0 {
+            return;
+        }
+        for (x0, p0, x1, p1) in [(a, pa, m, pm), (m, pm, b, pb)] {
+            if (p0.0 > 0.0) != (p1.0 > 0.0) {
+                let r = brent(|x| self.g(x), x0, x1, p0.0, p1.0, self.abs_tol(x1)).x;
+                self.roots.push(r);
+            } else {
+                self.cell(x0, p0, x1, p1, depth - 1);
+            }
+        }
+    }
 }
 
 #[cfg(test)]
