@@ -13,7 +13,7 @@
 //! [`Actuator::bend_into`] reuses a [`BentActuator`]'s storage, so repeated
 //! evaluation (sweeps, the reachable-angle search) allocates nothing.
 
-use nalgebra::{Isometry3, Point3, Unit, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Matrix3, Point3, Unit, UnitQuaternion, Vector3};
 
 use crate::arc::end_offsets;
 use crate::error::Result;
@@ -145,6 +145,87 @@ impl Actuator {
             let l0 = self.straight_fiber_mm(f);
             out.fiber_lengths_mm.push(total);
             out.fiber_strains.push((total - l0) / l0);
+        }
+        Ok(())
+    }
+}
+
+/// The whole-fiber lengths and strains of one bent pose, and nothing else:
+/// what the statics evaluate thousands of times. Made by
+/// [`Actuator::fiber_lengths_into`]; reused, it allocates nothing.
+#[derive(Debug, Clone, Default)]
+pub struct FiberLengths {
+    segment_angles_rad: Vec<f64>,
+    disk_poses: Vec<Isometry3<f64>>,
+    frames: Vec<(Matrix3<f64>, Vector3<f64>)>,
+    lengths_mm: Vec<f64>,
+    strains: Vec<f64>,
+}
+
+impl FiberLengths {
+    /// Bent length of fiber `fiber`, mm.
+    pub fn fiber_length_mm(&self, fiber: usize) -> f64 {
+        self.lengths_mm[fiber]
+    }
+
+    /// Strain change of fiber `fiber` (total length change over total
+    /// straight length).
+    pub fn fiber_strain(&self, fiber: usize) -> f64 {
+        self.strains[fiber]
+    }
+}
+
+impl Actuator {
+    /// The fiber lengths and strains of [`Actuator::bend_into`], computed by
+    /// the same operations in the same order (so the same bits), without
+    /// the notches no fiber uses, the segment lengths and strains, and the
+    /// rest of the pose.
+    ///
+    /// ```
+    /// use smact_bend::{Bend, BendAngle, FiberLengths, Preset};
+    /// let act = Preset::ThreePair.actuator();
+    /// let b = Bend::from_degrees(30.0, BendAngle::Total(40.0))?;
+    /// let mut lean = FiberLengths::default();
+    /// act.fiber_lengths_into(&b, &mut lean)?;
+    /// let full = act.bend(&b)?;
+    /// for f in 0..full.fiber_count() {
+    ///     assert_eq!(lean.fiber_length_mm(f), full.fiber_length_mm(f));
+    ///     assert_eq!(lean.fiber_strain(f), full.fiber_strain(f));
+    /// }
+    /// # Ok::<(), smact_bend::BendError>(())
+    /// ```
+    pub fn fiber_lengths_into(&self, bend: &Bend, out: &mut FiberLengths) -> Result<()> {
+        disk_poses_into(self, bend, &mut out.segment_angles_rad, &mut out.disk_poses)?;
+        out.frames.clear();
+        out.frames.extend(out.disk_poses.iter().map(|pose| {
+            (
+                *pose.rotation.to_rotation_matrix().matrix(),
+                pose.translation.vector,
+            )
+        }));
+        let n_disks = self.segment_count() + 1;
+        let flat = self.fiber_flat_notches();
+        let local = self.local_notches();
+        let frames = &out.frames;
+        // Entry `k` of a fiber's notches is on disk `k`.
+        let at = |k: usize, notch: usize| {
+            let (r, t) = &frames[k];
+            Point3::from(r * local[notch].coords + t)
+        };
+        out.lengths_mm.clear();
+        out.strains.clear();
+        for f in 0..self.weave().fibers().len() {
+            let idx = &flat[f * n_disks..(f + 1) * n_disks];
+            let mut total = 0.0;
+            let mut prev = at(0, idx[0]);
+            for (k, &notch) in idx.iter().enumerate().skip(1) {
+                let p = at(k, notch);
+                total += (p - prev).norm();
+                prev = p;
+            }
+            let l0 = self.straight_fiber_mm(f);
+            out.lengths_mm.push(total);
+            out.strains.push((total - l0) / l0);
         }
         Ok(())
     }

@@ -47,7 +47,7 @@ pub mod reach;
 pub mod statics;
 pub mod weave;
 
-pub use bent::{BentActuator, FiberAction, STRAIN_DEAD_BAND};
+pub use bent::{BentActuator, FiberAction, FiberLengths, STRAIN_DEAD_BAND};
 pub use config::{BendConfig, DiskConfig, DisksConfig, FiberConfig, Preset, WeaveConfig};
 pub use error::{BendError, Result};
 pub use geometry::{Actuator, Disk, Notch, angle_distance, in_plane_direction};

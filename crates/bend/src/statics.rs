@@ -20,21 +20,33 @@
 //!   `dU/dtheta = EI theta/L + sum_i t_i dl_i/dtheta = 0` (the fibers' moment
 //!   `-sum t_i dl_i/dtheta` balances the tube's) and
 //!   `dU/dpsi = sum_i t_i dl_i/dpsi = 0`. The length derivatives are central
-//!   differences of the kinematics.
+//!   differences of the kinematics (fiber lengths only,
+//!   `Actuator::fiber_lengths_into`: the same bits as a full pose). In
+//!   `-dU/dtheta` the fiber's strain at `theta` is taken from the mean of its
+//!   lengths at `theta -/+ h` (second order, ~1e-13 in strain), so one
+//!   moment costs two poses, not three.
 //!
 //! Solution: for each psi of a grid, theta*(psi) is the first root of
 //! `-dU/dtheta` from 0 upward (scan, then Illinois regula falsi of `smact-root`
 //! to 1e-10 rad): the first stable
 //! equilibrium reached from straight. The psi kept is the grid point of least
 //! potential `U(theta*(psi), psi)`, refined by Illinois on the sign change of
-//! `dU/dpsi` next to it.
+//! `dU/dpsi` next to it; the grid's own solves at that point and its
+//! neighbours, and the one at the refined root, are reused, not redone.
+//!
+//! Precision: the moment carries rounding noise (the central difference of
+//! lengths, the stress solve's 1e-9 relative tolerance) of ~3e-8 N mm
+//! against a slope of ~80 N mm/rad on the presets, so a root is defined to
+//! ~4e-10 rad, below which the 1e-10 rad bracket cannot resolve it; any
+//! change of evaluation points moves theta and psi by that much
+//! (docs/PERFORMANCE.md, "Bending statics").
 
 use smact_fiber::{Branch, FiberModel, Material, Range};
 use std::convert::Infallible;
 
 use smact_root::Point;
 
-use crate::bent::BentActuator;
+use crate::bent::FiberLengths;
 use crate::error::{BendError, Result, finite, positive};
 use crate::geometry::Actuator;
 use crate::pose::{Bend, BendAngle};
@@ -458,9 +470,9 @@ struct Work<'a> {
     act: &'a Actuator,
     model: &'a StaticsModel,
     temps: &'a [f64],
-    lo: BentActuator,
-    hi: BentActuator,
-    mid: BentActuator,
+    lo: FiberLengths,
+    hi: FiberLengths,
+    mid: FiberLengths,
 }
 
 impl Work<'_> {
@@ -476,25 +488,31 @@ impl Work<'_> {
         };
         // Angles are kept within the cap, far below the segment limit.
         self.act
-            .bend_into(&b, out)
+            .fiber_lengths_into(&b, out)
             .expect("statics angles stay below the segment limit");
     }
 
     /// `-dU/dtheta`: fibers' moment minus the tube's, N mm.
+    ///
+    /// Two poses, at `theta -/+ DIFF_STEP_RAD`: the fiber's length at
+    /// `theta` is their mean (second order: off by `h^2 l''/2`, ~1e-12 mm,
+    /// a strain of ~1e-13, far below the central difference's own rounding
+    /// noise of ~1e-8 relative in the moment).
     fn net_moment(&mut self, psi: f64, theta: f64) -> f64 {
-        self.bend(2, psi, theta);
         self.bend(0, psi, theta - DIFF_STEP_RAD);
         self.bend(1, psi, theta + DIFF_STEP_RAD);
         let mut m = 0.0;
         for (f, &t_c) in self.temps.iter().enumerate() {
+            let (l_lo, l_hi) = (self.lo.fiber_length_mm(f), self.hi.fiber_length_mm(f));
+            let l0 = self.act.straight_fiber_mm(f);
+            let strain = (0.5 * (l_lo + l_hi) - l0) / l0;
             let t = self
                 .model
-                .fiber_tension_n(t_c, self.model.prestrain + self.mid.fiber_strain(f));
+                .fiber_tension_n(t_c, self.model.prestrain + strain);
             if t == 0.0 {
                 continue;
             }
-            let dl =
-                (self.hi.fiber_length_mm(f) - self.lo.fiber_length_mm(f)) / (2.0 * DIFF_STEP_RAD);
+            let dl = (l_hi - l_lo) / (2.0 * DIFF_STEP_RAD);
             m -= t * dl;
         }
         m - self.model.bending_stiffness_n_mm2 * theta / self.act.length_mm()
@@ -605,9 +623,9 @@ pub fn solve_equilibrium(
         act: actuator,
         model,
         temps: temperatures_c,
-        lo: BentActuator::default(),
-        hi: BentActuator::default(),
-        mid: BentActuator::default(),
+        lo: FiberLengths::default(),
+        hi: FiberLengths::default(),
+        mid: FiberLengths::default(),
     };
     let step = std::f64::consts::TAU / PSI_GRID as f64;
     // Per grid psi: (theta*, capped, energy).
@@ -631,23 +649,45 @@ pub fn solve_equilibrium(
     let (mut psi, mut theta, mut capped) = (step * best as f64, theta0, capped0);
     if theta > 0.0 {
         // dE/dpsi = dU/dpsi at theta*(psi): refine where it turns - to +.
-        let de = |w: &mut Work, p: f64| {
-            let (t, _) = w.solve_angle(p);
+        // Every solve is kept, so the grid's thetas (the best point and its
+        // neighbours) and the root's are not solved again.
+        let mut solved: Vec<(f64, f64, bool)> = Vec::with_capacity(32);
+        let de = |w: &mut Work, solved: &mut Vec<(f64, f64, bool)>, p: f64| {
+            let (t, c) = w.solve_angle(p);
+            solved.push((p, t, c));
             if t == 0.0 { 0.0 } else { w.axis_force(p, t) }
         };
-        let g0 = de(&mut w, psi);
+        // At a grid point (index taken round the turn), from the grid's theta.
+        let de_grid = |w: &mut Work, k: isize| {
+            let t = grid[k.rem_euclid(PSI_GRID as isize) as usize].0;
+            if t == 0.0 {
+                0.0
+            } else {
+                w.axis_force(step * k as f64, t)
+            }
+        };
+        let best = best as isize;
+        let g0 = de_grid(&mut w, best);
         let bracket = if g0 > 0.0 {
-            Some((psi - step, psi))
+            Some((best - 1, best))
         } else if g0 < 0.0 {
-            Some((psi, psi + step))
+            Some((best, best + 1))
         } else {
             None
         };
-        if let Some((a, b)) = bracket {
-            let (da, db) = (de(&mut w, a), de(&mut w, b));
+        if let Some((ka, kb)) = bracket {
+            let (da, db) = (de_grid(&mut w, ka), de_grid(&mut w, kb));
+            // The bracket's ends are the grid points `step * k` (the best
+            // one is `psi` itself; the other is `psi -/+ step` within
+            // rounding).
+            let (a, b) = (step * ka as f64, step * kb as f64);
+            let at_grid = |k: isize| {
+                let g = grid[k.rem_euclid(PSI_GRID as isize) as usize];
+                (g.0, g.1)
+            };
             if da < 0.0 && db > 0.0 {
                 let Ok(r) = smact_root::illinois(
-                    |m| Ok::<f64, Infallible>(de(&mut w, m)),
+                    |m| Ok::<f64, Infallible>(de(&mut w, &mut solved, m)),
                     Point { x: a, f: da },
                     Point { x: b, f: db },
                     0.0,
@@ -655,7 +695,12 @@ pub fn solve_equilibrium(
                     200,
                 );
                 psi = r.x;
-                let (t, c) = w.solve_angle(psi);
+                let (t, c) = match solved.iter().rev().find(|s| s.0 == psi) {
+                    Some(&(_, t, c)) => (t, c),
+                    None if psi == a => at_grid(ka),
+                    None if psi == b => at_grid(kb),
+                    None => w.solve_angle(psi),
+                };
                 theta = if t < STRAIGHT_BELOW_RAD { 0.0 } else { t };
                 capped = c;
             }
