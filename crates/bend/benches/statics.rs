@@ -1,5 +1,5 @@
 //! Criterion benchmark of the bending statics: one full equilibrium solve
-//! (72-direction psi grid, theta bisection, psi refinement).
+//! (72-direction psi grid, theta scan and Illinois, psi refinement).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use smact_bend::{BackboneConfig, FiberMountConfig, Preset, StaticsModel, solve_equilibrium};
