@@ -877,6 +877,66 @@ mod tests {
     }
 
     #[test]
+    fn bounded_scan_without_a_bound_is_the_grid_scan() {
+        // sin on [0.5, 20], log grid: the roots k pi, k = 1..6, from the
+        // same cells as `all_roots`, so the same bits.
+        let mut plain = Vec::new();
+        all_roots(f64::sin, 0.5, 20.0, 64, Spacing::Log, 1e-13, &mut plain);
+        let mut bounded = Vec::new();
+        let inf = f64::INFINITY;
+        all_roots_bounded(
+            |x: f64| (x.sin(), ()),
+            |_, _, _, _| (-inf, inf),
+            0.5,
+            20.0,
+            64,
+            Spacing::Log,
+            1e-13,
+            0.0,
+            &mut bounded,
+        );
+        assert_eq!(plain, bounded);
+    }
+
+    #[test]
+    fn bounded_scan_finds_a_hump_between_grid_points() {
+        // Peak 0.5 at 0.505, above zero only on (0.47, 0.54): inside one
+        // cell of the 11-point grid; a Lipschitz bound (|g'| <= 404 on
+        // [0, 1]) cannot clear that cell, which is then bisected.
+        let g = |x: f64| 0.5 - 400.0 * (x - 0.505).powi(2);
+        let mut roots = Vec::new();
+        let peak = all_roots_bounded(
+            |x| (g(x), ()),
+            |a, _, b, _| {
+                let (ga, gb) = (g(a), g(b));
+                let reach = 404.0 * (b - a);
+                (ga.min(gb) - reach, ga.max(gb) + reach)
+            },
+            0.0,
+            1.0,
+            11,
+            Spacing::Linear,
+            1e-12,
+            0.0,
+            &mut roots,
+        );
+        let d = (0.5f64 / 400.0).sqrt();
+        assert_eq!(roots.len(), 2, "{roots:?}");
+        assert!((roots[0] - (0.505 - d)).abs() < 1e-11 && (roots[1] - (0.505 + d)).abs() < 1e-11);
+        assert!(peak.value > 0.45, "{peak:?}");
+    }
+
+    #[test]
+    fn brent_max_of_an_asymmetric_peak() {
+        // x e^-x has its maximum 1/e at x = 1.
+        let (x, fx) = brent_max(|x| x * (-x).exp(), 0.0, 5.0, 1e-12);
+        assert!(
+            (x - 1.0).abs() < 1e-7 && (fx - (-1f64).exp()).abs() < 1e-15,
+            "{x} {fx}"
+        );
+    }
+
+    #[test]
     fn no_roots_reports_the_peak() {
         let mut roots = Vec::new();
         let p = all_roots(
