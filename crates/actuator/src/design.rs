@@ -417,17 +417,28 @@ impl DesignProblem {
 
     /// Evaluates the design `params`; the candidate's `value` is `var`'s.
     fn evaluate_params(&self, params: DesignParams, var: DesignVariable) -> Candidate {
-        let m = self.model.with_geometry(params.geometry());
+        self.evaluate_at(params, params.geometry(), var)
+    }
+
+    /// [`DesignProblem::evaluate_params`] with the geometry of `params`
+    /// given (the same values, computed by the caller without trigonometry
+    /// where it can), the model not copied.
+    fn evaluate_at(&self, params: DesignParams, g: Geometry, var: DesignVariable) -> Candidate {
         let x = self.requirement.stroke_mm;
         // The drive was validated in `new`; resolving again only redoes the
-        // current split, which depends on Nn.
-        let phase = m
-            .phase(&self.requirement.drive)
-            .unwrap_or(crate::Phase::Fraction(1.0));
-        let p = m.point(x, &phase);
+        // current split, which depends on Nn: the one drive that reads the
+        // geometry is a supply current.
+        let drive = &self.requirement.drive;
+        let phase = match drive {
+            Drive::SupplyCurrent(_) => self.model.with_geometry(g).phase(drive),
+            _ => self.model.phase(drive),
+        }
+        .unwrap_or(crate::Phase::Fraction(1.0));
+        let p = self.model.point_at_geometry(&g, x, &phase);
         let c = &self.constraints;
         let max_strain = c.max_fiber_strain.unwrap_or(self.model.max_fiber_strain);
-        let overall = m.overall_length_mm(x);
+        // `ActuatorModel::overall_length_mm` of the trial geometry.
+        let overall = g.length_mm + x + self.model.disk_thickness_mm;
         let fiber_d = self.model.alloy.diameter_mm;
         Candidate {
             value: params.get(var),
@@ -437,7 +448,7 @@ impl DesignProblem {
             fiber_strain: p.fiber_strain,
             stress_mpa: p.stress_mpa,
             rm: p.rm,
-            gain: m.geometry.gain(0.0),
+            gain: g.gain(0.0),
             overall_length_mm: overall,
             strain_ok: p.fiber_strain <= max_strain,
             stress_ok: c.max_stress_mpa.is_none_or(|s| p.stress_mpa <= s),
@@ -601,8 +612,14 @@ impl DesignProblem {
                 }
                 _ => all_roots(|v| force(v) - f_req, lo, hi, n, spacing, 1e-12, &mut roots),
             };
-            let found: Vec<Candidate> = roots.iter().map(|&v| self.evaluate(var, v)).collect();
-            (found, self.evaluate(var, peak.x))
+            let candidate = |v: f64| match var {
+                DesignVariable::Length => {
+                    self.evaluate_at(self.params.with(var, v), base.with_length(v), var)
+                }
+                _ => self.evaluate(var, v),
+            };
+            let found: Vec<Candidate> = roots.iter().map(|&v| candidate(v)).collect();
+            (found, candidate(peak.x))
         };
         if candidates.is_empty() {
             return Err(ActuatorError::NoSolution {

@@ -473,11 +473,26 @@ impl ActuatorModel {
 
     /// Everything at stroke `x`.
     pub fn point(&self, stroke_mm: f64, phase: &Phase) -> OperatingPoint {
-        let eps = self.strain(stroke_mm);
+        self.point_at_geometry(&self.geometry, stroke_mm, phase)
+    }
+
+    /// [`ActuatorModel::point`] of this actuator with `geometry` in place of
+    /// its own (the same code, so the same bits), without copying the model.
+    pub fn point_at_geometry(
+        &self,
+        geometry: &Geometry,
+        stroke_mm: f64,
+        phase: &Phase,
+    ) -> OperatingPoint {
+        let eps = geometry.strain_in(self.strain_model, stroke_mm);
         let (sigma, rm) = self.stress_rm(eps, phase);
-        let factor = self.factor(stroke_mm);
+        let factor = geometry.factor_in(self.strain_model, stroke_mm);
         let fiber_force = factor * sigma * self.fiber.area_mm2;
-        let spring = self.spring_force_n(stroke_mm);
+        let spring = if self.springs.rate_n_per_mm == 0.0 {
+            0.0
+        } else {
+            self.springs.push_n(geometry.spacing_mm(stroke_mm))
+        };
         OperatingPoint {
             stroke_mm,
             fiber_strain: eps,
@@ -487,7 +502,7 @@ impl ActuatorModel {
             fiber_force_n: fiber_force,
             spring_force_n: spring,
             force_n: fiber_force - spring,
-            gain: self.geometry.gain(stroke_mm),
+            gain: geometry.gain(stroke_mm),
         }
     }
 
