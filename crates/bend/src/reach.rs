@@ -309,24 +309,12 @@ pub fn reach_extremes(
             .iter()
             .max_by(|a, b| (sign * a.max_total_rad).total_cmp(&(sign * b.max_total_rad)))
             .unwrap_or(first);
-        let (mut a, mut b) = (best.axis_rad - spacing, best.axis_rad + spacing);
-        let g = 0.5 * (5f64.sqrt() - 1.0);
-        let (mut c, mut d) = (b - g * (b - a), a + g * (b - a));
-        let (mut fc, mut fd) = (sign * total(c)?, sign * total(d)?);
-        while b - a > EXTREME_PSI_TOL_RAD {
-            if fc >= fd {
-                b = d;
-                (d, fd) = (c, fc);
-                c = b - g * (b - a);
-                fc = sign * total(c)?;
-            } else {
-                a = c;
-                (c, fc) = (d, fd);
-                d = a + g * (b - a);
-                fd = sign * total(d)?;
-            }
-        }
-        let (psi, v) = if fc >= fd { (c, fc) } else { (d, fd) };
+        let (psi, v) = smact_root::try_golden_max(
+            |psi| Ok::<f64, BendError>(sign * total(psi)?),
+            best.axis_rad - spacing,
+            best.axis_rad + spacing,
+            EXTREME_PSI_TOL_RAD,
+        )?;
         Ok(if v >= sign * best.max_total_rad {
             (sign * v, psi.rem_euclid(std::f64::consts::TAU))
         } else {

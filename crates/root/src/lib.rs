@@ -313,11 +313,31 @@ pub fn bisect_by<E>(
 /// assert!((x - 1.5).abs() < 1e-8 && fx <= 0.0);
 /// ```
 pub fn golden_max(f: impl Fn(f64) -> f64, a: f64, b: f64, tol: f64) -> (f64, f64) {
+    match try_golden_max(|x| Ok::<f64, std::convert::Infallible>(f(x)), a, b, tol) {
+        Ok(best) => best,
+        Err(never) => match never {},
+    }
+}
+
+/// [`golden_max`] of a function that may fail (a physics evaluation): the
+/// first error stops the search and is returned.
+///
+/// ```
+/// let r = smact_root::try_golden_max(|x| if x < 3.0 { Ok(-(x - 1.5).powi(2)) } else { Err("too far") }, 0.0, 2.9, 1e-10);
+/// assert!((r.unwrap().0 - 1.5).abs() < 1e-8);
+/// assert_eq!(smact_root::try_golden_max(|_| Err::<f64, _>("no"), 0.0, 1.0, 1e-3), Err("no"));
+/// ```
+pub fn try_golden_max<E>(
+    mut f: impl FnMut(f64) -> Result<f64, E>,
+    a: f64,
+    b: f64,
+    tol: f64,
+) -> Result<(f64, f64), E> {
     const R: f64 = 0.618_033_988_749_894_8; // (sqrt 5 - 1)/2
     let (mut a, mut b) = (a, b);
     let mut x1 = b - R * (b - a);
     let mut x2 = a + R * (b - a);
-    let (mut f1, mut f2) = (f(x1), f(x2));
+    let (mut f1, mut f2) = (f(x1)?, f(x2)?);
     for _ in 0..200 {
         if (b - a).abs() <= tol {
             break;
@@ -327,16 +347,16 @@ pub fn golden_max(f: impl Fn(f64) -> f64, a: f64, b: f64, tol: f64) -> (f64, f64
             x1 = x2;
             f1 = f2;
             x2 = a + R * (b - a);
-            f2 = f(x2);
+            f2 = f(x2)?;
         } else {
             b = x2;
             x2 = x1;
             f2 = f1;
             x1 = b - R * (b - a);
-            f1 = f(x1);
+            f1 = f(x1)?;
         }
     }
-    if f1 > f2 { (x1, f1) } else { (x2, f2) }
+    Ok(if f1 > f2 { (x1, f1) } else { (x2, f2) })
 }
 
 /// Maximum of `f` on `[a, b]` by Brent's method (parabolic interpolation
