@@ -253,51 +253,9 @@ pub struct OptimizeResult {
     pub feasible: u64,
 }
 
-/// A grid point that met the constraints. Compact and `Copy`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Cand {
-    force: f64,
-    mass: f64,
-    index: u64,
-    fiber: usize,
-    notches: u32,
-    disks: u32,
-    diameter: f64,
-    beta: f64,
-    length: f64,
-    refined: bool,
-}
-
-impl Cand {
-    fn point(&self) -> GridPoint {
-        GridPoint {
-            force_n: self.force,
-            mass_g: self.mass,
-            index: self.index,
-            fiber: self.fiber,
-            notches: self.notches,
-            disks: self.disks,
-            diameter_mm: self.diameter,
-            offset_angle_deg: self.beta,
-            length_mm: self.length,
-            refined: self.refined,
-        }
-    }
-    fn of(p: &GridPoint) -> Cand {
-        Cand {
-            force: p.force_n,
-            mass: p.mass_g,
-            index: p.index,
-            fiber: p.fiber,
-            notches: p.notches,
-            disks: p.disks,
-            diameter: p.diameter_mm,
-            beta: p.offset_angle_deg,
-            length: p.length_mm,
-            refined: p.refined,
-        }
-    }
-}
+/// The search's candidates are its grid points (one type: what the
+/// search orders, refines and hands to a [`Partial`]).
+type Cand = GridPoint;
 
 /// A grid point of the search that met every limit, as a [`Partial`]
 /// carries it (plain data, serialisable, exact: the search's ordering and
@@ -746,15 +704,15 @@ impl Optimizer {
                         + disks_g
                         + springs_g;
                     acc.offer(Cand {
-                        force,
-                        mass,
+                        force_n: force,
+                        mass_g: mass,
                         index: row + li as u64,
                         fiber: fi,
                         notches: nn,
                         disks: ns,
-                        diameter: d,
-                        beta,
-                        length: la,
+                        diameter_mm: d,
+                        offset_angle_deg: beta,
+                        length_mm: la,
                         refined: false,
                     });
                 }
@@ -854,9 +812,9 @@ impl Optimizer {
         Ok(Partial {
             evaluated: acc.evaluated,
             feasible: acc.feasible,
-            strongest: acc.strongest.map(|c| c.point()),
-            top: acc.top.iter().map(Cand::point).collect(),
-            front: acc.front.iter().map(Cand::point).collect(),
+            strongest: acc.strongest,
+            top: acc.top.clone(),
+            front: acc.front.clone(),
         })
     }
 
@@ -875,9 +833,9 @@ impl Optimizer {
             let mut c = Collector::new(goal, opts.top);
             c.evaluated = p.evaluated;
             c.feasible = p.feasible;
-            c.strongest = p.strongest.as_ref().map(Cand::of);
-            c.top = p.top.iter().map(Cand::of).collect();
-            c.front = p.front.iter().map(Cand::of).collect();
+            c.strongest = p.strongest;
+            c.top = p.top.clone();
+            c.front = p.front.clone();
             acc = acc.merge(c);
         }
         let acc = acc.finish();
@@ -906,7 +864,7 @@ impl Optimizer {
             return Err(ActuatorError::NoFeasibleDesign {
                 force_n,
                 stroke_mm: self.problem.stroke_mm,
-                best_force_n: strongest.force,
+                best_force_n: strongest.force_n,
                 evaluated: acc.evaluated,
             });
         }
@@ -922,8 +880,8 @@ impl Optimizer {
                     k.fiber == c.fiber
                         && k.notches == c.notches
                         && k.disks == c.disks
-                        && (k.force - c.force).abs() <= 1e-9 * k.force.abs()
-                        && (k.mass - c.mass).abs() <= 1e-9 * k.mass.abs()
+                        && (k.force_n - c.force_n).abs() <= 1e-9 * k.force_n.abs()
+                        && (k.mass_g - c.mass_g).abs() <= 1e-9 * k.mass_g.abs()
                 });
                 if !dup {
                     kept.push(c);
@@ -956,15 +914,15 @@ impl Optimizer {
         let params = |c: &Cand| DesignParams {
             notches: c.notches,
             disks: c.disks,
-            length_mm: c.length,
-            disk_diameter_mm: c.diameter,
-            offset_angle_deg: c.beta,
+            length_mm: c.length_mm,
+            disk_diameter_mm: c.diameter_mm,
+            offset_angle_deg: c.offset_angle_deg,
         };
         let score = |c: &Cand| match goal {
-            Goal::MaxForce | Goal::Pareto => c.force,
+            Goal::MaxForce | Goal::Pareto => c.force_n,
             Goal::MinMass { force_n } => {
-                if c.force >= force_n {
-                    -c.mass
+                if c.force_n >= force_n {
+                    -c.mass_g
                 } else {
                     f64::NEG_INFINITY
                 }
@@ -973,13 +931,13 @@ impl Optimizer {
         let trial = |c: &Cand, var: usize, v: f64| -> Option<Cand> {
             let mut t = *c;
             match var {
-                0 => t.length = v,
-                1 => t.diameter = v,
-                _ => t.beta = v,
+                0 => t.length_mm = v,
+                1 => t.diameter_mm = v,
+                _ => t.offset_angle_deg = v,
             }
             let (force, mass) = self.evaluate(t.fiber, &params(&t))?;
-            t.force = force;
-            t.mass = mass;
+            t.force_n = force;
+            t.mass_g = mass;
             t.refined = true;
             Some(t)
         };
@@ -987,10 +945,10 @@ impl Optimizer {
         for _ in 0..3 {
             for var in 0..3 {
                 let (v0, h, lo_bound, hi_bound) = match var {
-                    0 => (best.length, h_l, 0.0, self.l_max),
-                    1 => (best.diameter, h_d, case.diameter_mm, case.d_max),
+                    0 => (best.length_mm, h_l, 0.0, self.l_max),
+                    1 => (best.diameter_mm, h_d, case.diameter_mm, case.d_max),
                     _ => match free_beta {
-                        Some(h) => (best.beta, h, 0.0, 180.0),
+                        Some(h) => (best.offset_angle_deg, h, 0.0, 180.0),
                         None => continue,
                     },
                 };
@@ -1015,9 +973,9 @@ impl Optimizer {
         let params = DesignParams {
             notches: c.notches,
             disks: c.disks,
-            length_mm: c.length,
-            disk_diameter_mm: c.diameter,
-            offset_angle_deg: c.beta,
+            length_mm: c.length_mm,
+            disk_diameter_mm: c.diameter_mm,
+            offset_angle_deg: c.offset_angle_deg,
         };
         let case = &self.cases[c.fiber];
         let m = self.model_of(c.fiber, &params);
@@ -1038,7 +996,7 @@ impl Optimizer {
             fiber_mass_g: mass.fibers_g,
             disk_mass_g: mass.disks_g,
             overall_length_mm: overall,
-            outer_diameter_mm: c.diameter + case.diameter_mm,
+            outer_diameter_mm: c.diameter_mm + case.diameter_mm,
             strain_margin: 1.0 - p.fiber_strain / self.max_strain,
             stress_margin: self
                 .problem
@@ -1050,7 +1008,7 @@ impl Optimizer {
                 _ => None,
             },
             length_margin_mm: env.length_mm - overall,
-            diameter_margin_mm: env.diameter_mm - (c.diameter + case.diameter_mm),
+            diameter_margin_mm: env.diameter_mm - (c.diameter_mm + case.diameter_mm),
             grid_index: c.index,
             refined: c.refined,
         }
@@ -1070,17 +1028,17 @@ fn disk_mass_g(base: &ActuatorSpec, d: f64) -> f64 {
 
 /// Strongest first; then lighter; then the grid order.
 fn force_order(a: &Cand, b: &Cand) -> std::cmp::Ordering {
-    b.force
-        .total_cmp(&a.force)
-        .then(a.mass.total_cmp(&b.mass))
+    b.force_n
+        .total_cmp(&a.force_n)
+        .then(a.mass_g.total_cmp(&b.mass_g))
         .then(a.index.cmp(&b.index))
 }
 
 /// Lightest first; then stronger; then the grid order.
 fn mass_order(a: &Cand, b: &Cand) -> std::cmp::Ordering {
-    a.mass
-        .total_cmp(&b.mass)
-        .then(b.force.total_cmp(&a.force))
+    a.mass_g
+        .total_cmp(&b.mass_g)
+        .then(b.force_n.total_cmp(&a.force_n))
         .then(a.index.cmp(&b.index))
 }
 
@@ -1099,8 +1057,8 @@ fn compact_front(v: &mut Vec<Cand>) {
     v.sort_unstable_by(mass_order);
     let mut best = f64::NEG_INFINITY;
     v.retain(|c| {
-        if c.force > best {
-            best = c.force;
+        if c.force_n > best {
+            best = c.force_n;
             true
         } else {
             false
@@ -1147,7 +1105,7 @@ impl Collector {
         match self.goal {
             Goal::MaxForce => self.offer_top(c, force_order),
             Goal::MinMass { force_n } => {
-                if c.force >= force_n {
+                if c.force_n >= force_n {
                     self.offer_top(c, mass_order)
                 }
             }
