@@ -1166,9 +1166,36 @@ impl Batch {
         self.samples(py)
     }
 
-    /// Every lane back to its initial state.
-    fn reset(&mut self) -> PyResult<()> {
-        self.inner.reset().map_err(err)
+    /// Every lane back to its initial state, or only the lanes given (an
+    /// array of lane indices, or a boolean mask of one per lane: the
+    /// environments whose episode ended).
+    #[pyo3(signature = (lanes = None))]
+    fn reset(&mut self, lanes: Option<&Bound<'_, PyAny>>) -> PyResult<()> {
+        let Some(l) = lanes else {
+            return self.inner.reset().map_err(err);
+        };
+        let n = self.inner.lanes();
+        let idx: Vec<usize> = if let Ok(mask) = l.extract::<numpy::PyReadonlyArray1<'_, bool>>() {
+            let m = mask.as_array();
+            if m.len() != n {
+                return Err(PyValueError::new_err(format!(
+                    "lanes: a mask needs one bool per lane ({n}); got {}",
+                    m.len()
+                )));
+            }
+            m.iter()
+                .enumerate()
+                .filter(|(_, b)| **b)
+                .map(|(i, _)| i)
+                .collect()
+        } else {
+            l.extract::<Vec<usize>>().map_err(|_| {
+                PyValueError::new_err(
+                    "lanes: give lane indices (ints) or a boolean mask of one per lane",
+                )
+            })?
+        };
+        self.inner.reset_lanes(&idx).map_err(err)
     }
 
     /// Number of lanes.

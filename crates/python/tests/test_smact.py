@@ -320,6 +320,28 @@ def test_batch_scheduled_steps_equal_run_and_reset_rewinds():
     assert batch.time_s == 0.0
 
 
+def test_batch_resets_the_lanes_whose_episode_ended():
+    path = EXAMPLES / "constant-force-step.toml"
+    batch = smact.Batch.from_toml(path, lanes=4)
+    for _ in range(700):
+        out = batch.step(np.array([6.0, 6.0, 0.0, 6.0]))
+    hot = out["temperature_c"].copy()
+    fresh = smact.Batch.from_toml(path, lanes=4).sample()
+    batch.reset(np.array([True, False, False, True]))
+    now = batch.sample()
+    for lane in (0, 3):
+        assert now["temperature_c"][lane] == fresh["temperature_c"][lane]
+        assert now["time_s"][lane] == 0.0
+    for lane in (1, 2):
+        assert now["temperature_c"][lane] == hot[lane]
+    batch.reset([1])
+    assert batch.sample()["time_s"][1] == 0.0
+    with pytest.raises(ValueError, match="lanes = 9 is invalid: lane indices run from 0 to 3"):
+        batch.reset([9])
+    with pytest.raises(ValueError, match="a mask needs one bool per lane"):
+        batch.reset(np.array([True, False]))
+
+
 def test_batch_refuses_bad_shapes_and_values_naming_them():
     path = EXAMPLES / "constant-force-step.toml"
     batch = smact.Batch.from_toml(path, lanes=3)

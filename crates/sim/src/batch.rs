@@ -180,6 +180,25 @@ impl Batch {
         Ok(())
     }
 
+    /// The given lanes back to their initial states (an episode's end in a
+    /// vectorised environment); the others are untouched. Lanes then differ
+    /// in time, which lockstep allows: each steps from its own time.
+    pub fn reset_lanes(&mut self, lanes: &[usize]) -> Result<(), SimError> {
+        for &i in lanes {
+            if i >= self.lanes() {
+                return Err(SimError::invalid(
+                    "lanes",
+                    i,
+                    format!("lane indices run from 0 to {}", self.lanes() - 1),
+                ));
+            }
+        }
+        for &i in lanes {
+            self.states[i] = self.sims[i].initial_state().map_err(|e| lane_error(i, e))?;
+        }
+        Ok(())
+    }
+
     /// What lane `lane` measures now ([`Simulator::sample`]). Panics if
     /// `lane >= lanes()`.
     pub fn sample(&self, lane: usize) -> Sample {

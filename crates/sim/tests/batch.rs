@@ -219,6 +219,20 @@ fn bad_inputs_name_the_lane_and_change_no_state() {
         e.to_string(),
         "inputs = 3 entries is invalid: needs one entry per lane (4)"
     );
+    // Resetting some lanes rewinds those only; a bad index changes nothing.
+    let mut partial = batch.clone();
+    partial.reset_lanes(&[1, 3]).unwrap();
+    let fresh = Batch::new(partial.simulators().to_vec()).unwrap();
+    assert_eq!(partial.states()[1], fresh.states()[1]);
+    assert_eq!(partial.states()[3], fresh.states()[3]);
+    assert_eq!(partial.states()[0], before[0]);
+    assert_eq!(partial.states()[2], before[2]);
+    let e = partial.reset_lanes(&[0, 4]).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "lanes = 4 is invalid: lane indices run from 0 to 3"
+    );
+    assert_eq!(partial.states()[0], before[0]);
     let e = batch.advance(&[Inputs::current(1.0); 4], -1.0).unwrap_err();
     assert!(e.to_string().starts_with("h_s = -1 is invalid"), "{e}");
     assert_eq!(batch.states(), &before[..]);
