@@ -77,6 +77,10 @@ pub struct PhaseState {
     anchor_num: f64,
 }
 
+/// `|x|` beyond which `1 + e^-|x|` is exactly 1 in f64: `e^-37.5` is
+/// 5.2e-17, below half an ulp of 1 (2^-53 = 1.1e-16), so the sum rounds to 1.
+const SATURATED_U: f64 = 37.5;
+
 #[inline]
 fn logistic(k: f64, x: f64) -> f64 {
     1.0 / (1.0 + (k * x).exp())
@@ -189,11 +193,22 @@ impl PhaseModel {
     /// computed without overflow for any arguments.
     #[inline]
     fn ratio(s: &PhaseState, u: f64) -> f64 {
+        // Below -SATURATED_U, `1 + e^x` rounds to exactly 1: the exponential
+        // is skipped with the same bits (the idle fiber far from its
+        // transformation, on most quiet steps).
         if s.anchor_u <= 0.0 {
+            if u < -SATURATED_U {
+                return s.anchor_num;
+            }
             s.anchor_num / (1.0 + u.exp())
         } else {
             // (1+e^us)/(1+e^u) = e^(us-u) (1+e^-us)/(1+e^-u)
-            (s.anchor_u - u).exp() * s.anchor_num / (1.0 + (-u).exp())
+            let den = if u > SATURATED_U {
+                1.0
+            } else {
+                1.0 + (-u).exp()
+            };
+            (s.anchor_u - u).exp() * s.anchor_num / den
         }
     }
 
@@ -367,5 +382,22 @@ impl PhaseModel {
             Branch::Heating => -n.anchor_rm * self.k_heat * r * sig,
             Branch::Cooling => -(1.0 - n.anchor_rm) * self.k_cool * r * sig,
         }
+    }
+}
+
+#[cfg(test)]
+mod saturation_tests {
+    use super::SATURATED_U;
+
+    #[test]
+    fn one_plus_a_saturated_exponential_is_exactly_one() {
+        // The skip in `ratio` relies on this: beyond the threshold the sum
+        // is 1 to the bit, so skipping the exponential changes nothing.
+        for u in [SATURATED_U, 37.6, 40.0, 100.0, 745.0, 1e300, f64::INFINITY] {
+            assert_eq!(1.0 + (-u).exp(), 1.0, "u = {u}");
+        }
+        // And the threshold is not far beyond where the sum stops being 1
+        // (e^-36 = 2.3e-16 > 2^-53), so little is left on the table.
+        assert!(1.0 + (-36.0f64).exp() > 1.0);
     }
 }
