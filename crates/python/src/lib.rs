@@ -609,25 +609,12 @@ impl Simulator {
         base_dir: &Path,
         overrides: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
-        let mut sets = Vec::new();
-        if let Some(o) = overrides {
-            for (k, v) in o.iter() {
-                let key: String = k.extract()?;
-                sets.push((key.clone(), toml_value(&key, &v)?));
-            }
-        }
+        let sets = override_list(overrides)?;
         let (scenario, sim) =
             smact_app::cmd::simulate::scenario_from_text(text, origin, base_dir, &sets)
                 .map_err(err)?;
         let state = sim.initial_state().map_err(err)?;
-        let mut names = vec![
-            "time_s".to_string(),
-            "velocity_mm_s".to_string(),
-            "work_j".to_string(),
-        ];
-        for role in ROLE.iter().take(sim.actuator_count()) {
-            names.extend(ACTUATOR_KEYS.iter().map(|k| format!("{role}{k}")));
-        }
+        let names = sample_names(sim.actuator_count());
         // Called from Python, so attached already: `attach` is only a check.
         let keys = Python::attach(|py| {
             names
@@ -649,21 +636,51 @@ impl Simulator {
         let s = self.sim.sample(&self.state);
         let d = PyDict::new(py);
         let mut keys = self.keys.iter();
-        let mut put = |v: f64| -> PyResult<()> {
-            match keys.next() {
-                Some(k) => d.set_item(k.bind(py), v),
-                None => Ok(()),
+        let mut set = Ok(());
+        sample_values(&s, |v| {
+            if let (Ok(()), Some(k)) = (&set, keys.next()) {
+                set = d.set_item(k.bind(py), v);
             }
-        };
-        put(s.time_s)?;
-        put(s.velocity_mm_s)?;
-        put(s.work_j)?;
-        for a in s.actuators() {
-            for v in actuator_values(a) {
-                put(v)?;
-            }
+        });
+        set.map(|()| d)
+    }
+}
+
+/// The `--set`-style overrides of a dict, as (key, TOML value) pairs.
+fn override_list(overrides: Option<&Bound<'_, PyDict>>) -> PyResult<Vec<(String, toml::Value)>> {
+    let mut sets = Vec::new();
+    if let Some(o) = overrides {
+        for (k, v) in o.iter() {
+            let key: String = k.extract()?;
+            sets.push((key.clone(), toml_value(&key, &v)?));
         }
-        Ok(d)
+    }
+    Ok(sets)
+}
+
+/// The keys of a sample of a scenario with `actuators` actuators, in the
+/// order of [`sample_values`].
+fn sample_names(actuators: usize) -> Vec<String> {
+    let mut names = vec![
+        "time_s".to_string(),
+        "velocity_mm_s".to_string(),
+        "work_j".to_string(),
+    ];
+    for role in ROLE.iter().take(actuators) {
+        names.extend(ACTUATOR_KEYS.iter().map(|k| format!("{role}{k}")));
+    }
+    names
+}
+
+/// The values of a sample, in the order of [`sample_names`].
+fn sample_values(s: &Sample, mut put: impl FnMut(f64)) {
+    put(s.time_s);
+    put(s.velocity_mm_s);
+    put(s.work_j);
+    for a in s.actuators() {
+        for v in actuator_values(a) {
+            put(v);
+        }
     }
 }
 
@@ -925,13 +942,7 @@ impl Batch {
         per_lane_sets: Option<&Bound<'_, PyDict>>,
         overrides: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
-        let mut common_sets = Vec::new();
-        if let Some(o) = overrides {
-            for (k, v) in o.iter() {
-                let key: String = k.extract()?;
-                common_sets.push((key.clone(), toml_value(&key, &v)?));
-            }
-        }
+        let common_sets = override_list(overrides)?;
         // Per-lane values: every sequence as long as the others (and `lanes`).
         let mut columns: Vec<(String, Vec<toml::Value>)> = Vec::new();
         let mut n = lanes;
@@ -985,14 +996,7 @@ impl Batch {
 
     fn from_sims(sims: Vec<smact::sim::Simulator>) -> PyResult<Self> {
         let inner = smact::sim::Batch::new(sims).map_err(err)?;
-        let mut names = vec![
-            "time_s".to_string(),
-            "velocity_mm_s".to_string(),
-            "work_j".to_string(),
-        ];
-        for role in ROLE.iter().take(inner.simulators()[0].actuator_count()) {
-            names.extend(ACTUATOR_KEYS.iter().map(|k| format!("{role}{k}")));
-        }
+        let names = sample_names(inner.simulators()[0].actuator_count());
         let inputs = vec![Inputs::default(); inner.lanes()];
         Ok(Batch {
             inner,
@@ -1031,21 +1035,12 @@ impl Batch {
         let n = self.inner.lanes();
         let mut cols: Vec<Vec<f64>> = vec![Vec::with_capacity(n); self.names.len()];
         for lane in 0..n {
-            let s = self.inner.sample(lane);
             let mut c = cols.iter_mut();
-            let mut put = |v: f64| {
+            sample_values(&self.inner.sample(lane), |v| {
                 if let Some(col) = c.next() {
                     col.push(v);
                 }
-            };
-            put(s.time_s);
-            put(s.velocity_mm_s);
-            put(s.work_j);
-            for a in s.actuators() {
-                for v in actuator_values(a) {
-                    put(v);
-                }
-            }
+            });
         }
         let d = PyDict::new(py);
         for (name, col) in self.names.iter().zip(cols) {

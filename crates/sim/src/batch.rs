@@ -174,9 +174,11 @@ impl Batch {
 
     /// Every lane back to its initial state.
     pub fn reset(&mut self) -> Result<(), SimError> {
-        for (i, (sim, s)) in self.sims.iter().zip(self.states.iter_mut()).enumerate() {
-            *s = sim.initial_state().map_err(|e| lane_error(i, e))?;
-        }
+        (0..self.lanes()).try_for_each(|i| self.reset_lane(i))
+    }
+
+    fn reset_lane(&mut self, i: usize) -> Result<(), SimError> {
+        self.states[i] = self.sims[i].initial_state().map_err(|e| lane_error(i, e))?;
         Ok(())
     }
 
@@ -193,10 +195,7 @@ impl Batch {
                 ));
             }
         }
-        for &i in lanes {
-            self.states[i] = self.sims[i].initial_state().map_err(|e| lane_error(i, e))?;
-        }
-        Ok(())
+        lanes.iter().try_for_each(|&i| self.reset_lane(i))
     }
 
     /// What lane `lane` measures now ([`Simulator::sample`]). Panics if
