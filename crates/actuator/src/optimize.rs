@@ -253,10 +253,6 @@ pub struct OptimizeResult {
     pub feasible: u64,
 }
 
-/// The search's candidates are its grid points (one type: what the
-/// search orders, refines and hands to a [`Partial`]).
-type Cand = GridPoint;
-
 /// A grid point of the search that met every limit, as a [`Partial`]
 /// carries it (plain data, serialisable, exact: the search's ordering and
 /// refinement use these fields only).
@@ -703,7 +699,7 @@ impl Optimizer {
                         * 1e-6
                         + disks_g
                         + springs_g;
-                    acc.offer(Cand {
+                    acc.offer(GridPoint {
                         force_n: force,
                         mass_g: mass,
                         index: row + li as u64,
@@ -813,8 +809,8 @@ impl Optimizer {
             evaluated: acc.evaluated,
             feasible: acc.feasible,
             strongest: acc.strongest,
-            top: acc.top.clone(),
-            front: acc.front.clone(),
+            top: acc.top,
+            front: acc.front,
         })
     }
 
@@ -874,7 +870,7 @@ impl Optimizer {
             }
             cands.sort_by(|a, b| goal_order(goal, a, b));
             // Neighbouring grid points often refine to the same optimum.
-            let mut kept: Vec<Cand> = Vec::with_capacity(cands.len());
+            let mut kept: Vec<GridPoint> = Vec::with_capacity(cands.len());
             for c in cands {
                 let dup = kept.iter().any(|k| {
                     k.fiber == c.fiber
@@ -902,7 +898,7 @@ impl Optimizer {
     /// Coordinate-wise golden-section refinement of `La`, `D` (and a free
     /// `beta`) within one grid step either side, three sweeps; only feasible
     /// improvements in the goal's order are kept.
-    fn refine(&self, goal: Goal, c: Cand) -> Cand {
+    fn refine(&self, goal: Goal, c: GridPoint) -> GridPoint {
         let g = self.problem.grid;
         let case = &self.cases[c.fiber];
         let h_l = self.l_max / g.length_points as f64;
@@ -911,14 +907,14 @@ impl Optimizer {
             OffsetAngleGrid::Free { points } => Some(180.0 / points as f64),
             OffsetAngleGrid::NotchMultiples => None,
         };
-        let params = |c: &Cand| DesignParams {
+        let params = |c: &GridPoint| DesignParams {
             notches: c.notches,
             disks: c.disks,
             length_mm: c.length_mm,
             disk_diameter_mm: c.diameter_mm,
             offset_angle_deg: c.offset_angle_deg,
         };
-        let score = |c: &Cand| match goal {
+        let score = |c: &GridPoint| match goal {
             Goal::MaxForce | Goal::Pareto => c.force_n,
             Goal::MinMass { force_n } => {
                 if c.force_n >= force_n {
@@ -928,7 +924,7 @@ impl Optimizer {
                 }
             }
         };
-        let trial = |c: &Cand, var: usize, v: f64| -> Option<Cand> {
+        let trial = |c: &GridPoint, var: usize, v: f64| -> Option<GridPoint> {
             let mut t = *c;
             match var {
                 0 => t.length_mm = v,
@@ -969,7 +965,7 @@ impl Optimizer {
         best
     }
 
-    fn design(&self, goal: Goal, c: &Cand) -> OptimizedDesign {
+    fn design(&self, goal: Goal, c: &GridPoint) -> OptimizedDesign {
         let params = DesignParams {
             notches: c.notches,
             disks: c.disks,
@@ -1027,7 +1023,7 @@ fn disk_mass_g(base: &ActuatorSpec, d: f64) -> f64 {
 }
 
 /// Strongest first; then lighter; then the grid order.
-fn force_order(a: &Cand, b: &Cand) -> std::cmp::Ordering {
+fn force_order(a: &GridPoint, b: &GridPoint) -> std::cmp::Ordering {
     b.force_n
         .total_cmp(&a.force_n)
         .then(a.mass_g.total_cmp(&b.mass_g))
@@ -1035,14 +1031,14 @@ fn force_order(a: &Cand, b: &Cand) -> std::cmp::Ordering {
 }
 
 /// Lightest first; then stronger; then the grid order.
-fn mass_order(a: &Cand, b: &Cand) -> std::cmp::Ordering {
+fn mass_order(a: &GridPoint, b: &GridPoint) -> std::cmp::Ordering {
     a.mass_g
         .total_cmp(&b.mass_g)
         .then(b.force_n.total_cmp(&a.force_n))
         .then(a.index.cmp(&b.index))
 }
 
-fn goal_order(goal: Goal, a: &Cand, b: &Cand) -> std::cmp::Ordering {
+fn goal_order(goal: Goal, a: &GridPoint, b: &GridPoint) -> std::cmp::Ordering {
     match goal {
         Goal::MinMass { .. } => mass_order(a, b),
         Goal::MaxForce | Goal::Pareto => force_order(a, b),
@@ -1053,7 +1049,7 @@ fn goal_order(goal: Goal, a: &Cand, b: &Cand) -> std::cmp::Ordering {
 /// point survives if it is stronger than every point before it in the
 /// order (mass up, force down, grid index up). The order is total, so the
 /// front of a union does not depend on how the union was split.
-fn compact_front(v: &mut Vec<Cand>) {
+fn compact_front(v: &mut Vec<GridPoint>) {
     v.sort_unstable_by(mass_order);
     let mut best = f64::NEG_INFINITY;
     v.retain(|c| {
@@ -1070,9 +1066,9 @@ fn compact_front(v: &mut Vec<Cand>) {
 struct Collector {
     goal: Goal,
     top_n: usize,
-    top: Vec<Cand>,
-    strongest: Option<Cand>,
-    front: Vec<Cand>,
+    top: Vec<GridPoint>,
+    strongest: Option<GridPoint>,
+    front: Vec<GridPoint>,
     front_cap: usize,
     evaluated: u64,
     feasible: u64,
@@ -1094,7 +1090,7 @@ impl Collector {
     }
 
     #[inline]
-    fn offer(&mut self, c: Cand) {
+    fn offer(&mut self, c: GridPoint) {
         self.feasible += 1;
         if self
             .strongest
@@ -1122,7 +1118,7 @@ impl Collector {
     }
 
     #[inline]
-    fn offer_top(&mut self, c: Cand, order: fn(&Cand, &Cand) -> std::cmp::Ordering) {
+    fn offer_top(&mut self, c: GridPoint, order: fn(&GridPoint, &GridPoint) -> std::cmp::Ordering) {
         use std::cmp::Ordering::Less;
         if self.top.len() == self.top_n && order(&c, &self.top[self.top_n - 1]) != Less {
             return;

@@ -325,7 +325,7 @@ fn stream_csv(t: &StreamedTable, w: &mut dyn Write) -> io::Result<()> {
     t.source.each_row(&mut |row| {
         out.write_record(row.iter().zip(&limit).map(|(&x, &lim)| {
             // As `snapped`: within the noise of its column's scale, a 0.
-            csv_number(if x.abs() <= lim { 0.0 } else { x })
+            csv_number(crate::format::snap(x, lim))
         }))
         .map_err(csv_io)
     })?;

@@ -676,7 +676,12 @@ pub fn solve_equilibrium(
             None
         };
         if let Some((ka, kb)) = bracket {
-            let (da, db) = (de_grid(&mut w, ka), de_grid(&mut w, kb));
+            // One end is the best point itself, whose dU/dpsi is g0.
+            let (da, db) = if ka == best {
+                (g0, de_grid(&mut w, kb))
+            } else {
+                (de_grid(&mut w, ka), g0)
+            };
             // The bracket's ends are the grid points `step * k` (the best
             // one is `psi` itself; the other is `psi -/+ step` within
             // rounding).

@@ -200,10 +200,9 @@ mod fits {
             })
             .collect();
         let err = fit_thermal(&rec, guess(), false).unwrap_err().to_string();
-        assert!(
-            err.contains("rank-deficient") || err.contains("outside the material's range"),
-            "{err}"
-        );
+        // The rank test must be what refuses it (not the range check
+        // that a drifting fit would trip later).
+        assert!(err.contains("rank-deficient"), "{err}");
     }
 
     #[test]

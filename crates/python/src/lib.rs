@@ -614,14 +614,7 @@ impl Simulator {
             smact_app::cmd::simulate::scenario_from_text(text, origin, base_dir, &sets)
                 .map_err(err)?;
         let state = sim.initial_state().map_err(err)?;
-        let names = sample_names(sim.actuator_count());
-        // Called from Python, so attached already: `attach` is only a check.
-        let keys = Python::attach(|py| {
-            names
-                .iter()
-                .map(|n| pyo3::types::PyString::intern(py, n).unbind())
-                .collect()
-        });
+        let keys = intern(&sample_names(sim.actuator_count()));
         Ok(Simulator {
             scenario,
             sim,
@@ -670,6 +663,18 @@ fn sample_names(actuators: usize) -> Vec<String> {
         names.extend(ACTUATOR_KEYS.iter().map(|k| format!("{role}{k}")));
     }
     names
+}
+
+/// Keys as Python strings, interned once (the per-step cost of a sample
+/// dict is then the dict alone). Called from Python, so attached already:
+/// `attach` is only a check.
+fn intern(names: &[String]) -> Vec<Py<pyo3::types::PyString>> {
+    Python::attach(|py| {
+        names
+            .iter()
+            .map(|n| pyo3::types::PyString::intern(py, n).unbind())
+            .collect()
+    })
 }
 
 /// The values of a sample, in the order of [`sample_names`].
@@ -912,25 +917,44 @@ pub struct Batch {
     inner: smact::sim::Batch,
     /// Per-lane inputs of the last call (reused: no allocation per step).
     inputs: Vec<Inputs>,
-    /// The sample's keys, as `Simulator.sample`'s.
-    names: Vec<String>,
+    /// The sample's keys, as `Simulator.sample`'s, interned once.
+    keys: Vec<Py<pyo3::types::PyString>>,
 }
 
-/// One value per lane from a float or an array of `lanes` floats, named `what`.
+/// Sets one input of every lane (`set`) from a float, an array of one
+/// value per lane, or nothing (0), named `what` in errors. Writes into the
+/// batch's own input buffer: nothing is allocated per step.
 fn per_lane(
     what: &str,
-    v: &PyArrayLikeDyn<'_, f64, AllowTypeChange>,
-    lanes: usize,
-) -> PyResult<Vec<f64>> {
+    v: Option<&PyArrayLikeDyn<'_, f64, AllowTypeChange>>,
+    inputs: &mut [Inputs],
+    set: fn(&mut Inputs, f64),
+) -> PyResult<()> {
+    let Some(v) = v else {
+        inputs.iter_mut().for_each(|i| set(i, 0.0));
+        return Ok(());
+    };
     let a = v.as_array();
     match a.ndim() {
-        0 => Ok(vec![a.iter().copied().next().unwrap_or(0.0); lanes]),
-        1 if a.len() == lanes => Ok(a.iter().copied().collect()),
-        _ => Err(PyValueError::new_err(format!(
-            "{what}: give one float, or an array of one value per lane ({lanes}); got shape {:?}",
-            a.shape()
-        ))),
+        0 => {
+            let x = a.iter().copied().next().unwrap_or(0.0);
+            inputs.iter_mut().for_each(|i| set(i, x));
+        }
+        1 if a.len() == inputs.len() => {
+            inputs
+                .iter_mut()
+                .zip(a.iter())
+                .for_each(|(i, &x)| set(i, x));
+        }
+        _ => {
+            return Err(PyValueError::new_err(format!(
+                "{what}: give one float, or an array of one value per lane ({}); got shape {:?}",
+                inputs.len(),
+                a.shape()
+            )));
+        }
     }
+    Ok(())
 }
 
 impl Batch {
@@ -996,44 +1020,38 @@ impl Batch {
 
     fn from_sims(sims: Vec<smact::sim::Simulator>) -> PyResult<Self> {
         let inner = smact::sim::Batch::new(sims).map_err(err)?;
-        let names = sample_names(inner.simulators()[0].actuator_count());
+        let keys = intern(&sample_names(inner.simulators()[0].actuator_count()));
         let inputs = vec![Inputs::default(); inner.lanes()];
         Ok(Batch {
             inner,
             inputs,
-            names,
+            keys,
         })
     }
 
     /// The per-lane inputs of a call (an input not given is 0 for every lane).
-    fn set_inputs<'py>(
+    fn set_inputs(
         &mut self,
-        py: Python<'py>,
-        current_a: &PyArrayLikeDyn<'py, f64, AllowTypeChange>,
-        bias_current_a: Option<&PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
-        external_force_n: Option<&PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
+        current_a: &PyArrayLikeDyn<'_, f64, AllowTypeChange>,
+        bias_current_a: Option<&PyArrayLikeDyn<'_, f64, AllowTypeChange>>,
+        external_force_n: Option<&PyArrayLikeDyn<'_, f64, AllowTypeChange>>,
     ) -> PyResult<()> {
-        let n = self.inner.lanes();
-        let zero = zero_like(py)?;
-        let (i, b, f) = (
-            per_lane("current_a", current_a, n)?,
-            per_lane("bias_current_a", bias_current_a.unwrap_or(&zero), n)?,
-            per_lane("external_force_n", external_force_n.unwrap_or(&zero), n)?,
-        );
-        for (k, inp) in self.inputs.iter_mut().enumerate() {
-            *inp = Inputs {
-                supply_current_a: i[k],
-                bias_current_a: b[k],
-                external_force_n: f[k],
-            };
-        }
-        Ok(())
+        let inputs = &mut self.inputs;
+        per_lane("current_a", Some(current_a), inputs, |i, x| {
+            i.supply_current_a = x
+        })?;
+        per_lane("bias_current_a", bias_current_a, inputs, |i, x| {
+            i.bias_current_a = x
+        })?;
+        per_lane("external_force_n", external_force_n, inputs, |i, x| {
+            i.external_force_n = x
+        })
     }
 
     /// Every lane's sample as a dict of numpy arrays (one value per lane).
     fn samples<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let n = self.inner.lanes();
-        let mut cols: Vec<Vec<f64>> = vec![Vec::with_capacity(n); self.names.len()];
+        let mut cols: Vec<Vec<f64>> = vec![Vec::with_capacity(n); self.keys.len()];
         for lane in 0..n {
             let mut c = cols.iter_mut();
             sample_values(&self.inner.sample(lane), |v| {
@@ -1043,8 +1061,8 @@ impl Batch {
             });
         }
         let d = PyDict::new(py);
-        for (name, col) in self.names.iter().zip(cols) {
-            d.set_item(name, col.into_pyarray(py))?;
+        for (key, col) in self.keys.iter().zip(cols) {
+            d.set_item(key.bind(py), col.into_pyarray(py))?;
         }
         Ok(d)
     }
@@ -1113,7 +1131,6 @@ impl Batch {
         external_force_n: Option<PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
     ) -> PyResult<Bound<'py, PyDict>> {
         self.set_inputs(
-            py,
             &current_a,
             bias_current_a.as_ref(),
             external_force_n.as_ref(),
@@ -1135,7 +1152,6 @@ impl Batch {
         external_force_n: Option<PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
     ) -> PyResult<Bound<'py, PyDict>> {
         self.set_inputs(
-            py,
             &current_a,
             bias_current_a.as_ref(),
             external_force_n.as_ref(),
@@ -1234,11 +1250,6 @@ impl Batch {
             self.inner.states()[0].time_s
         )
     }
-}
-
-/// A 0-d array of 0.0 (an input not given).
-fn zero_like(py: Python<'_>) -> PyResult<PyArrayLikeDyn<'_, f64, AllowTypeChange>> {
-    0.0_f64.into_pyobject(py)?.extract()
 }
 
 /// A scenario dict as TOML text.

@@ -483,12 +483,13 @@ fn grid(lo: f64, hi: f64, n: usize, i: usize, spacing: Spacing) -> f64 {
 ///
 /// ```
 /// # use smact_root::{all_roots, Spacing};
-/// // A hump that peaks at 1 between grid points: both roots are found.
-/// let g = |x: f64| 1.0 - 400.0 * (x - 0.505).powi(2) - 0.5;
+/// // A hump that peaks at 0.5 between the grid points 0.5 and 0.6, where g
+/// // is -0.5: no sign change on the grid, both roots found from the peak.
+/// let g = |x: f64| 1.0 - 400.0 * (x - 0.55).powi(2) - 0.5;
 /// let mut roots = Vec::new();
 /// let peak = all_roots(g, 0.0, 1.0, 11, Spacing::Linear, 1e-12, &mut roots);
 /// assert_eq!(roots.len(), 2);
-/// assert!((peak.x - 0.505).abs() < 1e-6);
+/// assert!((peak.x - 0.55).abs() < 1e-6);
 /// ```
 pub fn all_roots(
     g: impl Fn(f64) -> f64,
@@ -920,16 +921,18 @@ mod tests {
 
     #[test]
     fn bounded_scan_finds_a_hump_between_grid_points() {
-        // Peak 0.5 at 0.505, above zero only on (0.47, 0.54): inside one
-        // cell of the 11-point grid; a Lipschitz bound (|g'| <= 404 on
-        // [0, 1]) cannot clear that cell, which is then bisected.
-        let g = |x: f64| 0.5 - 400.0 * (x - 0.505).powi(2);
+        // Peak 0.5 at 0.55, above zero only on (0.515, 0.585): inside the
+        // cell (0.5, 0.6) of the 11-point grid, whose ends are both at -0.5
+        // (no sign change on the grid); a Lipschitz bound (|g'| = 800|x -
+        // 0.55| <= 440 on [0, 1]) cannot clear that cell, which is then
+        // bisected.
+        let g = |x: f64| 0.5 - 400.0 * (x - 0.55).powi(2);
         let mut roots = Vec::new();
         let peak = all_roots_bounded(
             |x| (g(x), ()),
             |a, _, b, _| {
                 let (ga, gb) = (g(a), g(b));
-                let reach = 404.0 * (b - a);
+                let reach = 440.0 * (b - a);
                 (ga.min(gb) - reach, ga.max(gb) + reach)
             },
             0.0,
@@ -942,7 +945,7 @@ mod tests {
         );
         let d = (0.5f64 / 400.0).sqrt();
         assert_eq!(roots.len(), 2, "{roots:?}");
-        assert!((roots[0] - (0.505 - d)).abs() < 1e-11 && (roots[1] - (0.505 + d)).abs() < 1e-11);
+        assert!((roots[0] - (0.55 - d)).abs() < 1e-11 && (roots[1] - (0.55 + d)).abs() < 1e-11);
         assert!(peak.value > 0.45, "{peak:?}");
     }
 

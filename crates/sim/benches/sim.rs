@@ -38,13 +38,14 @@
 //! * `batch/*`: 1024 lanes of the dead weight (load 2.5-3.5 N, room 15-35 C,
 //!   heating constant +-10 % across lanes), 2000 steps of 1e-4 s on the
 //!   pulse train (the first 0.2 s: lag and transformation, the costly part),
-//!   throughput in actuator-steps: `scalar_loop` steps the same simulators one
+//!   throughput in actuator-steps (the fresh batch is cloned outside the
+//!   timing): `scalar_loop` steps the same simulators one
 //!   after another with `Simulator::step` (the reference), `serial` is
 //!   `Batch::step_scheduled` on one thread (all lanes swept once per step),
 //!   `parallel` on rayon's pool, `run_serial`/`run_parallel` are
 //!   `Batch::run_scheduled` (each block of lanes runs all its steps).
 
-use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use criterion::{BatchSize, BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use smact_sim::{Batch, Inputs, NullSink, ScenarioDoc, Simulator};
 use std::hint::black_box;
 use std::time::Duration;
@@ -233,23 +234,29 @@ fn bench_batch(c: &mut Criterion) {
     for (name, parallel) in [("run_serial", false), ("run_parallel", true)] {
         let batch = Batch::new(sims.clone()).unwrap().with_parallel(parallel);
         g.bench_function(name, |b| {
-            b.iter(|| {
-                let mut batch = batch.clone();
-                batch.run_scheduled(STEPS).unwrap();
-                black_box(batch.states()[0].actuators[0].stroke_mm)
-            })
+            b.iter_batched(
+                || batch.clone(),
+                |mut batch| {
+                    batch.run_scheduled(STEPS).unwrap();
+                    black_box(batch.states()[0].actuators[0].stroke_mm)
+                },
+                BatchSize::LargeInput,
+            )
         });
     }
     for (name, parallel) in [("serial", false), ("parallel", true)] {
         let batch = Batch::new(sims.clone()).unwrap().with_parallel(parallel);
         g.bench_function(name, |b| {
-            b.iter(|| {
-                let mut batch = batch.clone();
-                for _ in 0..STEPS {
-                    batch.step_scheduled().unwrap();
-                }
-                black_box(batch.states()[0].actuators[0].stroke_mm)
-            })
+            b.iter_batched(
+                || batch.clone(),
+                |mut batch| {
+                    for _ in 0..STEPS {
+                        batch.step_scheduled().unwrap();
+                    }
+                    black_box(batch.states()[0].actuators[0].stroke_mm)
+                },
+                BatchSize::LargeInput,
+            )
         });
     }
     g.finish();

@@ -103,22 +103,22 @@ impl Batch {
                 if a == b {
                     Ok(())
                 } else {
-                    Err(SimError::Lane {
-                        lane: i,
-                        source: Box::new(SimError::invalid(
+                    Err(lane_error(
+                        i,
+                        SimError::invalid(
                             field,
                             b,
                             format!("must equal lane 0's {a}: the lanes step on one time grid"),
-                        )),
-                    })
+                        ),
+                    ))
                 }
             };
             same("time.step_s", first.step_s(), s.step_s())?;
             same("time.duration_s", first.duration_s(), s.duration_s())?;
             if s.actuator_count() != first.actuator_count() {
-                return Err(SimError::Lane {
-                    lane: i,
-                    source: Box::new(SimError::invalid(
+                return Err(lane_error(
+                    i,
+                    SimError::invalid(
                         "load.kind",
                         if s.actuator_count() == 2 {
                             "antagonist"
@@ -127,18 +127,13 @@ impl Batch {
                         },
                         "every lane must be a single actuator, or every lane an antagonistic pair \
                          (their inputs differ)",
-                    )),
-                });
+                    ),
+                ));
             }
         }
-        let states = sims
-            .iter()
-            .enumerate()
-            .map(|(i, s)| s.initial_state().map_err(|e| lane_error(i, e)))
-            .collect::<Result<Vec<_>, _>>()?;
         Ok(Batch {
+            states: initial_states(&sims)?,
             sims,
-            states,
             parallel: true,
         })
     }
@@ -174,7 +169,8 @@ impl Batch {
 
     /// Every lane back to its initial state.
     pub fn reset(&mut self) -> Result<(), SimError> {
-        (0..self.lanes()).try_for_each(|i| self.reset_lane(i))
+        self.states = initial_states(&self.sims)?;
+        Ok(())
     }
 
     fn reset_lane(&mut self, i: usize) -> Result<(), SimError> {
@@ -305,6 +301,14 @@ impl Batch {
             Some((i, e)) => Err(lane_error(i, e)),
         }
     }
+}
+
+/// Every lane's initial state (an error names its lane).
+fn initial_states(sims: &[Simulator]) -> Result<Vec<SimState>, SimError> {
+    sims.iter()
+        .enumerate()
+        .map(|(i, s)| s.initial_state().map_err(|e| lane_error(i, e)))
+        .collect()
 }
 
 fn lane_error(lane: usize, e: SimError) -> SimError {

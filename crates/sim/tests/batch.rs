@@ -219,6 +219,11 @@ fn bad_inputs_name_the_lane_and_change_no_state() {
         e.to_string(),
         "inputs = 3 entries is invalid: needs one entry per lane (4)"
     );
+    // Saved states restore exactly; one per lane.
+    let mut restored = Batch::new(batch.simulators().to_vec()).unwrap();
+    restored.set_states(&before).unwrap();
+    assert_eq!(restored.states(), &before[..]);
+    assert!(restored.set_states(&before[..3]).is_err());
     // Resetting some lanes rewinds those only; a bad index changes nothing.
     let mut partial = batch.clone();
     partial.reset_lanes(&[1, 3]).unwrap();

@@ -185,8 +185,12 @@ pub fn finite(flag: &str, value: f64) -> Result<f64> {
 /// `smact_sim::MAX_CURRENT_A` (flags, scenario fields, a caller's inputs).
 pub const MAX_CURRENT_A: f64 = smact::sim::MAX_CURRENT_A;
 
-/// Temperatures any flag accepts, degC: absolute zero up to 2000 C (NiTi melts near 1310 C).
-pub const TEMPERATURE_RANGE_C: (f64, f64) = (-273.15, 2000.0);
+/// Temperatures any flag accepts, degC: absolute zero up to 2000 C (NiTi
+/// melts near 1310 C); the one range, `smact_fiber::range::MEASURED_TEMPERATURE_C`.
+pub const TEMPERATURE_RANGE_C: (f64, f64) = (
+    smact::fiber::range::MEASURED_TEMPERATURE_C.lo,
+    smact::fiber::range::MEASURED_TEMPERATURE_C.hi,
+);
 
 /// A current flag: finite, `0 <= value <= MAX_CURRENT_A`.
 pub fn current(flag: &str, value: f64) -> Result<f64> {

@@ -211,7 +211,9 @@ pub fn study(a: &Args) -> Result<Study> {
                     "a shard missing"
                 },
                 parts.len(),
-                i + 1,
+                // Sorted by K: the repeated shard is this one's K; a gap is
+                // the K this position should have had.
+                if dup { p.shard.k } else { i + 1 },
                 if dup {
                     format!("given twice ({})", p.file)
                 } else {

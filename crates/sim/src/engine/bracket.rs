@@ -55,9 +55,10 @@ pub(super) struct Rules<Project, Slope, Next, Ends, XTol> {
 }
 
 /// The root of the increasing residual `eval` from the first trial `p0`
-/// (already evaluated): returns the accepted argument, always one that
-/// `eval` was called with last or `p0.x` itself (callers keep the state
-/// of their last evaluation). `slope` is the remembered secant slope,
+/// (already evaluated): returns the accepted argument, one that `eval` was
+/// called with (or `p0.x`), but not always the last one: Illinois stopping
+/// on the bracket's width returns the better end, so callers compare it with
+/// their last evaluation's argument and re-evaluate when it differs. `slope` is the remembered secant slope,
 /// updated from the first two trials.
 #[inline]
 pub(super) fn bracket_and_solve<Project, Slope, Next, Ends, XTol>(

@@ -167,15 +167,8 @@ impl Simulator {
     /// pre-stretch, assembly and letting go).
     pub(super) fn load_at_start(&self, s: &mut SimState) -> Result<(), SimError> {
         match self.load {
-            Load::Force { .. } => {
-                let prev = s.actuators[0];
-                let (fiber, x, force) =
-                    self.force_equilibrium(&prev, false, &mut s.slope, 0.0, self.load)?;
-                let a = &mut s.actuators[0];
-                a.fiber = fiber;
-                a.stroke_mm = x;
-                a.force_n = force;
-            }
+            // The first equilibrium, with nothing to hold.
+            Load::Force { .. } => self.equilibrium(s, self.load, false, 0.0)?,
             Load::Pair { total, bias0 } => {
                 // The driven actuator was stretched to the pre-stretch in cold
                 // Martensite (its fibers remember it); the bias one is at its
