@@ -256,3 +256,24 @@ fn optimize_tolerances_scale_each_designs_force_with_the_fiber_area() {
     assert!(strictly_between >= 1, "{:?}", t.rows);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn monte_carlo_refuses_the_flags_it_would_ignore() {
+    // Regression: `--shard` and `--cycles` on a [monte_carlo] scenario were
+    // silently ignored (the analysis ran whole and reported no life).
+    let dir = std::env::temp_dir().join(format!("smact-app-mc-flags-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("mc.toml");
+    std::fs::write(&path, SCENARIO).unwrap();
+    let p = path.to_str().unwrap();
+    for (flag, value, says) in [
+        ("--shard", "1/2", "runs whole"),
+        ("--cycles", "1000", "reports no life"),
+    ] {
+        let cmd = Command::from_args(["simulate", p, flag, value, "--quiet"]).unwrap();
+        let e = smact_app::study(&cmd).unwrap_err();
+        assert_eq!(e.exit_code(), 2, "{flag}");
+        assert!(e.message().contains(says), "{flag}: {}", e.message());
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -47,7 +47,7 @@ fn same_bytes(args: &[&str]) -> usize {
 #[test]
 fn a_streamed_series_has_the_bytes_of_the_kept_one() {
     let ex = |name: &str| examples().join(name).to_str().unwrap().to_string();
-    // Open loop, one actuator, every 10th step.
+    // Open loop, one actuator, every step: 1.0 s / 1e-4 s + the t = 0 row.
     let rows = same_bytes(&[&ex("constant-force-step.toml"), "--every", "1"]);
     assert_eq!(rows, 10_001);
     // A sweep: one table of every run's rows, the sweep value first.

@@ -191,6 +191,16 @@ def test_solve_returns_every_root_and_each_gives_the_force():
     assert len(roots) == 2 and roots[0]["value"] < roots[1]["value"]
     for r in roots:
         assert r["force_n"] == pytest.approx(40.0, rel=1e-9)
+        # Independently, by hand (the formulas of the README-point test with
+        # the solved La, Austenite): the solved length pulls 40 N at 2.5 mm.
+        # 1e-9: the solver's force tolerance.
+        La = r["value"]
+        chord = 16.0 * math.sin(math.radians(120.0) / 2)
+        l0 = math.hypot(La / 7, chord)
+        d = (La + 2.5) / 7
+        l = math.hypot(d, chord)
+        hand = 2 * 6 * (d / l) * 60000.0 * (l / l0 - 1) * math.pi * 0.1**2 / 4
+        assert hand == pytest.approx(40.0, rel=1e-9)
 
 
 def test_info_is_the_cli_study():

@@ -181,6 +181,17 @@ pub fn finite(flag: &str, value: f64) -> Result<f64> {
     }
 }
 
+/// Sets the count `key` of a scenario document from a flag (`--every`,
+/// `--monte-carlo`): a TOML integer, saturated at `i64::MAX`, so the
+/// scenario's own range check names the key and the value.
+pub fn set_count(
+    doc: &mut smact::sim::ScenarioDoc,
+    key: &str,
+    n: u64,
+) -> std::result::Result<(), smact::sim::SimError> {
+    doc.set(key, toml::Value::Integer(n.min(i64::MAX as u64) as i64))
+}
+
 /// Largest current any flag accepts, A: the one limit of every current,
 /// `smact_sim::MAX_CURRENT_A` (flags, scenario fields, a caller's inputs).
 pub const MAX_CURRENT_A: f64 = smact::sim::MAX_CURRENT_A;

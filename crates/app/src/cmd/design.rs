@@ -628,23 +628,17 @@ fn tolerance_table(
     use super::tolerance::ToleranceFile;
     let file = ToleranceFile::read(path, a.monte_carlo)?;
     let strain = a.actuator.strain.into();
-    let mut cols = vec![var.key()];
-    cols.extend(&ToleranceFile::FORCE_COLUMNS[..2]);
-    cols.push("p_meets_force");
-    cols.extend(&ToleranceFile::FORCE_COLUMNS[2..]);
-    let mut t = Table::new("tolerance_analysis", &cols);
+    let mut t = Table::new(
+        "tolerance_analysis",
+        &ToleranceFile::columns(&[var.key()], true),
+    );
     for c in candidates {
         let f = file.forces(spec, |spec_i| {
             let p =
                 DesignProblem::new(spec_i, strain, req, constraints).map_err(|e| e.to_string())?;
             Ok(p.evaluate(var, c.value).force_n)
         })?;
-        let mut row = vec![Value::Num(c.value)];
-        let cells = f.cells();
-        row.extend(cells[..2].iter().cloned());
-        row.push(Value::Num(f.p_at_least(req.force_n)));
-        row.extend(cells[2..].iter().cloned());
-        t.push(row);
+        t.push(f.row(vec![Value::Num(c.value)], Some(req.force_n)));
     }
     Ok(t)
 }

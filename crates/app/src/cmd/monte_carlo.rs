@@ -92,11 +92,7 @@ pub fn study(
                 path.display()
             );
         }
-        doc.set(
-            "monte_carlo.runs",
-            toml::Value::Integer(n.min(i64::MAX as u64) as i64),
-        )
-        .context("--monte-carlo")?;
+        super::common::set_count(&mut doc, "monte_carlo.runs", n).context("--monte-carlo")?;
     }
     let ctx = || format!("scenario {}", path.display());
     let mc = MonteCarlo::from_doc(&doc)

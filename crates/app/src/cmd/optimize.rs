@@ -197,6 +197,8 @@ struct Prepared {
     cycle_limits: Option<smact::actuator::life::CycleLimits>,
     opt: Optimizer,
     opts: RunOptions,
+    /// `--tolerances`, read before the search (a bad file fails at once).
+    tolerances: Option<super::tolerance::ToleranceFile>,
 }
 
 impl Prepared {
@@ -495,6 +497,11 @@ fn prepare(a: &Args) -> Result<Prepared> {
         refine: !a.no_refine,
         parallel: !a.serial,
     };
+    let tolerances = a
+        .tolerances
+        .as_deref()
+        .map(|path| super::tolerance::ToleranceFile::read(path, a.monte_carlo))
+        .transpose()?;
     Ok(Prepared {
         base,
         envelope,
@@ -505,6 +512,7 @@ fn prepare(a: &Args) -> Result<Prepared> {
         cycle_limits,
         opt,
         opts,
+        tolerances,
     })
 }
 
@@ -525,6 +533,7 @@ fn finish_report(
         cycle_limits,
         opt,
         opts,
+        tolerances,
     } = prep;
     let (envelope, stroke, goal) = (*envelope, *stroke, *goal);
     let goal_name = prep.goal_name();
@@ -601,9 +610,9 @@ fn finish_report(
             );
         }
     }
-    if let Some(path) = &a.tolerances {
+    if let Some(file) = tolerances {
         r.tables
-            .push(tolerance_table(a, path, prep, goal, &res.designs)?);
+            .push(tolerance_table(file, prep, goal, &res.designs)?);
     }
     if let Some(cl) = &cycle_limits {
         super::common::CyclesArg::report(cl, &mut r);
@@ -618,26 +627,21 @@ fn finish_report(
 /// evaluates a design (the same model, strain model and drive), and for
 /// `--goal min-mass` the probability that it still pulls the required force.
 fn tolerance_table(
-    a: &Args,
-    path: &std::path::Path,
+    file: &super::tolerance::ToleranceFile,
     prep: &Prepared,
     goal: Goal,
     ds: &[OptimizedDesign],
 ) -> Result<Table> {
     use super::tolerance::ToleranceFile;
-    let file = ToleranceFile::read(path, a.monte_carlo)?;
     let p = &prep.p;
-    let mut cols = vec!["rank", "force_n"];
-    cols.extend(&ToleranceFile::FORCE_COLUMNS[..2]);
     let required = match goal {
         Goal::MinMass { force_n } => Some(force_n),
         _ => None,
     };
-    if required.is_some() {
-        cols.push("p_meets_force");
-    }
-    cols.extend(&ToleranceFile::FORCE_COLUMNS[2..]);
-    let mut t = Table::new("tolerance_analysis", &cols);
+    let mut t = Table::new(
+        "tolerance_analysis",
+        &ToleranceFile::columns(&["rank", "force_n"], required.is_some()),
+    );
     for (k, d) in ds.iter().enumerate() {
         let spec = prep.opt.spec_of(d);
         let f = file.forces(&spec, |spec_i| {
@@ -647,14 +651,10 @@ fn tolerance_table(
             let phase = m.phase(&p.drive).map_err(|e| e.to_string())?;
             Ok(m.force_at(p.stroke_mm, &phase))
         })?;
-        let cells = f.cells();
-        let mut row = vec![((k + 1) as i64).into(), Value::Num(d.force_n)];
-        row.extend(cells[..2].iter().cloned());
-        if let Some(req) = required {
-            row.push(Value::Num(f.p_at_least(req)));
-        }
-        row.extend(cells[2..].iter().cloned());
-        t.push(row);
+        t.push(f.row(
+            vec![((k + 1) as i64).into(), Value::Num(d.force_n)],
+            required,
+        ));
     }
     Ok(t)
 }

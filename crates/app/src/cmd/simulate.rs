@@ -149,12 +149,23 @@ pub fn study(args: &Args) -> Result<Study> {
             .with_context(|| format!("--set {s}"))?;
     }
     if let Some(n) = args.every {
-        doc.set(
-            "output.every",
-            toml::Value::Integer(n.min(i64::MAX as u64) as i64),
-        )?;
+        super::common::set_count(&mut doc, "output.every", n)?;
     }
     if args.monte_carlo.is_some() || doc.get("monte_carlo").is_some() {
+        // Flags of a plain run or sweep that a Monte Carlo analysis would
+        // otherwise ignore in silence.
+        if let Some(sh) = args.shard {
+            bail!(
+                "--shard {sh}: scenario {} is a Monte Carlo analysis ([monte_carlo] or --monte-carlo), \
+                 which runs whole; --shard splits a [sweep]'s runs",
+                path.display()
+            );
+        }
+        if args.cycles.get()?.is_some() {
+            bail!(
+                "--cycles: a Monte Carlo analysis reports no life; run the nominal scenario with --cycles"
+            );
+        }
         let base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
         let table = TableCache::new();
         let prepare = |sc: &mut Scenario| -> Result<()> {

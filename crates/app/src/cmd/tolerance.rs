@@ -44,28 +44,33 @@ impl Forces {
         meets as f64 / self.forces_n.len() as f64
     }
 
-    /// `runs`, `runs_failed`, then the 5/50/95 % forces (the columns of
-    /// [`ToleranceFile::FORCE_COLUMNS`]).
-    pub fn cells(&self) -> Vec<Value> {
-        vec![
-            (self.runs as i64).into(),
-            (self.failed as i64).into(),
-            Value::Num(percentile(&self.forces_n, 0.05)),
-            Value::Num(percentile(&self.forces_n, 0.5)),
-            Value::Num(percentile(&self.forces_n, 0.95)),
-        ]
+    /// A row of the `tolerance_analysis` table: the caller's leading cells,
+    /// `runs`, `runs_failed`, with a `required_n` the `p_meets_force`, then
+    /// the 5/50/95 % forces (the columns of [`ToleranceFile::columns`]).
+    pub fn row(&self, mut lead: Vec<Value>, required_n: Option<f64>) -> Vec<Value> {
+        lead.push((self.runs as i64).into());
+        lead.push((self.failed as i64).into());
+        if let Some(req) = required_n {
+            lead.push(Value::Num(self.p_at_least(req)));
+        }
+        for p in [0.05, 0.5, 0.95] {
+            lead.push(Value::Num(percentile(&self.forces_n, p)));
+        }
+        lead
     }
 }
 
 impl ToleranceFile {
-    /// The columns of [`Forces::cells`].
-    pub const FORCE_COLUMNS: [&'static str; 5] = [
-        "runs",
-        "runs_failed",
-        "force_p5_n",
-        "force_p50_n",
-        "force_p95_n",
-    ];
+    /// The columns of [`Forces::row`] after the caller's leading ones.
+    pub fn columns<'a>(lead: &[&'a str], with_p: bool) -> Vec<&'a str> {
+        let mut c = lead.to_vec();
+        c.extend(["runs", "runs_failed"]);
+        if with_p {
+            c.push("p_meets_force");
+        }
+        c.extend(["force_p5_n", "force_p50_n", "force_p95_n"]);
+        c
+    }
 
     /// Reads `path`; `runs` overrides `monte_carlo.runs` (`--monte-carlo N`).
     pub fn read(path: &std::path::Path, runs: Option<u64>) -> Result<Self> {
@@ -131,10 +136,7 @@ impl ToleranceFile {
         };
         let mut doc = ScenarioDoc::parse(&text)?;
         if let Some(n) = self.runs {
-            doc.set(
-                "monte_carlo.runs",
-                toml::Value::Integer(n.min(i64::MAX as u64) as i64),
-            )?;
+            super::common::set_count(&mut doc, "monte_carlo.runs", n)?;
         }
         let mc = MonteCarlo::from_doc(&doc)
             .with_context(|| format!("{ctx} (keys are fields of the actuator description)"))?

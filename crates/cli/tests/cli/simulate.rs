@@ -517,8 +517,12 @@ fn a_csv_series_is_streamed_to_its_file_as_printed() {
     assert!(!err.contains("panicked") && !err.contains("error"), "{err}");
 }
 
+/// A CSV run refused at t = 0 (the load cannot be held) fails before any
+/// output is opened: no file, the field named. (A failure in the middle of
+/// writing is the unit test `a_report_that_fails_midway_leaves_no_file_and_keeps_the_old_one`
+/// in crates/cli/src/write.rs.)
 #[test]
-fn a_failed_csv_run_leaves_no_file() {
+fn a_csv_run_refused_at_the_start_leaves_no_file() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("never.csv");
     let ex = examples().join("constant-force-step.toml");
