@@ -332,10 +332,7 @@ fn scalars(n_value_references: usize, n_values: usize) -> Result<(), String> {
 /// Gets Float64 values into `values`.
 pub fn get_values(comp: &mut Component, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
     scalars(vrs.len(), values.len())?;
-    for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-        *out = comp.inner.get(*vr)?;
-    }
-    Ok(())
+    comp.inner.get_many(vrs, values)
 }
 
 /// Sets Float64 values; stops at the first invalid one (the ones before it are set).

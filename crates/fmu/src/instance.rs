@@ -233,16 +233,39 @@ impl Instance {
     /// Gets a variable: time, an input, a parameter, or an output (which
     /// builds the simulator if needed).
     pub fn get(&mut self, vr: u32) -> Result<f64, String> {
+        self.get_sampled(vr, &mut None)
+    }
+
+    /// Gets several variables into `out` (`fmiGetFloat64`), sampling the
+    /// state once for all the outputs among them.
+    pub fn get_many(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
+        let mut sample = None;
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            *o = self.get_sampled(*vr, &mut sample)?;
+        }
+        Ok(())
+    }
+
+    /// [`Instance::get`] with the state's sample taken at most once into
+    /// `sample` (the state does not change between the gets of one call).
+    fn get_sampled(
+        &mut self,
+        vr: u32,
+        sample: &mut Option<smact_sim::Sample>,
+    ) -> Result<f64, String> {
         let var = self.var(vr)?;
         match var.role {
             Role::Input(_) | Role::Parameter(_) => Ok(self.values[vr as usize]),
             Role::Time => Ok(self.time_s()),
             Role::Output { actuator, quantity } => {
-                self.ensure_built_now()?;
-                let (Some(sim), Some(state)) = (&self.sim, &self.state) else {
-                    return Err("internal: no simulator after building it".into());
-                };
-                let a = sim.sample(state).actuators[actuator];
+                if sample.is_none() {
+                    self.ensure_built_now()?;
+                    let (Some(sim), Some(state)) = (&self.sim, &self.state) else {
+                        return Err("internal: no simulator after building it".into());
+                    };
+                    *sample = Some(sim.sample(state));
+                }
+                let a = sample.as_ref().expect("sampled above").actuators[actuator];
                 Ok(match quantity {
                     Quantity::Contraction => a.contraction_mm,
                     Quantity::Force => a.force_n,
