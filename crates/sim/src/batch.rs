@@ -31,7 +31,7 @@
 
 use rayon::prelude::*;
 
-use crate::engine::{Inputs, SimState, Simulator};
+use crate::engine::{Inputs, SimState, Simulator, check_communication_step};
 use crate::error::SimError;
 use crate::record::Sample;
 
@@ -205,7 +205,7 @@ impl Batch {
     /// `i`. Every lane's inputs are checked first.
     pub fn step(&mut self, inputs: &[Inputs]) -> Result<(), SimError> {
         self.check_inputs(inputs)?;
-        self.each(|i, sim, s| sim.step_with_inputs(s, inputs[i]))
+        self.each(|i, sim, s| sim.step_with_checked_inputs(s, inputs[i]))
     }
 
     /// One step for every lane with its scenario's own input (schedule or
@@ -232,15 +232,9 @@ impl Batch {
     /// A communication step of `h_s` seconds for every lane with its inputs
     /// held ([`Simulator::advance`]).
     pub fn advance(&mut self, inputs: &[Inputs], h_s: f64) -> Result<(), SimError> {
-        if !(h_s.is_finite() && h_s >= 0.0) {
-            return Err(SimError::invalid(
-                "h_s",
-                h_s,
-                "must be a communication step of zero or more seconds",
-            ));
-        }
+        check_communication_step(h_s)?;
         self.check_inputs(inputs)?;
-        self.each(|i, sim, s| sim.advance(s, inputs[i], h_s))
+        self.each(|i, sim, s| sim.advance_checked(s, inputs[i], h_s))
     }
 
     fn check_len(&self, what: &str, n: usize) -> Result<(), SimError> {

@@ -201,9 +201,10 @@ impl Simulator {
     ) -> Result<(), SimError> {
         match load {
             Load::Force { .. } => {
-                let prev = s.actuators[0];
+                // By reference: a copy of the actuator's state (136 bytes)
+                // was a library `memcpy` call per step.
                 let (fiber, x, force) =
-                    self.force_equilibrium(&prev, may_hold, &mut s.slope, t1, load)?;
+                    self.force_equilibrium(&s.actuators[0], may_hold, &mut s.slope, t1, load)?;
                 let a = &mut s.actuators[0];
                 a.fiber = fiber;
                 a.stroke_mm = x;

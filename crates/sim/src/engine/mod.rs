@@ -78,6 +78,7 @@ mod force;
 mod load;
 mod pair;
 mod step;
+pub(crate) use step::check_communication_step;
 
 use smact_actuator::ActuatorModel;
 use smact_fiber::{FiberState, StepConstants};

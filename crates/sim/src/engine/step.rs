@@ -12,6 +12,42 @@ use crate::control::{Control, ControlLaw};
 use crate::error::SimError;
 use crate::input::{GRID_SNAP, check_current, held_step};
 
+/// The error of a state with a non-finite stroke, temperature or force
+/// (off the hot path), or `Ok` if every one is finite (a sum that overflowed).
+#[cold]
+#[inline(never)]
+fn non_finite(s: &SimState) -> Result<(), SimError> {
+    let a = &s.actuators[0];
+    let (what, value) = if !a.fiber.temperature_c.is_finite() {
+        ("temperature_c", a.fiber.temperature_c)
+    } else if !a.stroke_mm.is_finite() {
+        ("stroke_mm", a.stroke_mm)
+    } else if !a.force_n.is_finite() {
+        ("force_n", a.force_n)
+    } else {
+        return Ok(());
+    };
+    Err(SimError::NonFinite {
+        what,
+        value,
+        time_s: s.time_s,
+    })
+}
+
+/// Checks a communication step `h_s` of [`Simulator::advance`] (and the
+/// batch's): finite and zero or more seconds.
+pub(crate) fn check_communication_step(h_s: f64) -> Result<(), SimError> {
+    if h_s.is_finite() && h_s >= 0.0 {
+        Ok(())
+    } else {
+        Err(SimError::invalid(
+            "h_s",
+            h_s,
+            "must be a communication step of zero or more seconds",
+        ))
+    }
+}
+
 impl Simulator {
     /// Exact thermal update of every actuator over `[ta, tb]`: the driven
     /// actuator at the schedule's current or the held one (`drive`), the
@@ -129,22 +165,14 @@ impl Simulator {
         Ok(())
     }
 
+    #[inline]
     pub(super) fn check_finite(&self, s: &SimState) -> Result<(), SimError> {
         let a = &s.actuators[0];
-        if !(a.stroke_mm.is_finite() && a.fiber.temperature_c.is_finite() && a.force_n.is_finite())
-        {
-            let (what, value) = if !a.fiber.temperature_c.is_finite() {
-                ("temperature_c", a.fiber.temperature_c)
-            } else if !a.stroke_mm.is_finite() {
-                ("stroke_mm", a.stroke_mm)
-            } else {
-                ("force_n", a.force_n)
-            };
-            return Err(SimError::NonFinite {
-                what,
-                value,
-                time_s: s.time_s,
-            });
+        // One test on the hot path: the sum is finite only if every term is
+        // (an inf or a NaN propagates); finite terms whose sum overflows are
+        // told apart by `non_finite`, which then returns `Ok`.
+        if !(a.stroke_mm + a.fiber.temperature_c + a.force_n).is_finite() {
+            return non_finite(s);
         }
         Ok(())
     }
@@ -219,6 +247,18 @@ impl Simulator {
     #[inline]
     pub fn step_with_inputs(&self, s: &mut SimState, inputs: Inputs) -> Result<(), SimError> {
         self.check_inputs(&inputs)?;
+        self.step_with_checked_inputs(s, inputs)
+    }
+
+    /// [`Simulator::step_with_inputs`] for inputs the caller has checked
+    /// with [`Simulator::check_inputs`] (the batch checks every lane's
+    /// before any lane steps).
+    #[inline]
+    pub(crate) fn step_with_checked_inputs(
+        &self,
+        s: &mut SimState,
+        inputs: Inputs,
+    ) -> Result<(), SimError> {
         let (t1, last) = self.next_step_end(s);
         self.held_step_to(s, inputs, t1, last)
     }
@@ -235,14 +275,20 @@ impl Simulator {
     /// `h_s` not finite or negative, invalid inputs (the state unchanged),
     /// or a step's failure (the state at the failing step).
     pub fn advance(&self, s: &mut SimState, inputs: Inputs, h_s: f64) -> Result<(), SimError> {
-        if !(h_s.is_finite() && h_s >= 0.0) {
-            return Err(SimError::invalid(
-                "h_s",
-                h_s,
-                "must be a communication step of zero or more seconds",
-            ));
-        }
+        check_communication_step(h_s)?;
         self.check_inputs(&inputs)?;
+        self.advance_checked(s, inputs, h_s)
+    }
+
+    /// [`Simulator::advance`] for a communication step and inputs the
+    /// caller has checked ([`check_communication_step`],
+    /// [`Simulator::check_inputs`]).
+    pub(crate) fn advance_checked(
+        &self,
+        s: &mut SimState,
+        inputs: Inputs,
+        h_s: f64,
+    ) -> Result<(), SimError> {
         if h_s == 0.0 {
             return Ok(());
         }
