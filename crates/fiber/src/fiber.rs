@@ -375,6 +375,50 @@ impl FiberModel {
     #[inline]
     pub fn settle_strain(&self, s: &mut FiberState, strain: f64) {
         let sol = self.solve_stress(s, s.temperature_c, strain);
+        self.commit_stress_solution(s, strain, sol);
+    }
+
+    /// Commits a trial of [`FiberModel::solve_strain_adiabatic`] made from
+    /// the state `s` at `strain`, `(temperature_c, sol)`, instead of solving
+    /// again: the same bits as [`FiberModel::settle_strain_adiabatic`] from
+    /// that state (the same latent balance and stress solve from the same
+    /// start). An equilibrium solve whose last trial is its root commits it
+    /// so.
+    ///
+    /// ```
+    /// use smact_fiber::{Branch, FiberModel, Material};
+    /// // Without latent heat (the thesis) and with it (Flexinol), cooling
+    /// // into the transformation so that the phase moves.
+    /// for material in [Material::thesis_niti(), Material::preset("flexinol-lt-100um").unwrap()] {
+    ///     let m = FiberModel::new(&material).unwrap();
+    ///     let mut base = m.state_on_major(90.0, Branch::Heating);
+    ///     m.settle_strain_adiabatic(&mut base, 0.01);
+    ///     base.temperature_c = 50.0;
+    ///     let (t, sol) = m.solve_strain_adiabatic(&base, 0.012);
+    ///     let mut committed = base;
+    ///     m.commit_strain_solution(&mut committed, 0.012, t, sol);
+    ///     let mut settled = base;
+    ///     m.settle_strain_adiabatic(&mut settled, 0.012);
+    ///     assert_eq!(committed, settled);
+    ///     assert_eq!(committed.strain, 0.012);
+    ///     assert!(committed.phase.rm > base.phase.rm, "{} -> {}", base.phase.rm, committed.phase.rm);
+    /// }
+    /// ```
+    #[inline]
+    pub fn commit_strain_solution(
+        &self,
+        s: &mut FiberState,
+        strain: f64,
+        temperature_c: f64,
+        sol: StressSolution,
+    ) {
+        s.temperature_c = temperature_c;
+        self.commit_stress_solution(s, strain, sol);
+    }
+
+    /// The phase, memory, strain and stress of a stress solve at `strain`.
+    #[inline]
+    fn commit_stress_solution(&self, s: &mut FiberState, strain: f64, sol: StressSolution) {
         let rm_old = s.phase.rm;
         s.phase = sol.phase;
         s.mem =

@@ -182,8 +182,8 @@ impl Simulator {
                         .settle_strain_adiabatic(&mut st.fiber, h.model.geometry.strain(x));
                 }
                 let (a, b) = (s.actuators[0].fiber, s.actuators[1].fiber);
-                let (x, _) = self.pair_equilibrium(&a, &b, total, x0, &mut s.slope, 0.0)?;
-                self.commit_pair(s, x, total);
+                let (x, solved) = self.pair_equilibrium(&a, &b, total, x0, &mut s.slope, 0.0)?;
+                self.commit_pair(s, x, total, solved);
             }
         }
         Ok(())
@@ -214,14 +214,9 @@ impl Simulator {
                 if !self.hold_if_phase_unchanged(s, 2) {
                     let (a, b) = (s.actuators[0].fiber, s.actuators[1].fiber);
                     let x_old = s.actuators[0].stroke_mm;
-                    let (x, seed) =
+                    let (x, solved) =
                         self.pair_equilibrium(&a, &b, total, x_old, &mut s.slope, t1)?;
-                    if let Some((sa, sb)) = seed {
-                        // Seed the commit's stress solves with the converged stresses.
-                        s.actuators[0].fiber.stress_mpa = sa;
-                        s.actuators[1].fiber.stress_mpa = sb;
-                    }
-                    self.commit_pair(s, x, total);
+                    self.commit_pair(s, x, total, solved);
                 }
             }
         }
@@ -262,7 +257,7 @@ impl Simulator {
                 load.force(x) - a.force_n
             }
             Load::Pair { total, .. } => {
-                self.commit_pair(s, x, total);
+                self.commit_pair(s, x, total, None);
                 s.actuators[1].force_n - s.actuators[0].force_n
             }
         }

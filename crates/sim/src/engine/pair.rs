@@ -6,12 +6,16 @@
 
 use std::cell::Cell;
 
-use smact_fiber::FiberState;
+use smact_fiber::{FiberState, StressSolution};
 use smact_root::Point;
 
 use super::bracket::{Bracket, Rules, bracket_and_solve};
 use super::{Hot, PAIR_TOL, PAIR_X_TOL, SimState, Simulator};
 use crate::error::SimError;
+
+/// One trial of the pair's equilibrium: for each actuator the temperature
+/// and stress solution of [`smact_fiber::FiberModel::solve_strain_adiabatic`].
+pub(super) type PairTrial = [(f64, StressSolution); 2];
 
 impl Simulator {
     /// Equilibrium stroke of the driven actuator in the pair, from the fiber
@@ -24,21 +28,21 @@ impl Simulator {
         x_guess: f64,
         slope: &mut f64,
         time_s: f64,
-    ) -> Result<(f64, Option<(f64, f64)>), SimError> {
+    ) -> Result<(f64, Option<PairTrial>), SimError> {
         let (ha, hb) = (&self.hot[0], &self.hot[1]);
         let (ga, gb) = (&ha.model.geometry, &hb.model.geometry);
-        let last = Cell::new((f64::NAN, 0.0, 0.0));
+        let last: Cell<Option<(f64, PairTrial)>> = Cell::new(None);
         let eval2 = |x: f64| -> (f64, f64) {
-            // Trial states as the commit will settle them (latent heat
+            // Trial states as the commit would settle them (latent heat
             // balanced; without latent heat, the plain stress solve).
-            let (_, sa) = ha.model.fiber.solve_strain_adiabatic(base_a, ga.strain(x));
-            let (_, sb) = hb
+            let a = ha.model.fiber.solve_strain_adiabatic(base_a, ga.strain(x));
+            let b = hb
                 .model
                 .fiber
                 .solve_strain_adiabatic(base_b, gb.strain(total - x));
-            let fa = ha.model.force_n(x, sa.stress_mpa);
-            last.set((x, sa.stress_mpa, sb.stress_mpa));
-            (fa - hb.model.force_n(total - x, sb.stress_mpa), fa)
+            let fa = ha.model.force_n(x, a.1.stress_mpa);
+            last.set(Some((x, [a, b])));
+            (fa - hb.model.force_n(total - x, b.1.stress_mpa), fa)
         };
         let x0 = x_guess.clamp(0.0, total);
         let (h0, fa0) = eval2(x0);
@@ -85,9 +89,9 @@ impl Simulator {
             time_s,
         };
         let x = bracket_and_solve(|x| eval2(x).0, Point { x: x0, f: h0 }, slope, rules)?;
-        let (lx, sa, sb) = last.get();
-        let seed = (lx == x).then_some((sa, sb));
-        self.check_pair(x, total, time_s).map(|x| (x, seed))
+        // The last trial is the commit's own computation if it was at the root.
+        let solved = last.get().and_then(|(lx, t)| (lx == x).then_some(t));
+        self.check_pair(x, total, time_s).map(|x| (x, solved))
     }
 
     pub(super) fn check_pair(&self, x: f64, total: f64, time_s: f64) -> Result<f64, SimError> {
@@ -131,15 +135,30 @@ impl Simulator {
         true
     }
 
-    /// Settles both actuators of the pair at driven stroke `x`.
+    /// Settles both actuators of the pair at driven stroke `x`; `solved`,
+    /// the equilibrium's trial at `x` from these states, is committed as it
+    /// is (the same bits as settling again: no second pair of stress solves).
     #[inline]
-    pub(super) fn commit_pair(&self, s: &mut SimState, x: f64, total: f64) {
+    pub(super) fn commit_pair(
+        &self,
+        s: &mut SimState,
+        x: f64,
+        total: f64,
+        solved: Option<PairTrial>,
+    ) {
         for (i, xi) in [(0, x), (1, total - x)] {
             let h = &self.hot[i];
             let a = &mut s.actuators[i];
-            h.model
-                .fiber
-                .settle_strain_adiabatic(&mut a.fiber, h.model.geometry.strain(xi));
+            let strain = h.model.geometry.strain(xi);
+            match solved {
+                Some(trial) => {
+                    let (t, sol) = trial[i];
+                    h.model
+                        .fiber
+                        .commit_strain_solution(&mut a.fiber, strain, t, sol)
+                }
+                None => h.model.fiber.settle_strain_adiabatic(&mut a.fiber, strain),
+            }
             a.stroke_mm = xi;
             a.force_n = h.model.force_n(xi, a.fiber.stress_mpa);
         }
