@@ -441,16 +441,18 @@ impl FiberModel {
         } else {
             s.mem
         };
+        // The phase and its slope dRm/dTg from one exponential (a separate
+        // `PhaseModel::slope` call took two more per Newton step).
         let eval = |sigma: f64| {
             let tg = self.phase.generalised_c(temperature_c, sigma);
-            let ph = self.phase.advance(&s.phase, tg);
+            let (ph, d_rm) = self.phase.advance_with_slope(&s.phase, tg);
             let m = if thesis {
                 mem
             } else {
                 self.mech
                     .blend_memory(mem, s.strain, s.phase.rm, ph.rm, sigma)
             };
-            (sigma - self.mech.stress_mem(strain, ph.rm, m), ph, tg)
+            (sigma - self.mech.stress_mem(strain, ph.rm, m), ph, d_rm)
         };
         // a: the stress of pure Austenite, b: of the softest Martensite; the
         // root lies between them.
@@ -465,17 +467,17 @@ impl FiberModel {
         };
         let (lo, hi) = if a < b { (a, b) } else { (b, a) };
         let tol = 1e-9 * (1.0 + hi.abs());
-        // The phase and generalised temperature of the last evaluation (the
-        // slope is asked at the point just evaluated).
+        // The phase and dRm/dTg of the last evaluation (the slope is asked
+        // at the point just evaluated).
         let last = std::cell::Cell::new((s.phase, 0.0));
         let root = smact_root::rtsafe(
             |sigma| {
-                let (h, ph, tg) = eval(sigma);
-                last.set((ph, tg));
+                let (h, ph, d_rm) = eval(sigma);
+                last.set((ph, d_rm));
                 h
             },
             // h'(sigma) = 1 + cm * dRm/dTg * (sigma_m - sigma_p) >= 1.
-            |_| 1.0 + self.phase.cm_c_per_mpa * self.phase.slope(&s.phase, last.get().1) * (b - a),
+            |_| 1.0 + self.phase.cm_c_per_mpa * last.get().1 * (b - a),
             lo,
             hi,
             s.stress_mpa,
