@@ -441,29 +441,29 @@ impl FiberModel {
         } else {
             s.mem
         };
+        // a: the stress of pure Austenite, b: of the softest Martensite; the
+        // root lies between them.
+        let (a, b) = if thesis {
+            self.mech.mixture_ends(strain, mem)
+        } else {
+            let (lo, hi) = self.mech.stress_bounds(strain, mem);
+            (hi, lo)
+        };
         // The phase and its slope dRm/dTg from one exponential (a separate
         // `PhaseModel::slope` call took two more per Newton step).
         let eval = |sigma: f64| {
             let tg = self.phase.generalised_c(temperature_c, sigma);
             let (ph, d_rm) = self.phase.advance_with_slope(&s.phase, tg);
-            let m = if thesis {
-                mem
+            let stress = if thesis {
+                // `stress_mem` of the thesis law, the same bits.
+                crate::stress_strain::mix(a, b, ph.rm)
             } else {
-                self.mech
-                    .blend_memory(mem, s.strain, s.phase.rm, ph.rm, sigma)
+                let m = self
+                    .mech
+                    .blend_memory(mem, s.strain, s.phase.rm, ph.rm, sigma);
+                self.mech.stress_mem(strain, ph.rm, m)
             };
-            (sigma - self.mech.stress_mem(strain, ph.rm, m), ph, d_rm)
-        };
-        // a: the stress of pure Austenite, b: of the softest Martensite; the
-        // root lies between them.
-        let (a, b) = if thesis {
-            (
-                self.mech.stress_mem(strain, 0.0, mem),
-                self.mech.stress_mem(strain, 1.0, mem),
-            )
-        } else {
-            let (lo, hi) = self.mech.stress_bounds(strain, mem);
-            (hi, lo)
+            (sigma - stress, ph, d_rm)
         };
         let (lo, hi) = if a < b { (a, b) } else { (b, a) };
         let tol = 1e-9 * (1.0 + hi.abs());

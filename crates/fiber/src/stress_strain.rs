@@ -343,7 +343,7 @@ impl StressStrain {
     #[inline]
     pub fn stress(&self, eps: f64, rm: f64) -> f64 {
         match self.law {
-            StrainLaw::ThesisMixture => (1.0 - rm) * self.ep * eps + rm * self.martensite(eps),
+            StrainLaw::ThesisMixture => mix(self.ep * eps, self.martensite(eps), rm),
             StrainLaw::Transformation => self.transformation_stress(eps, rm),
         }
     }
@@ -411,11 +411,35 @@ impl StressStrain {
             }
             return self.transformation_stress(eps, rm);
         }
-        if eps >= mem.eps_max {
-            self.stress(eps, rm)
+        let (austenite, martensite) = self.mixture_ends(eps, mem);
+        mix(austenite, martensite, rm)
+    }
+
+    /// The thesis law's stresses of pure Austenite and pure Martensite at
+    /// `eps` with memory `mem` (the Martensite on its loading curve at or
+    /// beyond the turning point, on the spring-effect line below it), MPa:
+    /// the mixture's stress is linear between them in Rm, and
+    /// [`StressStrain::stress_mem`] is `(1 - Rm)*a + Rm*b` of these two
+    /// numbers exactly, so a solve over Rm at one strain computes them once.
+    /// Meaningful for the thesis law only.
+    ///
+    /// ```
+    /// use smact_fiber::{Material, MechMemory, StressStrain};
+    /// let ss = StressStrain::from_material(&Material::thesis_niti());
+    /// let mem = MechMemory::fresh(0.04);
+    /// let (a, b) = ss.mixture_ends(0.03, mem);
+    /// assert_eq!(a, ss.stress_mem(0.03, 0.0, mem));
+    /// assert_eq!(b, ss.stress_mem(0.03, 1.0, mem));
+    /// assert_eq!((1.0 - 0.3) * a + 0.3 * b, ss.stress_mem(0.03, 0.3, mem));
+    /// ```
+    #[inline]
+    pub fn mixture_ends(&self, eps: f64, mem: MechMemory) -> (f64, f64) {
+        let martensite = if eps >= mem.eps_max {
+            self.martensite(eps)
         } else {
-            (1.0 - rm) * self.ep * eps + rm * self.martensite_unloading(eps, mem.eps_max)
-        }
+            self.martensite_unloading(eps, mem.eps_max)
+        };
+        (self.ep * eps, martensite)
     }
 
     /// Strain with mechanical memory for a stress: exact inverse of
@@ -502,6 +526,6 @@ impl StressStrain {
 /// whatever the other modulus (`a - (a-b)*Rm` leaves a rounding error of
 /// the order of `a`'s last digit at `Rm = 1`).
 #[inline]
-fn mix(a: f64, b: f64, rm: f64) -> f64 {
+pub(crate) fn mix(a: f64, b: f64, rm: f64) -> f64 {
     (1.0 - rm) * a + rm * b
 }
