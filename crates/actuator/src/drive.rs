@@ -11,9 +11,20 @@
 
 use serde::{Deserialize, Serialize};
 use smact_fiber::Branch;
+use smact_fiber::range::{MEASURED_TEMPERATURE_C, Range};
+
+use crate::ActuatorError;
 
 /// Default margin of the rated steady temperature above Af, degC.
 pub const DEFAULT_RATED_MARGIN_C: f64 = 10.0;
+
+/// The Martensite fraction a user may give: 0 (Austenite) to 1 (Martensite).
+pub const FRACTION_RANGE: Range = Range::new(0.0, 1.0, "", "0 = Austenite, 1 = Martensite");
+
+/// The fiber temperature a user may give, degC: the one temperature range of
+/// every input, [`smact_fiber::range::MEASURED_TEMPERATURE_C`] (the command
+/// line's temperature flags too).
+pub const TEMPERATURE_RANGE_C: Range = MEASURED_TEMPERATURE_C;
 
 /// How the fibers are heated, as a user states it.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -51,6 +62,30 @@ impl Drive {
     pub const RATED: Drive = Drive::Rated {
         margin_c: DEFAULT_RATED_MARGIN_C,
     };
+
+    /// A fixed Martensite fraction a user gave as `field`, checked against
+    /// [`FRACTION_RANGE`]: the error names `field`, the value and the range.
+    ///
+    /// ```
+    /// use smact_actuator::Drive;
+    /// assert_eq!(Drive::fraction("rm", 0.25), Ok(Drive::Fraction(0.25)));
+    /// let e = Drive::fraction("rm", 1.5).unwrap_err().to_string();
+    /// assert!(e.starts_with("rm = 1.5 is invalid: must be between 0 and 1"), "{e}");
+    /// ```
+    pub fn fraction(field: &str, rm: f64) -> Result<Drive, ActuatorError> {
+        FRACTION_RANGE
+            .check(field, rm, ActuatorError::invalid)
+            .map(Drive::Fraction)
+    }
+
+    /// A fiber temperature on `branch` a user gave as `field`, degC, checked
+    /// against [`TEMPERATURE_RANGE_C`]: the error names `field`, the value and
+    /// the range.
+    pub fn temperature(field: &str, celsius: f64, branch: Branch) -> Result<Drive, ActuatorError> {
+        TEMPERATURE_RANGE_C
+            .check(field, celsius, ActuatorError::invalid)
+            .map(|celsius| Drive::Temperature { celsius, branch })
+    }
 
     /// A temperature on the heating branch (heated from cold).
     pub fn heated_to(celsius: f64) -> Drive {

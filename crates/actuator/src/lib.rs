@@ -47,7 +47,7 @@ pub mod optimize;
 pub mod root;
 mod spec;
 
-pub use drive::{DEFAULT_RATED_MARGIN_C, Drive, Phase};
+pub use drive::{DEFAULT_RATED_MARGIN_C, Drive, FRACTION_RANGE, Phase, TEMPERATURE_RANGE_C};
 pub use error::ActuatorError;
 pub use geometry::{Geometry, StrainModel};
 pub use model::{

@@ -154,6 +154,43 @@ fn unreachable_and_invalid_inputs_are_errors_not_nan() {
 }
 
 #[test]
+fn a_user_drive_is_checked_against_the_documented_ranges() {
+    // Rm from 0 to 1 and temperatures from -273.15 to 2000 degC, both ends
+    // included; NaN and infinities are in no range. The error names the
+    // field as the caller gave it, the value and the range.
+    for rm in [0.0, 0.5, 1.0] {
+        assert_eq!(Drive::fraction("rm", rm), Ok(Drive::Fraction(rm)));
+    }
+    for (rm, shown) in [(1.5, "1.5"), (-0.01, "-0.01"), (f64::NAN, "NaN")] {
+        assert_eq!(
+            Drive::fraction("--rm", rm).unwrap_err().to_string(),
+            format!(
+                "--rm = {shown} is invalid: must be between 0 and 1 (0 = Austenite, 1 = Martensite)"
+            )
+        );
+    }
+    for t in [-273.15, 20.0, 2000.0] {
+        assert_eq!(
+            Drive::temperature("temperature_c", t, Branch::Cooling),
+            Ok(Drive::Temperature {
+                celsius: t,
+                branch: Branch::Cooling
+            })
+        );
+    }
+    for t in [-273.16, 2000.5, f64::INFINITY, f64::NAN] {
+        let e = Drive::temperature("temperature_c", t, Branch::Heating)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("temperature_c = ")
+                && e.contains(" is invalid: must be between -273.15 and 2000 degC"),
+            "{e}"
+        );
+    }
+}
+
+#[test]
 fn preloading_springs_subtract_their_push_by_hand() {
     // 0.5 N/mm per gap, free gap 3 mm: at 2.5 mm the gap is 16.5/7 = 2.357143 mm,
     // push = 0.5*(3 - 2.357143) = 0.3214286 N; at 7 mm the gap is 3 mm: no push.

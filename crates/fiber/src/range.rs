@@ -38,6 +38,31 @@ impl Range {
         v.is_finite() && v >= self.lo && v <= self.hi
     }
 
+    /// `v` when the range contains it, else the error `invalid(field, v,
+    /// allowed)` of the caller's crate (`FiberError::invalid`,
+    /// `ActuatorError::invalid`), `allowed` being [`Range::allowed`]: every
+    /// range check, one rule and one message.
+    ///
+    /// ```
+    /// let r = smact_fiber::Range::new(1.0, 2.0, "mm", "why");
+    /// let invalid = |f: &str, v: f64, a: String| format!("{f} = {v}: {a}");
+    /// assert_eq!(r.check("x_mm", 1.5, invalid), Ok(1.5));
+    /// assert_eq!(r.check("x_mm", 3.0, invalid).unwrap_err(), "x_mm = 3: must be between 1 and 2 mm (why)");
+    /// assert!(r.check("x_mm", f64::NAN, invalid).is_err());
+    /// ```
+    pub fn check<E>(
+        &self,
+        field: &str,
+        v: f64,
+        invalid: impl FnOnce(&str, f64, String) -> E,
+    ) -> Result<f64, E> {
+        if self.contains(v) {
+            Ok(v)
+        } else {
+            Err(invalid(field, v, self.allowed()))
+        }
+    }
+
     /// What is allowed, in words: `must be between 1 and 2 mm (why)`.
     pub fn allowed(&self) -> String {
         let unit = if self.unit.is_empty() {

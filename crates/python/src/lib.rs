@@ -351,12 +351,12 @@ fn drive_of(
             "give at most one of rm, temperature_c and current_a (none: Austenite, rm = 0)",
         ));
     }
+    // The library's constructors hold the ranges (the CLI's flags' too).
     Ok(match (rm, temperature_c, current_a) {
-        (Some(rm), _, _) => Drive::Fraction(rm),
-        (_, Some(t), _) => Drive::Temperature {
-            celsius: t,
-            branch: branch_arg(branch)?,
-        },
+        (Some(rm), _, _) => Drive::fraction("rm", rm).map_err(err)?,
+        (_, Some(t), _) => {
+            Drive::temperature("temperature_c", t, branch_arg(branch)?).map_err(err)?
+        }
         (_, _, Some(i)) => {
             common::current("current_a", i).map_err(err)?;
             Drive::SupplyCurrent(i)
@@ -382,9 +382,10 @@ impl Actuator {
     }
 
     /// Net pulling force, N, at each stroke, mm (same shape), in one state
-    /// of the fibers: a Martensite fraction `rm`, a fiber temperature
-    /// `temperature_c` (on the `branch` "heating" or "cooling"), or the
-    /// steady state of a supply current `current_a`; none: Austenite (rm = 0).
+    /// of the fibers: a Martensite fraction `rm` (0 to 1), a fiber
+    /// temperature `temperature_c` (-273.15 to 2000 degC, on the `branch`
+    /// "heating" or "cooling"), or the steady state of a supply current
+    /// `current_a` (0 to 1000 A); none: Austenite (rm = 0).
     #[pyo3(signature = (stroke_mm, rm = None, temperature_c = None, current_a = None, branch = "heating"))]
     fn force<'py>(
         &self,

@@ -184,6 +184,25 @@ def test_force_at_the_readme_point_and_shapes():
     assert np.all(a.force(grid[grid > 0], rm=1.0) < a.force(grid[grid > 0], rm=0.0))
 
 
+def test_force_refuses_a_drive_out_of_range_naming_the_field():
+    # The ranges of the CLI's --rm and --temperature-c: 0 <= rm <= 1 and
+    # -273.15 <= temperature_c <= 2000 degC (smact_actuator::Drive::fraction,
+    # Drive::temperature); NaN is in no range.
+    a = smact.Actuator.preset("thesis-prototype")
+    for rm in (1.5, -0.01, float("nan")):
+        with pytest.raises(ValueError, match=r"^rm = \S+ is invalid: must be between 0 and 1\b"):
+            a.force(1.0, rm=rm)
+    for t in (2000.5, -274.0, float("nan"), float("inf")):
+        with pytest.raises(ValueError, match=r"^temperature_c = \S+ is invalid: must be between -273.15 and 2000 degC"):
+            a.force(1.0, temperature_c=t)
+    for branch in ("heating", "cooling"):
+        with pytest.raises(ValueError, match=r"^temperature_c = 2500 is invalid"):
+            a.force(1.0, temperature_c=2500.0, branch=branch)
+    # The ends of the ranges are allowed (inclusive bounds).
+    assert np.isfinite(a.force(1.0, rm=1.0)) and np.isfinite(a.force(1.0, rm=0.0))
+    assert np.isfinite(a.force(1.0, temperature_c=2000.0))
+
+
 def test_solve_returns_every_root_and_each_gives_the_force():
     a = smact.Actuator.preset("thesis-prototype")
     roots = a.solve("length", force_n=40.0, stroke_mm=2.5)
