@@ -271,14 +271,12 @@ pub fn fit_thermal(
 /// tenth of a thermocouple's resolution).
 pub const MIN_SPAN_C: f64 = 0.01;
 
-/// Reciprocal condition number of the scaled normal matrix below which the
-/// fit is refused as unidentifiable (the rule of the isobaric fit).
-pub const MIN_RECIPROCAL_CONDITION: f64 = 1e-12;
+pub use crate::fit::MIN_RECIPROCAL_CONDITION;
 
 /// Refuses a fit whose Jacobian (in `ln C`, `ln a` and the ambient) is
-/// rank-deficient at the solution: the normal matrix scaled to unit diagonal
-/// has a reciprocal condition number below [`MIN_RECIPROCAL_CONDITION`], or
-/// a zero column.
+/// rank-deficient at the solution: the rank rule of every fit,
+/// [`crate::fit`]'s (a zero column, or a reciprocal condition number of the
+/// scaled normal matrix at most [`MIN_RECIPROCAL_CONDITION`]).
 fn identifiable(done: &Problem<'_>, fit_ambient: bool) -> Result<(), FiberError> {
     let refuse = |detail: String| FiberError::Unreachable {
         what: "thermal calibration".into(),
@@ -292,25 +290,7 @@ fn identifiable(done: &Problem<'_>, fit_ambient: bool) -> Result<(), FiberError>
     let n = if fit_ambient { 3 } else { 2 };
     let names = ["C", "a", "the ambient temperature"];
     let j = j.columns(0, n).into_owned();
-    let jtj = j.transpose() * &j;
-    let d: Vec<f64> = (0..n).map(|k| jtj[(k, k)].sqrt()).collect();
-    if let Some(k) = d.iter().position(|&v| !(v > 0.0 && v.is_finite())) {
-        return Err(refuse(format!(
-            "the Jacobian is rank-deficient: the record does not depend on {}",
-            names[k]
-        )));
-    }
-    let scaled = nalgebra::DMatrix::from_fn(n, n, |a, b| jtj[(a, b)] / (d[a] * d[b]));
-    let eig = scaled.symmetric_eigen().eigenvalues;
-    let (lo, hi) = eig
-        .iter()
-        .fold((f64::INFINITY, 0.0f64), |a, &v| (a.0.min(v), a.1.max(v)));
-    if lo.is_nan() || lo <= MIN_RECIPROCAL_CONDITION * hi {
-        return Err(refuse(format!(
-            "the Jacobian is rank-deficient (reciprocal condition number {:.2e}, below \
-             {MIN_RECIPROCAL_CONDITION:e}): the record cannot separate C and a",
-            lo / hi
-        )));
-    }
-    Ok(())
+    crate::fit::inverse_normal(&j, &names[..n], "the record")
+        .map(drop)
+        .map_err(refuse)
 }

@@ -625,18 +625,12 @@ fn step(p: &Phys, i: usize) -> f64 {
     }
 }
 
-/// `(J^T J)^-1` of the physical free parameters at `p`, or why not: the
-/// Jacobian is rank-deficient when the normal matrix scaled to unit diagonal
-/// has a reciprocal condition number below 1e-12 (or a zero column).
+/// `(J^T J)^-1` of the physical free parameters at `p`, or why not
+/// ([`inverse_normal`]'s rank rule).
 fn check_rank(ev: &Evaluator, p: &Phys, free: &[usize]) -> Result<DMatrix<f64>, String> {
     let mut j = DMatrix::zeros(ev.rows, free.len());
     for (k, &i) in free.iter().enumerate() {
-        // Physical steps: 1e-3 C for temperatures, relative 1e-5 otherwise.
-        let h = if i < 4 {
-            1e-3
-        } else {
-            1e-5 * p[i].abs().max(1e-3)
-        };
+        let h = step(p, i);
         let (mut up, mut dn) = (*p, *p);
         up[i] += h;
         dn[i] -= h;
@@ -644,21 +638,43 @@ fn check_rank(ev: &Evaluator, p: &Phys, free: &[usize]) -> Result<DMatrix<f64>, 
         let rd = ev.residuals(&dn).ok_or("non-finite model strains")?;
         j.set_column(k, &((ru - rd) / (2.0 * h)));
     }
-    let jtj = j.transpose() * &j;
-    let d: Vec<f64> = (0..free.len()).map(|k| jtj[(k, k)].sqrt()).collect();
-    if let Some(k) = d.iter().position(|&v| v.is_nan() || v <= 0.0) {
+    let names: Vec<&str> = free.iter().map(|&i| BOUNDS[i].0).collect();
+    inverse_normal(&j, &names, "the data")
+}
+
+/// Reciprocal condition number of the scaled normal matrix below which a fit
+/// is refused as unidentifiable: the one rank rule of the isobaric fit and of
+/// the thermal calibration ([`crate::calibrate`]).
+pub const MIN_RECIPROCAL_CONDITION: f64 = 1e-12;
+
+/// The rank rule of every fit: `(J^T J)^-1` of a Jacobian `j` whose columns
+/// are the sensitivities to the parameters `names`, or why not. `J` is
+/// rank-deficient when a column is zero (or not finite), or when the normal
+/// matrix scaled to unit diagonal has a reciprocal condition number at or
+/// below [`MIN_RECIPROCAL_CONDITION`]; the message then names the
+/// parameters that dominate the null direction. `data` is what was fitted,
+/// as the message says it ("the data", "the record").
+pub(crate) fn inverse_normal(
+    j: &DMatrix<f64>,
+    names: &[&str],
+    data: &str,
+) -> Result<DMatrix<f64>, String> {
+    let n = j.ncols();
+    let jtj = j.transpose() * j;
+    let d: Vec<f64> = (0..n).map(|k| jtj[(k, k)].sqrt()).collect();
+    if let Some(k) = d.iter().position(|&v| !(v > 0.0 && v.is_finite())) {
         return Err(format!(
-            "the Jacobian is rank-deficient: the data do not depend on {}",
-            BOUNDS[free[k]].0
+            "the Jacobian is rank-deficient: no point of {data} depends on {}",
+            names[k]
         ));
     }
-    let scaled = DMatrix::from_fn(free.len(), free.len(), |a, b| jtj[(a, b)] / (d[a] * d[b]));
+    let scaled = DMatrix::from_fn(n, n, |a, b| jtj[(a, b)] / (d[a] * d[b]));
     let eig = scaled.clone().symmetric_eigen();
     let (lo, hi) = eig
         .eigenvalues
         .iter()
         .fold((f64::INFINITY, 0.0f64), |a, &v| (a.0.min(v), a.1.max(v)));
-    if lo.is_nan() || lo <= 1e-12 * hi {
+    if lo.is_nan() || lo <= MIN_RECIPROCAL_CONDITION * hi {
         // Name the parameters that dominate the null direction.
         let k = eig
             .eigenvalues
@@ -668,24 +684,75 @@ fn check_rank(ev: &Evaluator, p: &Phys, free: &[usize]) -> Result<DMatrix<f64>, 
             .map(|x| x.0)
             .unwrap_or(0);
         let v = eig.eigenvectors.column(k);
-        let mut names: Vec<(f64, &str)> = free
+        let mut weights: Vec<(f64, &str)> = names
             .iter()
             .enumerate()
-            .map(|(a, &i)| (v[a].abs(), BOUNDS[i].0))
+            .map(|(a, &name)| (v[a].abs(), name))
             .collect();
-        names.sort_by(|x, y| y.0.total_cmp(&x.0));
+        weights.sort_by(|x, y| y.0.total_cmp(&x.0));
         return Err(format!(
-            "the Jacobian is rank-deficient (reciprocal condition number {:.2e}): the data cannot \
-             separate {} and {}",
+            "the Jacobian is rank-deficient (reciprocal condition number {:.2e}, at most \
+             {MIN_RECIPROCAL_CONDITION:e}): {data} cannot separate {} and {}",
             lo / hi,
-            names[0].1,
-            names.get(1).map_or("the others", |n| n.1)
+            weights[0].1,
+            weights.get(1).map_or("the others", |n| n.1)
         ));
     }
     let inv = scaled
         .try_inverse()
         .ok_or("the normal matrix is singular")?;
-    Ok(DMatrix::from_fn(free.len(), free.len(), |a, b| {
-        inv[(a, b)] / (d[a] * d[b])
-    }))
+    Ok(DMatrix::from_fn(n, n, |a, b| inv[(a, b)] / (d[a] * d[b])))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_rank_rule_inverts_a_full_rank_normal_matrix() {
+        // J = [[1, 0], [0, 2], [0, 0]]: J^T J = diag(1, 4), whose inverse is
+        // diag(1, 0.25) by hand. 1e-15: two divisions and a 2x2 inverse of
+        // the identity, a few roundings.
+        let j = DMatrix::from_row_slice(3, 2, &[1.0, 0.0, 0.0, 2.0, 0.0, 0.0]);
+        let inv = inverse_normal(&j, &["a", "b"], "the data").unwrap();
+        let want = [[1.0, 0.0], [0.0, 0.25]];
+        for (r, row) in want.iter().enumerate() {
+            for (c, &w) in row.iter().enumerate() {
+                assert!((inv[(r, c)] - w).abs() < 1e-15, "{inv}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_rank_rule_names_a_parameter_nothing_depends_on() {
+        let j = DMatrix::from_row_slice(2, 2, &[1.0, 0.0, 3.0, 0.0]);
+        let e = inverse_normal(&j, &["a", "b"], "the record").unwrap_err();
+        assert_eq!(
+            e,
+            "the Jacobian is rank-deficient: no point of the record depends on b"
+        );
+        // A column that is not finite is refused alike.
+        let j = DMatrix::from_row_slice(2, 2, &[f64::INFINITY, 1.0, 0.0, 2.0]);
+        let e = inverse_normal(&j, &["a", "b"], "the data").unwrap_err();
+        assert!(e.ends_with("depends on a"), "{e}");
+    }
+
+    #[test]
+    fn the_rank_rule_names_the_pair_of_parallel_columns() {
+        // Columns a = (1, 2, 0) and b = (2, 4, 0) are parallel, c = (0, 0, 1)
+        // is independent: the scaled normal matrix is [[1, 1, 0], [1, 1, 0],
+        // [0, 0, 1]], eigenvalues 0, 1, 2, null direction (1, -1, 0)/sqrt 2,
+        // so a and b (equal weights, either order) and never c.
+        let j = DMatrix::from_row_slice(3, 3, &[1.0, 2.0, 0.0, 2.0, 4.0, 0.0, 0.0, 0.0, 1.0]);
+        let e = inverse_normal(&j, &["a", "b", "c"], "the data").unwrap_err();
+        assert!(
+            e.starts_with("the Jacobian is rank-deficient (reciprocal condition number"),
+            "{e}"
+        );
+        assert!(
+            e.ends_with("the data cannot separate a and b")
+                || e.ends_with("the data cannot separate b and a"),
+            "{e}"
+        );
+    }
 }

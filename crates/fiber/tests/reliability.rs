@@ -203,6 +203,13 @@ mod fits {
         // The rank test must be what refuses it (not the range check
         // that a drifting fit would trip later).
         assert!(err.contains("rank-deficient"), "{err}");
+        // And it names the pair the record cannot tell apart (equal
+        // weights in the null direction, so either order).
+        assert!(
+            err.ends_with("the record cannot separate C and a")
+                || err.ends_with("the record cannot separate a and C"),
+            "{err}"
+        );
     }
 
     #[test]
