@@ -392,10 +392,19 @@ impl ActuatorModel {
     /// Push of the preloading springs at stroke `x`, N.
     #[inline]
     pub fn spring_force_n(&self, stroke_mm: f64) -> f64 {
+        self.spring_force_at_geometry(&self.geometry, stroke_mm)
+    }
+
+    /// [`ActuatorModel::spring_force_n`] of this actuator with `geometry` in
+    /// place of its own: the push of its springs at that geometry's disk gap
+    /// at stroke `x`, N (0 without springs). The one spring rule of every
+    /// force.
+    #[inline]
+    pub fn spring_force_at_geometry(&self, geometry: &Geometry, stroke_mm: f64) -> f64 {
         if self.springs.rate_n_per_mm == 0.0 {
             0.0
         } else {
-            self.springs.push_n(self.geometry.spacing_mm(stroke_mm))
+            self.springs.push_n(geometry.spacing_mm(stroke_mm))
         }
     }
 
@@ -459,11 +468,7 @@ impl ActuatorModel {
     ) -> ForceParts {
         let eps = geometry.strain_in(self.strain_model, stroke_mm);
         let (sigma, _) = self.stress_rm(eps, phase);
-        let spring = if self.springs.rate_n_per_mm == 0.0 {
-            0.0
-        } else {
-            self.springs.push_n(geometry.spacing_mm(stroke_mm))
-        };
+        let spring = self.spring_force_at_geometry(geometry, stroke_mm);
         ForceParts {
             factor: geometry.factor_in(self.strain_model, stroke_mm),
             stress_mpa: sigma,
@@ -488,11 +493,7 @@ impl ActuatorModel {
         let (sigma, rm) = self.stress_rm(eps, phase);
         let factor = geometry.factor_in(self.strain_model, stroke_mm);
         let fiber_force = factor * sigma * self.fiber.area_mm2;
-        let spring = if self.springs.rate_n_per_mm == 0.0 {
-            0.0
-        } else {
-            self.springs.push_n(geometry.spacing_mm(stroke_mm))
-        };
+        let spring = self.spring_force_at_geometry(geometry, stroke_mm);
         OperatingPoint {
             stroke_mm,
             fiber_strain: eps,

@@ -4,7 +4,9 @@
 
 use approx::assert_relative_eq;
 use proptest::prelude::*;
-use smact_actuator::{ActuatorModel, ActuatorSpec, Drive, PRESET_NAMES, Phase, StrainModel};
+use smact_actuator::{
+    ActuatorModel, ActuatorSpec, Drive, Geometry, PRESET_NAMES, Phase, StrainModel,
+};
 use smact_fiber::Branch;
 
 fn model(name: &str) -> ActuatorModel {
@@ -219,6 +221,48 @@ fn preloading_springs_subtract_their_push_by_hand() {
     let x0 = m.stroke_at_force(0.0, &a).unwrap();
     let p = m.point(x0, &a);
     assert!(x0 > 0.0 && (p.fiber_force_n - p.spring_force_n).abs() < 1e-9);
+}
+
+#[test]
+fn every_force_of_a_trial_geometry_pushes_with_its_own_gap() {
+    // The springs of the test above (0.5 N/mm, free gap 3 mm) on a trial
+    // geometry 17.5 mm long: its gap at stroke 0 is 17.5/7 = 2.5 mm, push
+    // 0.5*(3 - 2.5) = 0.25 N, where the model's own 14 mm gives 0.5*(3 - 2)
+    // = 0.5 N. Every force of a geometry (spring push alone, force parts,
+    // operating point) reads the trial gap, not the model's.
+    let base = ActuatorSpec {
+        spring_rate_n_per_mm: 0.5,
+        spring_free_gap_mm: 3.0,
+        ..ActuatorSpec::preset("thesis-prototype").unwrap()
+    };
+    let m = ActuatorModel::new(&base).unwrap();
+    let g = Geometry::new(&ActuatorSpec {
+        length_mm: 17.5,
+        ..base.clone()
+    })
+    .unwrap();
+    let a = Phase::Fraction(0.0);
+    // 1e-12: one subtraction and one product off the hand value.
+    assert_relative_eq!(m.spring_force_n(0.0), 0.5, max_relative = 1e-12);
+    assert_relative_eq!(
+        m.spring_force_at_geometry(&g, 0.0),
+        0.25,
+        max_relative = 1e-12
+    );
+    assert_relative_eq!(
+        m.force_parts_at_geometry(&g, 0.0, &a).spring_force_n,
+        0.25,
+        max_relative = 1e-12
+    );
+    let p = m.point_at_geometry(&g, 0.0, &a);
+    assert_relative_eq!(p.spring_force_n, 0.25, max_relative = 1e-12);
+    // Fibers slack at stroke 0: the net force is the push alone.
+    assert_relative_eq!(p.force_n, -0.25, max_relative = 1e-12);
+    // At stroke 3.5 mm the trial gap is 21/7 = 3 mm: no push.
+    assert_eq!(m.spring_force_at_geometry(&g, 3.5), 0.0);
+    // Without springs no push at any gap, even a closed one.
+    let bare = ActuatorModel::new(&ActuatorSpec::preset("thesis-prototype").unwrap()).unwrap();
+    assert_eq!(bare.spring_force_at_geometry(&g, 0.0), 0.0);
 }
 
 #[test]
