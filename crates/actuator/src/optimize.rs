@@ -49,7 +49,7 @@ use crate::error::ActuatorError;
 use crate::geometry::{Geometry, StrainModel};
 use crate::model::ActuatorModel;
 use crate::root::golden_max;
-use crate::spec::ActuatorSpec;
+use crate::spec::{ActuatorSpec, SPEC_RANGES};
 
 /// The space the actuator must fit in, mm.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -334,16 +334,12 @@ pub struct Optimizer {
 /// would run for hours, so it is refused before any work.
 pub const MAX_GRID_SIZE: u64 = 10_000_000_000;
 
-fn invalid(field: &str, v: f64, allowed: impl Into<String>) -> ActuatorError {
-    ActuatorError::invalid(field, v, allowed)
-}
-
 impl Optimizer {
     /// Validates every input (naming the field) and precomputes the grid.
     pub fn new(p: &OptimizeProblem) -> Result<Self, ActuatorError> {
         p.base.validate()?;
         if p.base.spring_rate_n_per_mm != 0.0 {
-            return Err(invalid(
+            return Err(ActuatorError::invalid(
                 "spring_rate_n_per_mm",
                 p.base.spring_rate_n_per_mm,
                 "the optimiser searches actuators without preloading springs: set it to 0",
@@ -351,21 +347,21 @@ impl Optimizer {
         }
         let env = p.envelope;
         if !(env.diameter_mm.is_finite() && env.diameter_mm > 0.0) {
-            return Err(invalid(
+            return Err(ActuatorError::invalid(
                 "envelope_diameter_mm",
                 env.diameter_mm,
                 "must be a positive diameter",
             ));
         }
         if !(env.length_mm.is_finite() && env.length_mm > 0.0) {
-            return Err(invalid(
+            return Err(ActuatorError::invalid(
                 "envelope_length_mm",
                 env.length_mm,
                 "must be a positive length",
             ));
         }
         if !(p.stroke_mm.is_finite() && p.stroke_mm > 0.0) {
-            return Err(invalid(
+            return Err(ActuatorError::invalid(
                 "stroke_mm",
                 p.stroke_mm,
                 "must be a positive stroke",
@@ -373,7 +369,7 @@ impl Optimizer {
         }
         let l_max = env.length_mm - p.stroke_mm - p.base.disk_thickness_mm;
         if l_max <= 0.0 {
-            return Err(invalid(
+            return Err(ActuatorError::invalid(
                 "stroke_mm",
                 p.stroke_mm,
                 format!(
@@ -383,47 +379,44 @@ impl Optimizer {
             ));
         }
         if p.fiber_diameters_mm.is_empty() {
-            return Err(invalid(
+            return Err(ActuatorError::invalid(
                 "fiber_diameters_mm",
                 0.0,
                 "give at least one fiber diameter",
             ));
         }
         let g = p.grid;
-        let (nn_lo, nn_hi) = g.notches;
-        if nn_lo < 1 {
-            return Err(invalid("notches_min", nn_lo as f64, "must be at least 1"));
-        }
-        if nn_hi < nn_lo || nn_hi > 10_000 {
-            return Err(invalid(
-                "notches_max",
-                nn_hi as f64,
-                format!("must be between notches_min ({nn_lo}) and 10000"),
-            ));
-        }
-        let (ns_lo, ns_hi) = g.disks;
-        if ns_lo < 2 {
-            return Err(invalid("disks_min", ns_lo as f64, "must be at least 2"));
-        }
-        if ns_hi < ns_lo || ns_hi > 10_000 {
-            return Err(invalid(
-                "disks_max",
-                ns_hi as f64,
-                format!("must be between disks_min ({ns_lo}) and 10000"),
-            ));
+        // The counts of every design searched: the actuator's own ranges
+        // (SPEC_RANGES), the largest at least the smallest.
+        for (key, (lo, hi)) in [("notches", g.notches), ("disks", g.disks)] {
+            let range = smact_fiber::range::lookup(SPEC_RANGES, key);
+            let (min, max) = (format!("{key}_min"), format!("{key}_max"));
+            range.check(&min, lo as f64, ActuatorError::invalid)?;
+            if hi < lo {
+                return Err(ActuatorError::invalid(
+                    &max,
+                    hi as f64,
+                    format!("must be at least {min} ({lo})"),
+                ));
+            }
+            range.check(&max, hi as f64, ActuatorError::invalid)?;
         }
         for (field, n) in [
             ("diameter_points", g.diameter_points),
             ("length_points", g.length_points),
         ] {
             if !(1..=1_000_000).contains(&n) {
-                return Err(invalid(field, n as f64, "must be between 1 and 1000000"));
+                return Err(ActuatorError::invalid(
+                    field,
+                    n as f64,
+                    "must be between 1 and 1000000",
+                ));
             }
         }
         if let OffsetAngleGrid::Free { points } = g.offset_angle
             && !(1..=1_000_000).contains(&points)
         {
-            return Err(invalid(
+            return Err(ActuatorError::invalid(
                 "offset_angle_points",
                 points as f64,
                 "must be between 1 and 1000000",
@@ -431,16 +424,18 @@ impl Optimizer {
         }
         let max_strain = p.limits.max_fiber_strain.unwrap_or(p.base.max_fiber_strain);
         if !(max_strain.is_finite() && max_strain > 0.0 && max_strain <= 1.0) {
-            return Err(invalid(
+            return Err(ActuatorError::invalid(
                 "max_fiber_strain",
                 max_strain,
                 "must be between 0 (exclusive) and 1",
             ));
         }
         let pos = |field: &str, v: Option<f64>| match v {
-            Some(v) if !(v.is_finite() && v > 0.0) => {
-                Err(invalid(field, v, "must be a positive number"))
-            }
+            Some(v) if !(v.is_finite() && v > 0.0) => Err(ActuatorError::invalid(
+                field,
+                v,
+                "must be a positive number",
+            )),
             _ => Ok(()),
         };
         pos("max_stress_mpa", p.limits.max_stress_mpa)?;
@@ -448,7 +443,7 @@ impl Optimizer {
         let mut cases = Vec::with_capacity(p.fiber_diameters_mm.len());
         for (k, &fd) in p.fiber_diameters_mm.iter().enumerate() {
             if !(fd.is_finite() && fd > 0.0 && 2.0 * fd < env.diameter_mm) {
-                return Err(invalid(
+                return Err(ActuatorError::invalid(
                     "fiber_diameters_mm",
                     fd,
                     format!(
@@ -459,7 +454,7 @@ impl Optimizer {
                 ));
             }
             if p.fiber_diameters_mm[..k].contains(&fd) {
-                return Err(invalid(
+                return Err(ActuatorError::invalid(
                     "fiber_diameters_mm",
                     fd,
                     "is listed twice: give each diameter once",
@@ -503,7 +498,7 @@ impl Optimizer {
                     .collect(),
                 points as u64,
             ),
-            OffsetAngleGrid::NotchMultiples => (Vec::new(), (nn_hi / 2).max(1) as u64),
+            OffsetAngleGrid::NotchMultiples => (Vec::new(), (g.notches.1 / 2).max(1) as u64),
         };
         let o = Optimizer {
             problem: p.clone(),
@@ -518,14 +513,14 @@ impl Optimizer {
         };
         let size = o.grid_size();
         if size > MAX_GRID_SIZE {
-            return Err(invalid(
+            return Err(ActuatorError::invalid(
                 "grid",
                 size as f64,
                 format!("has more than {MAX_GRID_SIZE} points: use coarser grids"),
             ));
         }
         if size == 0 {
-            return Err(invalid(
+            return Err(ActuatorError::invalid(
                 "grid",
                 0.0,
                 "has no geometry: with offset angles at multiples of 360/Nn, \
@@ -746,14 +741,14 @@ impl Optimizer {
         if let Goal::MinMass { force_n } = goal
             && !(force_n.is_finite() && force_n > 0.0)
         {
-            return Err(invalid(
+            return Err(ActuatorError::invalid(
                 "force_n",
                 force_n,
                 "must be a positive pulling force",
             ));
         }
         if !(1..=100_000).contains(&opts.top) {
-            return Err(invalid(
+            return Err(ActuatorError::invalid(
                 "top",
                 opts.top as f64,
                 "must be between 1 and 100000",
@@ -783,7 +778,7 @@ impl Optimizer {
             }
         }
         let units = all.get(units.clone()).ok_or_else(|| {
-            invalid(
+            ActuatorError::invalid(
                 "units",
                 units.end as f64,
                 "must be within the search's work units",

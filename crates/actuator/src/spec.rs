@@ -259,14 +259,6 @@ impl ActuatorSpec {
 
     /// Checks every field, naming the first one out of range.
     pub fn validate(&self) -> Result<(), ActuatorError> {
-        let range = |field: &str, v: f64| {
-            let r = smact_fiber::range::lookup(SPEC_RANGES, field);
-            if r.contains(v) {
-                Ok(())
-            } else {
-                Err(ActuatorError::invalid(field, v, r.allowed()))
-            }
-        };
         for (field, v) in [
             ("disk_diameter_mm", self.disk_diameter_mm),
             ("length_mm", self.length_mm),
@@ -279,7 +271,7 @@ impl ActuatorSpec {
             ("spring_free_gap_mm", self.spring_free_gap_mm),
             ("disk_thickness_mm", self.disk_thickness_mm),
         ] {
-            range(field, v)?;
+            check_spec_range(field, v)?;
         }
         if !(self.offset_angle_deg.is_finite()
             && self.offset_angle_deg > 0.0
@@ -333,6 +325,12 @@ impl ActuatorSpec {
     pub fn gap_mm(&self) -> f64 {
         self.length_mm / (self.disks.max(2) - 1) as f64
     }
+}
+
+/// Checks `field` against its entry in [`SPEC_RANGES`] ([`Range::check`]:
+/// the error names the field, the value and the range).
+pub(crate) fn check_spec_range(field: &str, v: f64) -> Result<f64, ActuatorError> {
+    smact_fiber::range::lookup(SPEC_RANGES, field).check(field, v, ActuatorError::invalid)
 }
 
 /// The documented range of every numeric actuator field (docs/RELIABILITY.md):

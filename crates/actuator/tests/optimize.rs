@@ -429,6 +429,46 @@ fn notch_multiple_angles_are_multiples_of_360_over_nn() {
 }
 
 #[test]
+fn the_grid_counts_are_the_actuators_own_ranges() {
+    // Notches 1 to 1000 and disks 2 to 10000 per design (SPEC_RANGES, the
+    // ranges of an actuator file), each end of the grid alike; the largest
+    // at least the smallest.
+    let base = problem(Drive::AUSTENITE, small_grid());
+    let refused = |notches: (u32, u32), disks: (u32, u32)| {
+        let mut p = base.clone();
+        p.grid.notches = notches;
+        p.grid.disks = disks;
+        Optimizer::new(&p).unwrap_err().to_string()
+    };
+    let n = "must be between 1 and 1000 (needs at least 1 notch per disk)";
+    let d = "must be between 2 and 10000 (an actuator needs at least 2 disks)";
+    assert_eq!(
+        refused((0, 3), (2, 3)),
+        format!("notches_min = 0 is invalid: {n}")
+    );
+    assert_eq!(
+        refused((1, 1001), (2, 3)),
+        format!("notches_max = 1001 is invalid: {n}")
+    );
+    assert_eq!(
+        refused((4, 3), (2, 3)),
+        "notches_max = 3 is invalid: must be at least notches_min (4)"
+    );
+    assert_eq!(
+        refused((1, 3), (1, 3)),
+        format!("disks_min = 1 is invalid: {d}")
+    );
+    assert_eq!(
+        refused((1, 3), (2, 10001)),
+        format!("disks_max = 10001 is invalid: {d}")
+    );
+    assert_eq!(
+        refused((1, 3), (5, 4)),
+        "disks_max = 4 is invalid: must be at least disks_min (5)"
+    );
+}
+
+#[test]
 fn bad_inputs_name_the_field() {
     let base = problem(Drive::AUSTENITE, small_grid());
     type Edit = Box<dyn Fn(&mut OptimizeProblem)>;

@@ -64,13 +64,11 @@ pub fn validate_record(record: &[ThermalSample]) -> Result<(), FiberError> {
                 ));
             }
         }
-        if !crate::range::MEASURED_TEMPERATURE_C.contains(s.temperature_c) {
-            return Err(FiberError::invalid(
-                &format!("row {row} temperature_c"),
-                s.temperature_c,
-                crate::range::MEASURED_TEMPERATURE_C.allowed(),
-            ));
-        }
+        crate::range::MEASURED_TEMPERATURE_C.check(
+            &format!("row {row} temperature_c"),
+            s.temperature_c,
+            FiberError::invalid,
+        )?;
         if s.current_a < 0.0 {
             return Err(FiberError::invalid(
                 &format!("row {row} current_a"),

@@ -899,10 +899,7 @@ const MODULUS_MPA: Range = Range::new(1.0, 1e6, "MPa", "NiTi: 20000-90000");
 
 /// Checks `field` against its entry in [`MATERIAL_RANGES`].
 fn check_range(field: &str, v: f64) -> Result<(), FiberError> {
-    let r = crate::range::lookup(MATERIAL_RANGES, field);
-    if r.contains(v) {
-        Ok(())
-    } else {
-        Err(FiberError::invalid(field, v, r.allowed()))
-    }
+    crate::range::lookup(MATERIAL_RANGES, field)
+        .check(field, v, FiberError::invalid)
+        .map(drop)
 }
