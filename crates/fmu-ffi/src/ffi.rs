@@ -344,6 +344,55 @@ pub fn set_values(comp: &mut Component, vrs: &[u32], values: &[f64]) -> Result<(
     Ok(())
 }
 
+/// The refusal of a getter or setter of a variable type this FMU has none
+/// of, FMI 2.0 and 3.0 alike: nothing for no value reference, else an error
+/// naming the first one, the type `ty` asked for and the one there is,
+/// `every` = (its name, the first value reference): FMI 2.0's `("Real", 1)`
+/// (no time variable), FMI 3.0's `("Float64", 0)`.
+pub fn no_such_type(
+    comp: &Component,
+    ty: &str,
+    every: (&str, u32),
+    vrs: &[u32],
+) -> Result<(), String> {
+    let (real, first) = every;
+    match vrs.first() {
+        None => Ok(()),
+        Some(vr) => Err(format!(
+            "value reference {vr} is not a variable of type {ty}: every variable of this FMU \
+             is of type {real} (value references {first} to {})",
+            comp.inner.model().variables.len() - 1
+        )),
+    }
+}
+
+/// Exports `$name(instance, value_references, n_value_references, $args)`:
+/// a getter or setter of the variable type `$ty` this FMU has none of, for
+/// FMI 2.0 and 3.0 alike ([`no_such_type`], with `$every` as there): the
+/// error for any value reference, OK for none.
+macro_rules! no_variable {
+    ($name:ident ( $($arg:ident : $t:ty),* ), $ty:literal, $every:expr) => {
+        #[doc = concat!("`", stringify!($name), "`: this FMU has no ", $ty, " variable.")]
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name(
+            instance: *mut ::std::ffi::c_void,
+            value_references: *const u32,
+            n_value_references: usize,
+            $($arg: $t),*
+        ) -> ::std::ffi::c_int {
+            $(let _ = $arg;)*
+            // SAFETY: FMI's contract on the instance and the arrays (module docs).
+            unsafe {
+                $crate::ffi::with_component(instance, stringify!($name), |c| {
+                    let vrs = $crate::ffi::slice(value_references, n_value_references)?;
+                    $crate::ffi::no_such_type(c, $ty, $every, vrs)
+                })
+            }
+        }
+    };
+}
+pub(crate) use no_variable;
+
 /// Saves the state into `*fmu_state` (a new one if null), as `function`.
 ///
 /// # Safety

@@ -18,7 +18,7 @@
 use std::ffi::{c_char, c_int, c_uint, c_void};
 
 use crate::ffi::{
-    self, Component, Log2, Logger, free_state, get_state, set_state, slice, slice_mut, str_arg,
+    self, Log2, Logger, free_state, get_state, no_variable, set_state, slice, slice_mut, str_arg,
     with_component,
 };
 
@@ -221,42 +221,16 @@ pub unsafe extern "C" fn fmi2SetReal(
     }
 }
 
-fn no_such_type(comp: &Component, ty: &str, vrs: &[u32]) -> Result<(), String> {
-    match vrs.first() {
-        None => Ok(()),
-        Some(vr) => Err(format!(
-            "value reference {vr} is not an {ty} variable: every variable of this FMU is Real (1 to {})",
-            comp.inner.model().variables.len() - 1
-        )),
-    }
-}
+/// Every variable of this FMU, as FMI 2.0 numbers them: Real, from value
+/// reference 1 (0 is FMI 3.0's time, which FMI 2.0 does not list).
+const EVERY: (&str, u32) = ("Real", 1);
 
-macro_rules! other_type {
-    ($name:ident, $t:ty, $ty:literal) => {
-        #[doc = concat!("`", stringify!($name), "`: this FMU has no ", $ty, " variable.")]
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $name(
-            c: *mut c_void,
-            vr: *const c_uint,
-            nvr: usize,
-            _value: $t,
-        ) -> c_int {
-            // SAFETY: FMI's contract on the instance and the arrays (module docs).
-            unsafe {
-                with_component(c, stringify!($name), |comp| {
-                    no_such_type(comp, $ty, slice(vr, nvr)?)
-                })
-            }
-        }
-    };
-}
-
-other_type!(fmi2GetInteger, *mut c_int, "Integer");
-other_type!(fmi2GetBoolean, *mut c_int, "Boolean");
-other_type!(fmi2GetString, *mut *const c_char, "String");
-other_type!(fmi2SetInteger, *const c_int, "Integer");
-other_type!(fmi2SetBoolean, *const c_int, "Boolean");
-other_type!(fmi2SetString, *const *const c_char, "String");
+no_variable!(fmi2GetInteger(_value: *mut c_int), "Integer", EVERY);
+no_variable!(fmi2GetBoolean(_value: *mut c_int), "Boolean", EVERY);
+no_variable!(fmi2GetString(_value: *mut *const c_char), "String", EVERY);
+no_variable!(fmi2SetInteger(_value: *const c_int), "Integer", EVERY);
+no_variable!(fmi2SetBoolean(_value: *const c_int), "Boolean", EVERY);
+no_variable!(fmi2SetString(_value: *const *const c_char), "String", EVERY);
 
 /// `fmi2GetFMUstate`.
 #[unsafe(no_mangle)]

@@ -19,7 +19,7 @@
 use std::ffi::{c_char, c_int, c_void};
 
 use crate::ffi::{
-    self, Component, ERROR, Log3, Logger, free_state, get_state, set_state, slice, slice_mut,
+    self, ERROR, Log3, Logger, free_state, get_state, no_variable, set_state, slice, slice_mut,
     str_arg, with_component,
 };
 
@@ -234,45 +234,15 @@ pub unsafe extern "C" fn fmi3SetFloat64(
     }
 }
 
-fn no_such_type(c: &Component, ty: &str, vrs: &[u32]) -> Result<(), String> {
-    match vrs.first() {
-        None => Ok(()),
-        Some(vr) => Err(format!(
-            "value reference {vr} is not a {ty} variable: every variable of this FMU is Float64 \
-             (0 to {})",
-            c.inner.model().variables.len() - 1
-        )),
-    }
-}
-
-/// An exported getter or setter of a variable type this FMU has none of:
-/// fmi3Error for any value reference (fmi3OK for none).
-macro_rules! no_variable {
-    ($name:ident ( $($arg:ident : $t:ty),* ), $ty:literal) => {
-        #[doc = concat!("`", stringify!($name), "`: this FMU has no ", $ty, " variable.")]
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $name(
-            instance: *mut c_void,
-            value_references: *const u32,
-            n_value_references: usize,
-            $($arg: $t),*
-        ) -> c_int {
-            $(let _ = $arg;)*
-            // SAFETY: FMI's contract on the instance and the arrays (module docs).
-            unsafe {
-                with_component(instance, stringify!($name), |c| {
-                    no_such_type(c, $ty, slice(value_references, n_value_references)?)
-                })
-            }
-        }
-    };
-}
+/// Every variable of this FMU, as FMI 3.0 numbers them: Float64, from
+/// value reference 0 (the time).
+const EVERY: (&str, u32) = ("Float64", 0);
 
 /// The getter and setter of a scalar variable type this FMU has none of.
 macro_rules! other_type {
     ($get:ident, $set:ident, $t:ty, $ty:literal) => {
-        no_variable!($get(_values: *mut $t, _n_values: usize), $ty);
-        no_variable!($set(_values: *const $t, _n_values: usize), $ty);
+        no_variable!($get(_values: *mut $t, _n_values: usize), $ty, EVERY);
+        no_variable!($set(_values: *const $t, _n_values: usize), $ty, EVERY);
     };
 }
 
@@ -287,10 +257,10 @@ other_type!(fmi3GetInt64, fmi3SetInt64, i64, "Int64");
 other_type!(fmi3GetUInt64, fmi3SetUInt64, u64, "UInt64");
 other_type!(fmi3GetBoolean, fmi3SetBoolean, bool, "Boolean");
 other_type!(fmi3GetString, fmi3SetString, *const c_char, "String");
-no_variable!(fmi3GetBinary(_value_sizes: *mut usize, _values: *mut *const u8, _n_values: usize), "Binary");
-no_variable!(fmi3SetBinary(_value_sizes: *const usize, _values: *const *const u8, _n_values: usize), "Binary");
-no_variable!(fmi3GetClock(_values: *mut bool), "Clock");
-no_variable!(fmi3SetClock(_values: *const bool), "Clock");
+no_variable!(fmi3GetBinary(_value_sizes: *mut usize, _values: *mut *const u8, _n_values: usize), "Binary", EVERY);
+no_variable!(fmi3SetBinary(_value_sizes: *const usize, _values: *const *const u8, _n_values: usize), "Binary", EVERY);
+no_variable!(fmi3GetClock(_values: *mut bool), "Clock", EVERY);
+no_variable!(fmi3SetClock(_values: *const bool), "Clock", EVERY);
 
 /// `fmi3GetFMUState`: saves the state into a new or the given FMU state.
 #[unsafe(no_mangle)]

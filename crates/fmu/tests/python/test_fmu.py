@@ -388,6 +388,32 @@ def test_reset_rerun_is_identical_and_a_saved_state_restores(fmus, version):
 
 
 @pytest.mark.parametrize("version", ["3", "2"])
+def test_a_variable_type_the_fmu_has_none_of_is_refused_naming_it(fmus, version):
+    s = Slave(fmus[("single", version)])
+    s.init()
+    vr = s.vr["supply_current_a"]
+    # Every variable is a float: FMI 3.0 numbers them from 0 (the time),
+    # FMI 2.0 from 1 (no time variable); the last is one below the count.
+    first = 0 if s.v3 else 1
+    last = max(s.vr.values())
+    real = "Float64" if s.v3 else "Real"
+    calls = [(s.fmu.getBoolean, "Boolean"), (s.fmu.getString, "String")]
+    calls.append((s.fmu.getInt32, "Int32") if s.v3 else (s.fmu.getInteger, "Integer"))
+    for get, ty in calls:
+        with pytest.raises(FMICallException) as e:
+            get([vr])
+        assert e.value.status == 3, "fmiError"
+        status, msg = s.messages[-1]
+        assert status == 3 and msg.endswith(
+            f"value reference {vr} is not a variable of type {ty}: every variable of this FMU "
+            f"is of type {real} (value references {first} to {last})"
+        ), msg
+    # No value reference asked for: nothing to refuse.
+    s.fmu.getBoolean([])
+    s.free()
+
+
+@pytest.mark.parametrize("version", ["3", "2"])
 def test_bad_values_are_fmi_errors_with_a_logged_message(fmus, version):
     s = Slave(fmus[("single", version)])
     # A bad parameter: refused when the model is built (exit initialisation).
