@@ -26,23 +26,23 @@ use serde::{Deserialize, Deserializer};
 /// assert!(err.starts_with("at `time.step_s` (line 2, column 10)"), "{err}");
 /// ```
 pub fn from_str<T: DeserializeOwned>(text: &str) -> Result<T, String> {
+    let de = toml::Deserializer::new(text);
+    let e = match serde_path_to_error::deserialize::<_, T>(de) {
+        Ok(v) => return Ok(v),
+        Err(e) => e,
+    };
+    // Only on the error path: the table, to refine the key path.
     let table: toml::Table = match text.parse() {
         Ok(t) => t,
         // Not TOML at all: the parser's message has the line and column.
         Err(e) => return Err(one_line(&e.to_string())),
     };
-    let de = toml::Deserializer::new(text);
-    match serde_path_to_error::deserialize::<_, T>(de) {
-        Ok(v) => Ok(v),
-        Err(e) => {
-            let prefix = e.path().to_string();
-            let inner = e.into_inner();
-            let msg = inner.message().to_string();
-            let (path, msg) = nested(refine(&table, &prefix, &msg), msg);
-            let at = locate(text, &path, inner.span().map(|s| s.start));
-            Err(format!("at `{path}`{at}: {msg}"))
-        }
-    }
+    let prefix = e.path().to_string();
+    let inner = e.into_inner();
+    let msg = inner.message().to_string();
+    let (path, msg) = nested(refine(&table, &prefix, &msg), msg);
+    let at = locate(text, &path, inner.span().map(|s| s.start));
+    Err(format!("at `{path}`{at}: {msg}"))
 }
 
 /// Deserialises `T` from a TOML table (a document after `--set` overrides,
@@ -275,5 +275,48 @@ fn locate(text: &str, path: &str, span_start: Option<usize>) -> String {
             format!(" (line {l}, column {c})")
         }
         None => String::new(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[derive(serde::Deserialize, Debug, PartialEq)]
+    struct Time {
+        step_s: f64,
+    }
+    #[derive(serde::Deserialize, Debug, PartialEq)]
+    struct Doc {
+        time: Time,
+    }
+
+    #[test]
+    fn a_valid_text_reads_and_a_text_that_is_not_toml_gives_the_parsers_position() {
+        assert_eq!(
+            from_str::<Doc>("[time]\nstep_s = 0.5\n"),
+            Ok(Doc {
+                time: Time { step_s: 0.5 }
+            })
+        );
+        // Not TOML: the second `=` of line 2 is its 10th character. The
+        // message is the parser's, on one line, without a key path.
+        let e = from_str::<Doc>("[time]\nstep_s = = 1\n").unwrap_err();
+        assert!(e.contains("line 2, column 10"), "{e}");
+        assert!(!e.contains('\n') && !e.starts_with("at `"), "{e}");
+    }
+
+    #[test]
+    fn a_type_error_inside_a_valid_text_names_the_key_path() {
+        // A missing field and a wrong type: the key path (refined from the
+        // table read on the error path) and, for the value, its position.
+        let e = from_str::<Doc>("[time]\nstep_s = \"six\"\n").unwrap_err();
+        assert!(
+            e.starts_with("at `time.step_s` (line 2, column 10): "),
+            "{e}"
+        );
+        assert!(e.contains("string \"six\""), "{e}");
+        let e = from_str::<Doc>("[time]\n").unwrap_err();
+        assert!(e.starts_with("at `time`") && e.contains("step_s"), "{e}");
     }
 }
