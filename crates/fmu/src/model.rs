@@ -172,6 +172,13 @@ pub struct FmuModel {
     /// The instantiation token (FMI 3.0) and GUID (FMI 2.0): a hash of the
     /// scenario text and of this crate's version.
     pub token: String,
+    /// The scenario text parsed once, edited by [`FmuModel::build`].
+    doc: ScenarioDoc,
+    /// Its load.
+    load: LoadConfig,
+    /// The simulator of the scenario as it is, built once (what
+    /// [`FmuModel::build`] gives while no parameter differs from its start).
+    sim: Simulator,
 }
 
 /// The FMU's scenario from a user's scenario text: the same document with
@@ -253,9 +260,10 @@ fn parse(text: &str) -> Result<(ScenarioDoc, Scenario), String> {
 
 impl FmuModel {
     /// The model of a scenario text (as [`fmu_scenario_text`] writes it).
-    /// Builds the simulator once to check that the scenario runs.
+    /// Parses the text and builds the simulator once, to check that the
+    /// scenario runs, and keeps both for [`FmuModel::build`].
     pub fn from_scenario_text(text: &str) -> Result<FmuModel, String> {
-        let (_, scenario) = parse(text)?;
+        let (doc, scenario) = parse(text)?;
         let sim = Simulator::new(&scenario).map_err(|e| format!("scenario: {e}"))?;
         let pair = matches!(scenario.load, LoadConfig::Antagonist { .. });
         let ambient_c = sim.actuators()[0].model.fiber.thermal.ambient_c;
@@ -425,6 +433,9 @@ impl FmuModel {
             duration_s: sim.duration_s(),
             variables: v,
             token: token_of(text),
+            doc,
+            load: scenario.load,
+            sim,
         })
     }
 
@@ -491,12 +502,25 @@ impl FmuModel {
     /// force at t = 0 (single actuator), is built into the load's constant
     /// force so that the initial equilibrium holds it; the caller then steps
     /// with the external force minus it. Errors name the parameters set and
-    /// the scenario field the simulator refused.
+    /// the scenario field the simulator refused. With every parameter at its
+    /// start value and no initial external force, the simulator built when
+    /// the model was read (the same scenario, so the same simulator).
     pub fn build(&self, values: &[f64], external0_n: f64) -> Result<Simulator, String> {
-        let (mut doc, scenario) = parse(&self.scenario_text)?;
+        let at_start =
+            self.variables
+                .iter()
+                .zip(values)
+                .all(|(var, x)| match (var.role, var.start) {
+                    (Role::Parameter(_), Some(start)) => x.to_bits() == start.to_bits(),
+                    _ => true,
+                });
+        if at_start && external0_n == 0.0 {
+            return Ok(self.sim.clone());
+        }
+        let mut doc = self.doc.clone();
         if external0_n != 0.0 {
             let f0 = self.load_force_n(values);
-            let r = match scenario.load {
+            let r = match self.load {
                 LoadConfig::None => {
                     let mut t = toml::Table::new();
                     t.insert("kind".into(), toml::Value::String("constant-force".into()));
@@ -690,6 +714,31 @@ mod tests {
         );
         assert!(m.check_value(supply, f64::NAN).is_err());
         assert!(m.check_value(supply, 2.0).is_ok());
+    }
+
+    #[test]
+    fn the_simulator_read_with_the_model_serves_only_the_start_values() {
+        let m = model(SINGLE);
+        let start = m.start_values();
+        // At the start values: the scenario's own simulator, as one built
+        // anew from the scenario text (the same initial state, bit for bit).
+        let (_, sc) = parse(&m.scenario_text).unwrap();
+        let fresh = Simulator::new(&sc).unwrap().initial_state().unwrap();
+        let at_start = m.build(&start, 0.0).unwrap().initial_state().unwrap();
+        assert_eq!(at_start, fresh);
+        // A changed parameter is built into a new simulator: another load
+        // force stretches the actuator to another initial state.
+        let f = m.value_reference("load_force_n").unwrap() as usize;
+        let mut v = start.clone();
+        v[f] = start[f] + 1.0;
+        let moved = m.build(&v, 0.0).unwrap().initial_state().unwrap();
+        assert_ne!(moved, fresh);
+        // As does an initial external force with every parameter at start.
+        let pulled = m.build(&start, 1.0).unwrap().initial_state().unwrap();
+        assert_ne!(pulled, fresh);
+        // And the same load as an initial external force is the same state
+        // as the changed parameter (both give the load force start + 1 N).
+        assert_eq!(pulled, moved);
     }
 
     #[test]
