@@ -318,33 +318,22 @@ impl ActuatorModel {
         Ok(self.supply_current_a(i))
     }
 
-    /// Resolves a drive against this actuator, validating its numbers.
+    /// Resolves a drive against this actuator, validating its numbers: a
+    /// fraction and a temperature by the ranges of a user's drive
+    /// ([`crate::FRACTION_RANGE`], [`crate::TEMPERATURE_RANGE_C`]).
     pub fn phase(&self, drive: &Drive) -> Result<Phase, ActuatorError> {
         match *drive {
+            // The ranges of a user's drive (Drive::fraction, Drive::temperature).
             Drive::Fraction(rm) => {
-                if (0.0..=1.0).contains(&rm) {
-                    Ok(Phase::Fraction(rm))
-                } else {
-                    Err(ActuatorError::invalid(
-                        "rm",
-                        rm,
-                        "Martensite fraction must be between 0 and 1",
-                    ))
-                }
+                Drive::fraction("rm", rm)?;
+                Ok(Phase::Fraction(rm))
             }
             Drive::Temperature { celsius, branch } => {
-                if celsius.is_finite() && celsius > -273.15 {
-                    Ok(Phase::Heated {
-                        temperature_c: celsius,
-                        branch,
-                    })
-                } else {
-                    Err(ActuatorError::invalid(
-                        "temperature_c",
-                        celsius,
-                        "must be a finite temperature above -273.15 C",
-                    ))
-                }
+                Drive::temperature("temperature_c", celsius, branch)?;
+                Ok(Phase::Heated {
+                    temperature_c: celsius,
+                    branch,
+                })
             }
             Drive::SupplyCurrent(a) => {
                 if a.is_finite() && a >= 0.0 {
@@ -596,13 +585,7 @@ impl ActuatorModel {
                 "must be zero or a positive stroke",
             ));
         }
-        if !(0.0..=1.0).contains(&rm) {
-            return Err(ActuatorError::invalid(
-                "rm",
-                rm,
-                "Martensite fraction must be between 0 and 1",
-            ));
-        }
+        crate::FRACTION_RANGE.check("rm", rm, ActuatorError::invalid)?;
         let eps_res = self
             .fiber
             .mech

@@ -153,6 +153,32 @@ fn unreachable_and_invalid_inputs_are_errors_not_nan() {
     );
     assert!(m.phase(&Drive::SupplyCurrent(-1.0)).is_err());
     assert!(m.phase(&Drive::heated_to(f64::INFINITY)).is_err());
+    // A drive built without its constructor is held to the same ranges:
+    // Rm 0 to 1, temperatures -273.15 to 2000 degC, both ends included.
+    assert_eq!(
+        m.phase(&Drive::Fraction(1.5)).unwrap_err(),
+        Drive::fraction("rm", 1.5).unwrap_err()
+    );
+    for rm in [1.5, f64::NAN] {
+        assert_eq!(
+            m.spring_back(6.0, rm).unwrap_err().to_string(),
+            Drive::fraction("rm", rm).unwrap_err().to_string()
+        );
+    }
+    let e = m.phase(&Drive::heated_to(2000.5)).unwrap_err().to_string();
+    assert!(
+        e.starts_with("temperature_c = 2000.5 is invalid: must be between -273.15 and 2000 degC"),
+        "{e}"
+    );
+    for t in [-273.15, 2000.0] {
+        assert_eq!(
+            m.phase(&Drive::heated_to(t)),
+            Ok(Phase::Heated {
+                temperature_c: t,
+                branch: Branch::Heating
+            })
+        );
+    }
 }
 
 #[test]
