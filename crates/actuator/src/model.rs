@@ -318,33 +318,22 @@ impl ActuatorModel {
         Ok(self.supply_current_a(i))
     }
 
-    /// Resolves a drive against this actuator, validating its numbers.
+    /// Resolves a drive against this actuator, validating its numbers: a
+    /// fraction and a temperature by the ranges of a user's drive
+    /// ([`crate::FRACTION_RANGE`], [`crate::TEMPERATURE_RANGE_C`]).
     pub fn phase(&self, drive: &Drive) -> Result<Phase, ActuatorError> {
         match *drive {
+            // The ranges of a user's drive (Drive::fraction, Drive::temperature).
             Drive::Fraction(rm) => {
-                if (0.0..=1.0).contains(&rm) {
-                    Ok(Phase::Fraction(rm))
-                } else {
-                    Err(ActuatorError::invalid(
-                        "rm",
-                        rm,
-                        "Martensite fraction must be between 0 and 1",
-                    ))
-                }
+                Drive::fraction("rm", rm)?;
+                Ok(Phase::Fraction(rm))
             }
             Drive::Temperature { celsius, branch } => {
-                if celsius.is_finite() && celsius > -273.15 {
-                    Ok(Phase::Heated {
-                        temperature_c: celsius,
-                        branch,
-                    })
-                } else {
-                    Err(ActuatorError::invalid(
-                        "temperature_c",
-                        celsius,
-                        "must be a finite temperature above -273.15 C",
-                    ))
-                }
+                Drive::temperature("temperature_c", celsius, branch)?;
+                Ok(Phase::Heated {
+                    temperature_c: celsius,
+                    branch,
+                })
             }
             Drive::SupplyCurrent(a) => {
                 if a.is_finite() && a >= 0.0 {
@@ -392,10 +381,19 @@ impl ActuatorModel {
     /// Push of the preloading springs at stroke `x`, N.
     #[inline]
     pub fn spring_force_n(&self, stroke_mm: f64) -> f64 {
+        self.spring_force_at_geometry(&self.geometry, stroke_mm)
+    }
+
+    /// [`ActuatorModel::spring_force_n`] of this actuator with `geometry` in
+    /// place of its own: the push of its springs at that geometry's disk gap
+    /// at stroke `x`, N (0 without springs). The one spring rule of every
+    /// force.
+    #[inline]
+    pub fn spring_force_at_geometry(&self, geometry: &Geometry, stroke_mm: f64) -> f64 {
         if self.springs.rate_n_per_mm == 0.0 {
             0.0
         } else {
-            self.springs.push_n(self.geometry.spacing_mm(stroke_mm))
+            self.springs.push_n(geometry.spacing_mm(stroke_mm))
         }
     }
 
@@ -459,11 +457,7 @@ impl ActuatorModel {
     ) -> ForceParts {
         let eps = geometry.strain_in(self.strain_model, stroke_mm);
         let (sigma, _) = self.stress_rm(eps, phase);
-        let spring = if self.springs.rate_n_per_mm == 0.0 {
-            0.0
-        } else {
-            self.springs.push_n(geometry.spacing_mm(stroke_mm))
-        };
+        let spring = self.spring_force_at_geometry(geometry, stroke_mm);
         ForceParts {
             factor: geometry.factor_in(self.strain_model, stroke_mm),
             stress_mpa: sigma,
@@ -488,11 +482,7 @@ impl ActuatorModel {
         let (sigma, rm) = self.stress_rm(eps, phase);
         let factor = geometry.factor_in(self.strain_model, stroke_mm);
         let fiber_force = factor * sigma * self.fiber.area_mm2;
-        let spring = if self.springs.rate_n_per_mm == 0.0 {
-            0.0
-        } else {
-            self.springs.push_n(geometry.spacing_mm(stroke_mm))
-        };
+        let spring = self.spring_force_at_geometry(geometry, stroke_mm);
         OperatingPoint {
             stroke_mm,
             fiber_strain: eps,
@@ -595,13 +585,7 @@ impl ActuatorModel {
                 "must be zero or a positive stroke",
             ));
         }
-        if !(0.0..=1.0).contains(&rm) {
-            return Err(ActuatorError::invalid(
-                "rm",
-                rm,
-                "Martensite fraction must be between 0 and 1",
-            ));
-        }
+        crate::FRACTION_RANGE.check("rm", rm, ActuatorError::invalid)?;
         let eps_res = self
             .fiber
             .mech

@@ -4,7 +4,9 @@
 
 use approx::assert_relative_eq;
 use proptest::prelude::*;
-use smact_actuator::{ActuatorModel, ActuatorSpec, Drive, PRESET_NAMES, Phase, StrainModel};
+use smact_actuator::{
+    ActuatorModel, ActuatorSpec, Drive, Geometry, PRESET_NAMES, Phase, StrainModel,
+};
 use smact_fiber::Branch;
 
 fn model(name: &str) -> ActuatorModel {
@@ -151,6 +153,69 @@ fn unreachable_and_invalid_inputs_are_errors_not_nan() {
     );
     assert!(m.phase(&Drive::SupplyCurrent(-1.0)).is_err());
     assert!(m.phase(&Drive::heated_to(f64::INFINITY)).is_err());
+    // A drive built without its constructor is held to the same ranges:
+    // Rm 0 to 1, temperatures -273.15 to 2000 degC, both ends included.
+    assert_eq!(
+        m.phase(&Drive::Fraction(1.5)).unwrap_err(),
+        Drive::fraction("rm", 1.5).unwrap_err()
+    );
+    for rm in [1.5, f64::NAN] {
+        assert_eq!(
+            m.spring_back(6.0, rm).unwrap_err().to_string(),
+            Drive::fraction("rm", rm).unwrap_err().to_string()
+        );
+    }
+    let e = m.phase(&Drive::heated_to(2000.5)).unwrap_err().to_string();
+    assert!(
+        e.starts_with("temperature_c = 2000.5 is invalid: must be between -273.15 and 2000 degC"),
+        "{e}"
+    );
+    for t in [-273.15, 2000.0] {
+        assert_eq!(
+            m.phase(&Drive::heated_to(t)),
+            Ok(Phase::Heated {
+                temperature_c: t,
+                branch: Branch::Heating
+            })
+        );
+    }
+}
+
+#[test]
+fn a_user_drive_is_checked_against_the_documented_ranges() {
+    // Rm from 0 to 1 and temperatures from -273.15 to 2000 degC, both ends
+    // included; NaN and infinities are in no range. The error names the
+    // field as the caller gave it, the value and the range.
+    for rm in [0.0, 0.5, 1.0] {
+        assert_eq!(Drive::fraction("rm", rm), Ok(Drive::Fraction(rm)));
+    }
+    for (rm, shown) in [(1.5, "1.5"), (-0.01, "-0.01"), (f64::NAN, "NaN")] {
+        assert_eq!(
+            Drive::fraction("--rm", rm).unwrap_err().to_string(),
+            format!(
+                "--rm = {shown} is invalid: must be between 0 and 1 (0 = Austenite, 1 = Martensite)"
+            )
+        );
+    }
+    for t in [-273.15, 20.0, 2000.0] {
+        assert_eq!(
+            Drive::temperature("temperature_c", t, Branch::Cooling),
+            Ok(Drive::Temperature {
+                celsius: t,
+                branch: Branch::Cooling
+            })
+        );
+    }
+    for t in [-273.16, 2000.5, f64::INFINITY, f64::NAN] {
+        let e = Drive::temperature("temperature_c", t, Branch::Heating)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("temperature_c = ")
+                && e.contains(" is invalid: must be between -273.15 and 2000 degC"),
+            "{e}"
+        );
+    }
 }
 
 #[test]
@@ -182,6 +247,48 @@ fn preloading_springs_subtract_their_push_by_hand() {
     let x0 = m.stroke_at_force(0.0, &a).unwrap();
     let p = m.point(x0, &a);
     assert!(x0 > 0.0 && (p.fiber_force_n - p.spring_force_n).abs() < 1e-9);
+}
+
+#[test]
+fn every_force_of_a_trial_geometry_pushes_with_its_own_gap() {
+    // The springs of the test above (0.5 N/mm, free gap 3 mm) on a trial
+    // geometry 17.5 mm long: its gap at stroke 0 is 17.5/7 = 2.5 mm, push
+    // 0.5*(3 - 2.5) = 0.25 N, where the model's own 14 mm gives 0.5*(3 - 2)
+    // = 0.5 N. Every force of a geometry (spring push alone, force parts,
+    // operating point) reads the trial gap, not the model's.
+    let base = ActuatorSpec {
+        spring_rate_n_per_mm: 0.5,
+        spring_free_gap_mm: 3.0,
+        ..ActuatorSpec::preset("thesis-prototype").unwrap()
+    };
+    let m = ActuatorModel::new(&base).unwrap();
+    let g = Geometry::new(&ActuatorSpec {
+        length_mm: 17.5,
+        ..base.clone()
+    })
+    .unwrap();
+    let a = Phase::Fraction(0.0);
+    // 1e-12: one subtraction and one product off the hand value.
+    assert_relative_eq!(m.spring_force_n(0.0), 0.5, max_relative = 1e-12);
+    assert_relative_eq!(
+        m.spring_force_at_geometry(&g, 0.0),
+        0.25,
+        max_relative = 1e-12
+    );
+    assert_relative_eq!(
+        m.force_parts_at_geometry(&g, 0.0, &a).spring_force_n,
+        0.25,
+        max_relative = 1e-12
+    );
+    let p = m.point_at_geometry(&g, 0.0, &a);
+    assert_relative_eq!(p.spring_force_n, 0.25, max_relative = 1e-12);
+    // Fibers slack at stroke 0: the net force is the push alone.
+    assert_relative_eq!(p.force_n, -0.25, max_relative = 1e-12);
+    // At stroke 3.5 mm the trial gap is 21/7 = 3 mm: no push.
+    assert_eq!(m.spring_force_at_geometry(&g, 3.5), 0.0);
+    // Without springs no push at any gap, even a closed one.
+    let bare = ActuatorModel::new(&ActuatorSpec::preset("thesis-prototype").unwrap()).unwrap();
+    assert_eq!(bare.spring_force_at_geometry(&g, 0.0), 0.0);
 }
 
 #[test]
