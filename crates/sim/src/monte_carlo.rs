@@ -567,11 +567,12 @@ mod tests {
         assert!(e.contains("monte_carlo.vary"), "{e}");
     }
 
-    #[test]
-    fn draws_depend_only_on_the_seed_and_the_run_index() {
-        let m = MonteCarlo {
-            runs: 4000,
-            seed: 11,
+    /// Three fields, one of each distribution: a normal (two uniforms per
+    /// draw), a uniform (one) and a lognormal (two).
+    fn three_fields(runs: u64, seed: u64) -> MonteCarlo {
+        MonteCarlo {
+            runs,
+            seed,
             vary: vec![
                 ("a".into(), Distribution::Normal { mean: 2.0, sd: 0.5 }),
                 (
@@ -581,24 +582,155 @@ mod tests {
                         high: 35.0,
                     },
                 ),
+                (
+                    "c".into(),
+                    Distribution::LogNormal {
+                        median: 6.0,
+                        sigma_log: 0.05,
+                    },
+                ),
             ],
-        };
-        // The same index gives the same draws in any order.
+        }
+    }
+
+    #[test]
+    fn a_runs_draws_are_those_of_its_own_stream() {
+        // The reference, written out from the module docs rather than through
+        // `values`: run i draws from ChaCha8 seeded with the seed, on stream
+        // i, the fields in list order, a normal from two uniforms by
+        // Box-Muller, a uniform from one, a lognormal as exp of a normal.
+        let m = three_fields(4000, 11);
+        for i in [0u64, 1, 2, 7, 3999] {
+            let mut rng = ChaCha8Rng::seed_from_u64(11);
+            rng.set_stream(i);
+            let mut u = || rng.random::<f64>();
+            let (u1, u2, u3, u4, u5) = (u(), u(), u(), u(), u());
+            let z = |ua: f64, ub: f64| {
+                (-2.0 * (1.0 - ua).ln()).sqrt() * (2.0 * std::f64::consts::PI * ub).cos()
+            };
+            let expected = vec![
+                2.0 + 0.5 * z(u1, u2),
+                15.0 + 20.0 * u3,
+                6.0 * (0.05 * z(u4, u5)).exp(),
+            ];
+            assert_eq!(m.values(i), expected, "run {i}");
+        }
+    }
+
+    #[test]
+    fn draws_depend_only_on_the_seed_and_the_run_index() {
+        let m = three_fields(4000, 11);
         let forward: Vec<Vec<f64>> = (0..m.runs).map(|i| m.values(i)).collect();
-        assert_eq!(m.values(1234), forward[1234]);
-        assert_ne!(forward[0], forward[1]);
-        // The sample moments agree with the distributions within 4 standard
-        // errors: mean 2 (se 0.5/sqrt(4000) = 0.0079), uniform mean 25 (se
-        // 5.77/sqrt(4000) = 0.091), normal sd 0.5 (se about 0.5/sqrt(8000) = 0.0056).
+        // In reverse order, and interleaved with other runs' draws: the
+        // same values (nothing carries over from one run's draws to the next).
+        let mut reverse: Vec<Vec<f64>> = (0..m.runs).rev().map(|i| m.values(i)).collect();
+        reverse.reverse();
+        assert!(reverse == forward, "reverse order");
+        for i in [0u64, 1234, 3999] {
+            let _ = m.values(i + 1);
+            assert_eq!(
+                m.values(i),
+                forward[i as usize],
+                "run {i} after run {}",
+                i + 1
+            );
+        }
+        // In a set of another size: the first runs of 10 are those of 4000.
+        let small = three_fields(10, 11);
+        for i in 0..10 {
+            assert_eq!(small.values(i), forward[i as usize], "run {i} of 10");
+        }
+        // On 1 and 2 threads, as the app runs them (rayon, any order).
+        use rayon::prelude::*;
+        for threads in [1, 2] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let par: Vec<Vec<f64>> =
+                pool.install(|| (0..m.runs).into_par_iter().map(|i| m.values(i)).collect());
+            assert!(par == forward, "{threads} thread(s)");
+        }
+        // A field appended to the list leaves the earlier fields' draws as
+        // they were (each field takes a fixed number of uniforms, in order).
+        let mut more = three_fields(4000, 11);
+        more.vary
+            .push(("d".into(), Distribution::Normal { mean: 0.0, sd: 1.0 }));
+        for i in [0u64, 5, 3999] {
+            assert_eq!(more.values(i)[..3], forward[i as usize][..], "run {i}");
+        }
+        // Another seed, or another index, gives other draws: no two runs
+        // share a value of any field, and seed 12 shares none with seed 11.
+        for k in 0..3 {
+            let mut col: Vec<f64> = forward.iter().map(|v| v[k]).collect();
+            col.sort_by(f64::total_cmp);
+            assert!(
+                col.windows(2).all(|w| w[0] < w[1]),
+                "field {k}: two runs drew the same value"
+            );
+        }
+        let other = three_fields(4000, 12);
+        for i in 0..100u64 {
+            let (a, b) = (other.values(i), &forward[i as usize]);
+            assert!(
+                a.iter().zip(b).all(|(x, y)| x != y),
+                "run {i}: seed 12 {a:?}, seed 11 {b:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn draws_follow_their_distributions() {
+        // N = 4000 runs; each sample moment must lie within 4 standard errors
+        // of the distribution's (a correct generator falls outside with
+        // probability about 6e-5 per check, a wrong spread or centre by far
+        // more). Standard errors for N draws: of a mean, sd / sqrt(N); of a
+        // sample sd (n - 1), sd * sqrt((kurtosis - 1) / (4 N)), kurtosis 3
+        // for a normal (sd / sqrt(2 N)) and 9/5 for a uniform.
+        let m = three_fields(4000, 11);
+        let draws: Vec<Vec<f64>> = (0..m.runs).map(|i| m.values(i)).collect();
         let n = m.runs as f64;
-        let mean_a = forward.iter().map(|v| v[0]).sum::<f64>() / n;
-        let sd_a =
-            (forward.iter().map(|v| (v[0] - mean_a).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
-        let mean_b = forward.iter().map(|v| v[1]).sum::<f64>() / n;
-        assert!((mean_a - 2.0).abs() < 4.0 * 0.0079, "{mean_a}");
-        assert!((sd_a - 0.5).abs() < 4.0 * 0.0056, "{sd_a}");
-        assert!((mean_b - 25.0).abs() < 4.0 * 0.091, "{mean_b}");
-        assert!(forward.iter().all(|v| (15.0..=35.0).contains(&v[1])));
+        let moments = |f: &dyn Fn(&[f64]) -> f64| {
+            let x: Vec<f64> = draws.iter().map(|v| f(v)).collect();
+            let mean = x.iter().sum::<f64>() / n;
+            let sd = (x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+            (mean, sd, x)
+        };
+        let within = |got: f64, want: f64, se: f64, what: &str| {
+            assert!(
+                (got - want).abs() < 4.0 * se,
+                "{what}: {got}, expected {want} +- 4 x {se}"
+            );
+        };
+        // Normal, mean 2, sd 0.5: se of the mean 0.5/sqrt(4000) = 0.0079,
+        // of the sd 0.5/sqrt(8000) = 0.0056.
+        let (mean, sd, _) = moments(&|v| v[0]);
+        within(mean, 2.0, 0.5 / n.sqrt(), "normal mean");
+        within(sd, 0.5, 0.5 / (2.0 * n).sqrt(), "normal sd");
+        // Uniform on [15, 35]: mean 25, sd 20/sqrt(12) = 5.774; se of the mean
+        // 5.774/sqrt(4000) = 0.091, of the sd 5.774 sqrt(0.8/16000) = 0.041.
+        let (mean, sd, x) = moments(&|v| v[1]);
+        let sd_u = 20.0 / 12f64.sqrt();
+        within(mean, 25.0, sd_u / n.sqrt(), "uniform mean");
+        within(sd, sd_u, sd_u * (0.8 / (4.0 * n)).sqrt(), "uniform sd");
+        assert!(
+            x.iter().all(|v| (15.0..=35.0).contains(v)),
+            "a uniform draw out of bounds"
+        );
+        // Both ends are reached: no draw within 0.1 of an end (1/200 of the
+        // range) has probability (1 - 1/200)^4000 = e^-20.
+        let (lo, hi) = x
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| {
+                (l.min(v), h.max(v))
+            });
+        assert!(lo < 15.1 && hi > 34.9, "uniform draws span [{lo}, {hi}]");
+        // Lognormal, median 6, sigma_log 0.05: ln of the draws is normal,
+        // mean ln 6, sd 0.05 (se 0.05/sqrt(4000) = 7.9e-4 and 5.6e-4).
+        let (mean, sd, x) = moments(&|v| v[2].ln());
+        within(mean, 6f64.ln(), 0.05 / n.sqrt(), "lognormal ln mean");
+        within(sd, 0.05, 0.05 / (2.0 * n).sqrt(), "lognormal ln sd");
+        assert!(x.iter().all(|v| v.is_finite()), "a lognormal draw <= 0");
     }
 
     #[test]
