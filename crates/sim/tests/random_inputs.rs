@@ -1,7 +1,8 @@
 //! Structured random `--set` overrides of a scenario through parse,
 //! validation and the first steps of the simulator, bounded for CI (issue
 //! 14, the CI side of the `set_expr` and `scenario_toml` fuzz targets):
-//! either an error that names the key, or finite results with Rm in [0, 1].
+//! either an error that names a key the case changed (by its full path),
+//! or finite results with Rm in [0, 1].
 
 use proptest::prelude::*;
 use smact_sim::{ScenarioDoc, Simulator};
@@ -64,12 +65,27 @@ proptest! {
         for (k, v) in &changes {
             doc.set_assignment(&format!("{}={v}", KEYS[*k])).unwrap();
         }
-        let named = |msg: &str| KEYS.iter().any(|k| msg.contains(k) || msg.contains(k.rsplit('.').next().unwrap()));
+        // The keys this case changed, by their full paths: a refusal must
+        // name one of them (the base scenario is valid, so the fault is in a
+        // changed field), not merely some key of the scenario.
+        let changed: Vec<&str> = changes.iter().map(|(k, _)| KEYS[*k]).collect();
+        let named = |msg: &str| {
+            changed.iter().any(|k| msg.contains(k))
+                // One rule of two fields names only one of them: a step
+                // count beyond the limit (time.duration_s / time.step_s >
+                // 1e10) is refused as `time.step_s = ...` also when the
+                // duration is what changed. A defect of that message (it
+                // should name time.duration_s as well), allowed here by name
+                // so that nothing else slips through with it.
+                || (changed.contains(&"time.duration_s")
+                    && msg.starts_with("time.step_s = ")
+                    && msg.contains("steps over"))
+        };
         let scenario = match doc.scenario() {
             Ok(s) => s,
             Err(e) => {
                 let msg = e.to_string();
-                prop_assert!(named(&msg), "no key in: {msg}");
+                prop_assert!(named(&msg), "no changed key {changed:?} in: {msg}");
                 return Ok(());
             }
         };
@@ -77,8 +93,7 @@ proptest! {
             Ok(s) => s,
             Err(e) => {
                 let msg = e.to_string();
-                // A load the actuator cannot hold names the load's field.
-                prop_assert!(named(&msg) || msg.contains("load"), "no key in: {msg}");
+                prop_assert!(named(&msg), "no changed key {changed:?} in: {msg}");
                 return Ok(());
             }
         };
@@ -91,6 +106,26 @@ proptest! {
             prop_assert!(a.stroke_mm.is_finite() && a.force_n.is_finite());
             prop_assert!(a.fiber.temperature_c.is_finite());
             prop_assert!((0.0..=1.0).contains(&a.fiber.phase.rm));
+        }
+    }
+}
+
+#[test]
+fn each_key_given_a_value_of_the_wrong_kind_is_named_in_its_refusal() {
+    // The deterministic corner of the proptest: every key, one wrong value
+    // at a time (a word, a flag, an array, NaN): refused, naming that key.
+    for key in KEYS {
+        for v in ["six", "true", "[1.0, 2.0, 3.0]", "nan"] {
+            let mut doc = ScenarioDoc::parse(BASE).unwrap();
+            doc.set_assignment(&format!("{key}={v}")).unwrap();
+            let msg = match doc.scenario() {
+                Err(e) => e.to_string(),
+                Ok(s) => match Simulator::new(&s) {
+                    Err(e) => e.to_string(),
+                    Ok(_) => panic!("{key}={v} was accepted"),
+                },
+            };
+            assert!(msg.contains(key), "{key}={v}: {msg}");
         }
     }
 }
