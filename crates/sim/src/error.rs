@@ -82,6 +82,55 @@ pub enum SimError {
     },
 }
 
+/// The value of an invalid field as its message shows it: a huge or tiny
+/// number written out in full (an f64's `Display`: 1e308 has 309 digits) in
+/// exponent form ([`smact_fiber::range::show`]), but only when that form
+/// denotes the very number written; anything else as written, such as an
+/// integer or a decimal longer than an f64 holds (a count of 2^63 - 1, whose
+/// nearest f64 is 9.223372036854776e18).
+fn shown(text: String) -> String {
+    if text.len() <= 17 {
+        return text;
+    }
+    let Ok(v) = text.parse::<f64>() else {
+        return text;
+    };
+    let short = smact_fiber::range::show(v);
+    if decimal(&text).is_some_and(|d| decimal(&short) == Some(d)) {
+        short
+    } else {
+        text
+    }
+}
+
+/// A decimal numeral (`-12.5e3`) as the number it denotes: its sign, its
+/// significant digits (no leading or trailing zeros) and the power of ten
+/// of the first of them (zero as no digits, of either sign); `None` for
+/// anything else (`nan`, `inf`, a word).
+fn decimal(s: &str) -> Option<(bool, String, i64)> {
+    let (negative, s) = match s.strip_prefix('-') {
+        Some(rest) => (true, rest),
+        None => (false, s.strip_prefix('+').unwrap_or(s)),
+    };
+    let (mantissa, exp) = match s.find(['e', 'E']) {
+        Some(i) => (&s[..i], s[i + 1..].parse::<i64>().ok()?),
+        None => (s, 0),
+    };
+    let (int, frac) = mantissa.split_once('.').unwrap_or((mantissa, ""));
+    let digits = format!("{int}{frac}");
+    if digits.is_empty() || !digits.bytes().all(|c| c.is_ascii_digit()) {
+        return None;
+    }
+    let significant = digits.trim_start_matches('0');
+    let leading = (digits.len() - significant.len()) as i64;
+    let significant = significant.trim_end_matches('0');
+    if significant.is_empty() {
+        return Some((false, String::new(), 0));
+    }
+    let first = int.len() as i64 - 1 - leading + exp;
+    Some((negative, significant.to_string(), first))
+}
+
 fn load_text(load_n: f64) -> String {
     if load_n.is_finite() {
         format!(" of {load_n:.4} N")
@@ -97,15 +146,9 @@ impl SimError {
         value: impl ToString,
         allowed: impl Into<String>,
     ) -> Self {
-        // A huge or tiny number in exponent form (1e308, not 309 digits).
-        let value = value.to_string();
-        let value = match value.parse::<f64>() {
-            Ok(v) if value.len() > 17 => smact_fiber::range::show(v),
-            _ => value,
-        };
         SimError::InvalidField {
             field: field.into(),
-            value,
+            value: shown(value.to_string()),
             allowed: allowed.into(),
         }
     }
@@ -128,5 +171,67 @@ impl SimError {
             SimError::Lane { source, .. } => source.innermost(),
             other => other,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn value(e: SimError) -> String {
+        match e {
+            SimError::InvalidField { value, .. } => value,
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn huge_and_tiny_numbers_are_shown_in_exponent_form() {
+        // f64's Display writes 1e308 as 309 digits and 1e-300 with 300 zeros.
+        assert_eq!(value(SimError::invalid("a", 1e308, "")), "1e308");
+        assert_eq!(value(SimError::invalid("a", -1e-300, "")), "-1e-300");
+        assert_eq!(value(SimError::invalid("a", 1.5e22, "")), "1.5e22");
+        // The text of a toml float, whatever its form, the same.
+        let t = toml::Value::Float(2.5e300);
+        assert_eq!(value(SimError::invalid("a", &t, "")), "2.5e300");
+        // Short values, numbers or not, as written.
+        assert_eq!(value(SimError::invalid("a", 0.001, "")), "0.001");
+        assert_eq!(value(SimError::invalid("a", "(missing)", "")), "(missing)");
+    }
+
+    #[test]
+    fn regression_a_long_integer_is_shown_as_written_not_rounded_to_an_f64() {
+        // `monte_carlo.runs = 9223372036854775807` was shown as
+        // 9.223372036854776e18: 19 digits parse as a float, but the nearest
+        // f64 is 2^63 = 9223372036854775808, another number.
+        assert_eq!(
+            value(SimError::invalid("monte_carlo.runs", i64::MAX, "")),
+            "9223372036854775807"
+        );
+        assert_eq!(
+            value(SimError::invalid("a", u64::MAX, "")),
+            "18446744073709551615"
+        );
+        // A decimal with more digits than an f64 holds, the same.
+        let long = "0.1000000000000000000000001";
+        assert_eq!(value(SimError::invalid("a", long, "")), long);
+        // A long integer an f64 holds exactly (10^20) may take the short form.
+        assert_eq!(
+            value(SimError::invalid("a", 100_000_000_000_000_000_000u128, "")),
+            "1e20"
+        );
+    }
+
+    #[test]
+    fn decimals_compare_by_the_number_they_denote() {
+        let d = |s: &str| decimal(s).unwrap();
+        assert_eq!(d("1500"), d("1.5e3"));
+        assert_eq!(d("0.00015"), d("1.5e-4"));
+        assert_eq!(d("-0.0"), d("0"));
+        assert_ne!(d("-1.5"), d("1.5"));
+        assert_ne!(d("15"), d("1.5"));
+        assert_eq!(decimal("nan"), None);
+        assert_eq!(decimal("1e"), None);
+        assert_eq!(decimal("."), None);
     }
 }

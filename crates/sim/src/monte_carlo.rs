@@ -558,6 +558,15 @@ mod tests {
             e.contains("monte_carlo.runs") && e.contains("100001") && e.contains("100000"),
             "{e}"
         );
+        // The largest TOML integer, shown as written (not as the nearest
+        // f64, 9.223372036854776e18).
+        let e = err(
+            "[monte_carlo]\nruns = 9223372036854775807\n[[monte_carlo.vary]]\nkey = \"load.force_n\"\ndist = \"normal\"\nsd = 0.1",
+        );
+        assert!(
+            e.contains("monte_carlo.runs = 9223372036854775807 is invalid"),
+            "{e}"
+        );
         let e = err("[monte_carlo]\nruns = 5\nsed = 3");
         assert!(
             e.contains("monte_carlo.sed") && e.contains("allowed"),
