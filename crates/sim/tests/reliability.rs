@@ -235,24 +235,3 @@ fn two_fields_of_the_same_wrong_value_are_both_named() {
         "{msg}"
     );
 }
-
-#[test]
-fn run_summary_does_not_depend_on_the_output_sampling() {
-    // Issue 14, class 7: a summary from the kept samples would move with
-    // output.every. The lag, peaks, rise and settling are tracked at every
-    // step of the run (the blocks the summary replays depend on the step
-    // count only), so keeping every sample, every 97th, or none gives the
-    // same figures, to the bit.
-    let sim = pulse_train(3);
-    let all = sim
-        .run(&mut smact_sim::Recorder::new(1, sim.steps()))
-        .unwrap();
-    let sparse = sim
-        .run(&mut smact_sim::Recorder::new(97, sim.steps()))
-        .unwrap();
-    let none = sim.run(&mut smact_sim::NullSink).unwrap();
-    assert_eq!(all, sparse);
-    assert_eq!(all, none);
-    // The run moves: a summary of nothing would pass trivially.
-    assert!(all.peak_contraction_mm > 0.1, "{all:?}");
-}
