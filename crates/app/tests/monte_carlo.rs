@@ -74,13 +74,14 @@ fn monte_carlo_figures_are_the_scalar_runs_percentiles_whatever_the_threads() {
     // The reference: each run built and stepped here by the scalar engine.
     let doc = ScenarioDoc::parse(SCENARIO).unwrap();
     let mc = MonteCarlo::from_doc(&doc).unwrap().unwrap();
-    let mut peaks: Vec<f64> = (0..9)
+    let in_run_order: Vec<f64> = (0..9)
         .map(|i| {
             let (_, d) = mc.run_doc(&doc, i).unwrap();
             let sim = Simulator::new(&d.scenario().unwrap()).unwrap();
             sim.run(&mut NullSink).unwrap().peak_contraction_mm
         })
         .collect();
+    let mut peaks = in_run_order.clone();
     peaks.sort_by(f64::total_cmp);
     // defined, mean, sd, min, p5, p50, p95, max
     let got = row(&a, "peak_contraction_mm");
@@ -91,6 +92,24 @@ fn monte_carlo_figures_are_the_scalar_runs_percentiles_whatever_the_threads() {
     assert_eq!(got[4], peaks[0] + 0.4 * (peaks[1] - peaks[0]));
     assert_eq!(got[5], percentile(&peaks, 0.5));
     assert_eq!(got[5], peaks[4]);
+    // The mean and the sample standard deviation (divided by n - 1 = 8, as
+    // docs/MODEL-sim.md says), by hand from the nine peaks: within 1e-12
+    // relative, room for the rounding of sums of nine terms taken in another
+    // order than the study's (run order here, ascending there; some 1e-16
+    // each, amplified in the deviations by mean/sd, kept below 1e3 here).
+    let n = in_run_order.len() as f64;
+    let mean = in_run_order.iter().sum::<f64>() / n;
+    let ss: f64 = in_run_order.iter().map(|p| (p - mean) * (p - mean)).sum();
+    let sd = (ss / (n - 1.0)).sqrt();
+    assert!(mean / sd < 1e3, "mean {mean}, sd {sd}");
+    assert!(
+        (got[1] - mean).abs() <= 1e-12 * mean.abs(),
+        "mean {} vs {mean}",
+        got[1]
+    );
+    assert!((got[2] - sd).abs() <= 1e-12 * sd, "sd {} vs {sd}", got[2]);
+    // Over n the sd would be sqrt(8/9) = 0.943 of it: the check tells them apart.
+    assert!((got[2] - (ss / n).sqrt()).abs() > 1e-3 * sd);
     // The varied runs differ (otherwise the test could not tell them apart).
     assert!(peaks[8] - peaks[0] > 1e-3, "{peaks:?}");
     std::fs::remove_dir_all(&dir).ok();

@@ -181,31 +181,8 @@ pub fn study(
         ],
     );
     for (fig, get) in FIGURES {
-        let mut v: Vec<f64> = ok
-            .iter()
-            .filter_map(|(_, m)| get(&m.summary))
-            .filter(|x| x.is_finite())
-            .collect();
-        v.sort_by(f64::total_cmp);
-        let n = v.len();
-        let mean = v.iter().sum::<f64>() / n as f64;
-        let sd = if n > 1 {
-            (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt()
-        } else {
-            f64::NAN
-        };
-        let q = |p: f64| percentile(&v, p);
-        t.push(vec![
-            (*fig).into(),
-            (n as i64).into(),
-            mean.into(),
-            sd.into(),
-            q(0.0).into(),
-            q(0.05).into(),
-            q(0.5).into(),
-            q(0.95).into(),
-            q(1.0).into(),
-        ]);
+        let v: Vec<f64> = ok.iter().filter_map(|(_, m)| get(&m.summary)).collect();
+        t.push(distribution_row(fig, v));
     }
     r.tables.push(t);
     // Bands over time.
@@ -282,6 +259,35 @@ pub fn study(
     Ok(r)
 }
 
+/// The row of the `monte_carlo_summary` table of one figure from its
+/// values over the runs where it is defined (non-finite values left out):
+/// the figure's name, the count, the mean, the sample standard deviation
+/// (divided by n - 1; NaN for a single value), min, 5/50/95 % percentiles
+/// and max.
+fn distribution_row(figure: &str, mut v: Vec<f64>) -> Vec<Value> {
+    v.retain(|x| x.is_finite());
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    let mean = v.iter().sum::<f64>() / n as f64;
+    let sd = if n > 1 {
+        (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt()
+    } else {
+        f64::NAN
+    };
+    let q = |p: f64| percentile(&v, p);
+    vec![
+        figure.into(),
+        (n as i64).into(),
+        mean.into(),
+        sd.into(),
+        q(0.0).into(),
+        q(0.05).into(),
+        q(0.5).into(),
+        q(0.95).into(),
+        q(1.0).into(),
+    ]
+}
+
 fn band_figure(name: &str, times: &[f64], cb: &[[f64; 3]], tb: &[[f64; 3]]) -> Figure {
     let panel = |title: &str, y: &str, b: &[[f64; 3]], rgb: (u8, u8, u8)| {
         let pts = |k: usize| -> Vec<(f64, f64)> {
@@ -303,4 +309,42 @@ fn band_figure(name: &str, times: &[f64], cb: &[[f64; 3]], tb: &[[f64; 3]]) -> F
             panel("Fiber temperature", "Temperature (°C)", tb, (214, 39, 40)),
         ],
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn nums(row: &[Value]) -> Vec<f64> {
+        row[1..]
+            .iter()
+            .map(|v| match v {
+                Value::Num(x) => *x,
+                Value::Int(n) => *n as f64,
+                other => panic!("{other:?}"),
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_mean_and_the_sample_sd_of_a_figure_by_hand() {
+        // 4, 1, 3, 2 (in run order) and an undefined run (NaN, left out):
+        // n = 4, mean 10/4 = 2.5; deviations -1.5, -0.5, 0.5, 1.5, squares
+        // 2.25 + 0.25 + 0.25 + 2.25 = 5, sample sd sqrt(5 / (4 - 1)) =
+        // sqrt(5/3) = 1.2909944487358056 (over n it would be sqrt(5/4) =
+        // 1.118). Percentiles (h = 3p): p5 = 1 + 0.15 (2 - 1) = 1.15, p50 =
+        // 2 + 0.5 (3 - 2) = 2.5, p95 = 3 + 0.85 (4 - 3) = 3.85. Each within
+        // 1e-15 (a few roundings of numbers of order 1).
+        let row = distribution_row("peak_contraction_mm", vec![4.0, 1.0, f64::NAN, 3.0, 2.0]);
+        assert_eq!(row[0], Value::from("peak_contraction_mm"));
+        let got = nums(&row);
+        let want = [4.0, 2.5, (5.0f64 / 3.0).sqrt(), 1.0, 1.15, 2.5, 3.85, 4.0];
+        for (k, (g, w)) in got.iter().zip(want).enumerate() {
+            assert!((g - w).abs() <= 1e-15, "cell {k}: {g}, by hand {w}");
+        }
+        // One value: its mean, and no spread to estimate (NaN, shown as a dash).
+        let got = nums(&distribution_row("lag_s", vec![0.25]));
+        assert_eq!(got[..2], [1.0, 0.25]);
+        assert!(got[2].is_nan(), "sd of one value: {}", got[2]);
+    }
 }
