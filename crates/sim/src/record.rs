@@ -123,12 +123,21 @@ impl Recorder {
             samples: Vec::with_capacity(n),
         }
     }
+
+    /// Whether step `step` of a run of `total` steps is kept when every
+    /// `every`-th sample is (`every` >= 1): the multiples of `every`, and
+    /// always the first (0) and the last. The one rule of a decimated
+    /// series, for the recorder and for any sink that keeps what it would.
+    #[inline]
+    pub fn keeps(step: u64, total: u64, every: u64) -> bool {
+        step % every == 0 || step == total
+    }
 }
 
 impl Sink for Recorder {
     #[inline]
     fn wants(&self, step: u64, total: u64) -> bool {
-        step % self.every == 0 || step == total
+        Recorder::keeps(step, total, self.every)
     }
     fn record(&mut self, sample: &Sample) {
         self.samples.push(*sample);
@@ -609,5 +618,24 @@ impl ControlTracker {
             window_switches: self.window_switches,
             window_power_w: (energy_j - self.window_energy0) / span,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_decimated_series_keeps_the_multiples_of_every_and_the_last_step() {
+        // 10 steps, every 3rd: steps 0, 3, 6, 9 and the last, 10.
+        let kept: Vec<u64> = (0..=10).filter(|&k| Recorder::keeps(k, 10, 3)).collect();
+        assert_eq!(kept, [0, 3, 6, 9, 10]);
+        // The recorder asks the same rule.
+        let r = Recorder::new(3, 10);
+        assert!((0..=10).all(|k| r.wants(k, 10) == Recorder::keeps(k, 10, 3)));
+        // Every step when every = 1; the last is not kept twice when it is a multiple.
+        assert!((0..=10).all(|k| Recorder::keeps(k, 10, 1)));
+        let kept: Vec<u64> = (0..=9).filter(|&k| Recorder::keeps(k, 9, 3)).collect();
+        assert_eq!(kept, [0, 3, 6, 9]);
     }
 }

@@ -558,12 +558,6 @@ impl SeriesLayout {
     }
 }
 
-/// Whether step `step` of `total` is a row of a series kept every `every`
-/// steps (the rule of [`Recorder`]: every `every`-th step, and the last).
-fn is_row(step: u64, total: u64, every: u64) -> bool {
-    step % every == 0 || step == total
-}
-
 /// The first pass of a streamed series: counts its rows, takes the largest
 /// magnitude of each column (the renderers' noise rule needs it before the
 /// first row is written) and the samples of the figure, in memory
@@ -601,7 +595,7 @@ impl<'a> Scan<'a> {
 impl Sink for Scan<'_> {
     #[inline]
     fn wants(&self, step: u64, total: u64) -> bool {
-        is_row(step, total, self.every)
+        Recorder::keeps(step, total, self.every)
     }
     fn record(&mut self, sample: &Sample) {
         self.layout.row(self.sim, sample, &mut self.row);
@@ -727,7 +721,7 @@ struct RowSink<'a, 'b> {
 impl Sink for RowSink<'_, '_> {
     #[inline]
     fn wants(&self, step: u64, total: u64) -> bool {
-        self.error.is_none() && is_row(step, total, self.every)
+        self.error.is_none() && Recorder::keeps(step, total, self.every)
     }
     fn record(&mut self, sample: &Sample) {
         self.layout.row(self.sim, sample, &mut self.row);
