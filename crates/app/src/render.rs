@@ -74,7 +74,8 @@ pub fn render(study: &Study, format: Format) -> String {
 /// ([`Study::stream`]) row by row, so the memory does not grow with its
 /// length, with the same bytes as [`render`] of the study with the rows kept;
 /// aligned text and JSON need every row at once and gather them first.
-/// Errors: the writer's, or a failure of the table's source (kind `Other`).
+/// Errors: the writer's, or a failure of the table's source (a
+/// [`crate::study::SourceFailure`]).
 pub fn render_to(study: &Study, format: Format, w: &mut dyn Write) -> io::Result<()> {
     if let Some(doc) = &study.document {
         return w.write_all(doc.as_bytes());

@@ -169,9 +169,37 @@ pub trait RowSource: Send + Sync {
     /// Calls `row` with every row of the table, in order, each as many
     /// numbers as the table has columns; stops at the first error `row`
     /// returns and returns it. A failure of the source itself comes back as
-    /// an `io::Error` of kind `Other` carrying its message.
+    /// a [`SourceFailure`] (made by [`SourceFailure::error`]).
     fn each_row(&self, row: &mut dyn FnMut(&[f64]) -> std::io::Result<()>) -> std::io::Result<()>;
 }
+
+/// The failure of a [`RowSource`] itself (a replayed simulation that
+/// stopped), not of the writer its rows go to. It travels inside an
+/// `io::Error` through the renderers' writers; a front end tells it from a
+/// failure to write, whatever that one's kind, with [`SourceFailure::of`].
+#[derive(Debug)]
+pub struct SourceFailure(String);
+
+impl SourceFailure {
+    /// An `io::Error` carrying the source's failure, described by `message`.
+    pub fn error(message: impl Into<String>) -> std::io::Error {
+        std::io::Error::other(SourceFailure(message.into()))
+    }
+
+    /// The source's failure that `e` carries, or `None` for any other
+    /// error (an I/O error of kind `Other` included).
+    pub fn of(e: &std::io::Error) -> Option<&SourceFailure> {
+        e.get_ref()?.downcast_ref()
+    }
+}
+
+impl std::fmt::Display for SourceFailure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for SourceFailure {}
 
 /// A numeric table whose rows are not kept: they come from a [`RowSource`]
 /// each time the table is rendered (the time series of a long run, written

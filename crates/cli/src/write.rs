@@ -11,6 +11,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use smact_app::render::{Format, render_to};
+use smact_app::study::SourceFailure;
 use smact_app::{AppError, Command, OutputArgs, Result, usage};
 use smact_plot::{Figure, ImageFormat};
 
@@ -275,12 +276,10 @@ pub fn write_atomic_with(
     });
     if let Err(e) = written {
         let _ = std::fs::remove_file(&tmp);
-        return Err(match e.kind() {
+        return Err(match SourceFailure::of(&e) {
             // A failure of a streamed table's source, not of the file.
-            std::io::ErrorKind::Other => {
-                AppError::Failure(format!("{} not written: {e}", path.display()))
-            }
-            _ => io_error(path, e),
+            Some(f) => AppError::Failure(format!("{} not written: {f}", path.display())),
+            None => io_error(path, e),
         });
     }
     std::fs::rename(&tmp, path).map_err(|e| {
@@ -300,13 +299,19 @@ mod tests {
         let path = dir.join("run.csv");
         let fail = |w: &mut dyn Write| -> std::io::Result<()> {
             w.write_all(&[b'x'; 200_000])?;
-            Err(std::io::Error::other("the source stopped"))
+            Err(SourceFailure::error("the source stopped"))
         };
         let e = write_atomic_with(&path, fail).unwrap_err();
         assert_eq!(e.exit_code(), 1);
         assert!(
             e.message().contains("the source stopped"),
             "{}",
+            e.message()
+        );
+        assert!(
+            e.message()
+                .contains("run.csv not written: the source stopped"),
+            "a source's failure is said as such: {}",
             e.message()
         );
         assert!(!path.exists(), "a half-written file was left");
@@ -316,6 +321,34 @@ mod tests {
         assert_eq!(std::fs::read(&path).unwrap(), b"old");
         let left: Vec<_> = std::fs::read_dir(&dir).unwrap().collect();
         assert_eq!(left.len(), 1, "stray temporary files: {left:?}");
+        std::fs::remove_dir_all(&dir).ok();
+    }
+
+    #[test]
+    fn a_write_failure_of_kind_other_is_not_taken_for_the_sources() {
+        // An I/O error of kind `Other` (what a filesystem or a writer may
+        // give, e.g. a quota) is a failure to write the file, not a failure
+        // of a streamed table's source, which only `SourceFailure` marks.
+        let dir = std::env::temp_dir().join(format!("smact-write-other-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("run.csv");
+        let e = write_atomic_with(&path, |w| {
+            w.write_all(b"x")?;
+            Err(std::io::Error::other("quota exceeded"))
+        })
+        .unwrap_err();
+        assert!(
+            e.message()
+                .starts_with(&format!("cannot write {}: quota exceeded", path.display())),
+            "{}",
+            e.message()
+        );
+        assert!(!e.message().contains("not written"), "{}", e.message());
+        assert!(!path.exists());
+        // The marker is found through the io::Error, and only there.
+        assert!(SourceFailure::of(&SourceFailure::error("stopped")).is_some());
+        assert!(SourceFailure::of(&std::io::Error::other("stopped")).is_none());
+        assert!(SourceFailure::of(&std::io::ErrorKind::Other.into()).is_none());
         std::fs::remove_dir_all(&dir).ok();
     }
 }

@@ -19,7 +19,7 @@ use smact_plot::{Figure, Panel, Series};
 use super::common::MaterialArgs;
 use crate::output::OutputArgs;
 use crate::render::Format;
-use crate::study::{RowSource, StreamedTable, Study, Table, Value};
+use crate::study::{RowSource, SourceFailure, StreamedTable, Study, Table, Value};
 
 /// Most time-series rows one command keeps in memory, for the aligned-text
 /// and JSON reports (each row holds some 25 numbers: 5e6 rows are about 1 GB
@@ -759,7 +759,7 @@ impl RowSource for SeriesRows {
                 break;
             }
             if let Err(e) = run {
-                result = Err(std::io::Error::other(format!("simulation: {e}")));
+                result = Err(SourceFailure::error(format!("simulation: {e}")));
                 break;
             }
         }
