@@ -11,6 +11,7 @@
 //!   "notes": [str], "charts": [str], "files": [str], "parts": {name: <same schema>} }
 //! ```
 
+use std::borrow::Cow;
 use std::io::{self, Write};
 
 use serde_json::{Map, Value as Json};
@@ -57,8 +58,8 @@ pub fn render(study: &Study, format: Format) -> String {
     if let Some(doc) = &study.document {
         return doc.clone();
     }
-    if !has_stream(study) {
-        return render_kept(study, format);
+    if let Some(kept) = Kept::of(study) {
+        return render_kept(&kept, format);
     }
     let mut bytes = Vec::new();
     if let Err(e) = render_to(study, format, &mut bytes) {
@@ -82,24 +83,55 @@ pub fn render_to(study: &Study, format: Format, w: &mut dyn Write) -> io::Result
     }
     match format {
         Format::Csv => csv_to(study, w),
-        _ if !has_stream(study) => w.write_all(render_kept(study, format).as_bytes()),
         _ => {
-            let (kept, result) = gathered(study);
-            result?;
+            let kept = match Kept::of(study) {
+                Some(kept) => kept,
+                None => {
+                    let (kept, result) = gathered(study);
+                    result?;
+                    Kept(Cow::Owned(kept))
+                }
+            };
             w.write_all(render_kept(&kept, format).as_bytes())
         }
     }
 }
 
-fn render_kept(study: &Study, format: Format) -> String {
-    if let Some(doc) = &study.document {
-        return doc.clone();
+/// A study without a streamed table, in itself or in its parts: what the
+/// renderers that need every row at once take (made only by [`Kept::of`]
+/// and from [`gathered`], so they have no stream to handle).
+struct Kept<'a>(Cow<'a, Study>);
+
+impl<'a> Kept<'a> {
+    /// `study` as it is, when nothing in it streams.
+    fn of(study: &'a Study) -> Option<Self> {
+        (!has_stream(study)).then_some(Kept(Cow::Borrowed(study)))
     }
+
+    /// Its parts, each without a stream too.
+    fn parts(&self) -> impl Iterator<Item = (&str, Kept<'_>)> {
+        self.0
+            .parts
+            .iter()
+            .map(|(name, p)| (name.as_str(), Kept(Cow::Borrowed(p))))
+    }
+}
+
+impl std::ops::Deref for Kept<'_> {
+    type Target = Study;
+    fn deref(&self) -> &Study {
+        &self.0
+    }
+}
+
+/// A study with its tables kept, in a format (its document, if it has one,
+/// is for the callers to print instead).
+fn render_kept(study: &Kept, format: Format) -> String {
     match format {
         Format::Table => text(study),
         Format::Csv => {
             let mut v = Vec::new();
-            // Writing to a Vec cannot fail, and a study without a stream has no source to fail.
+            // Writing to a Vec cannot fail, and a kept study has no source to fail.
             let _ = csv_to(study, &mut v);
             String::from_utf8(v).unwrap_or_default()
         }
@@ -341,18 +373,7 @@ fn csv_io(e: csv::Error) -> io::Error {
 }
 
 /// The study as a JSON value (the schema in the module doc).
-pub fn json(study: &Study) -> Json {
-    if has_stream(study) {
-        let (mut kept, result) = gathered(study);
-        if let Err(e) = result {
-            // Not seen in practice (see `render`); said rather than silent.
-            kept.warnings.push(crate::study::Warning {
-                code: "stream-stopped".into(),
-                message: format!("the streamed table stopped short: {e}"),
-            });
-        }
-        return json(&kept);
-    }
+fn json(study: &Kept) -> Json {
     let mut summary = Map::new();
     for (k, v) in &study.summary {
         summary.insert(k.clone(), value_json(v));
@@ -410,8 +431,8 @@ pub fn json(study: &Study) -> Json {
     );
     if !study.parts.is_empty() {
         let mut parts = Map::new();
-        for (name, p) in &study.parts {
-            parts.insert(name.clone(), json(p));
+        for (name, p) in study.parts() {
+            parts.insert(name.to_string(), json(&p));
         }
         o.insert("parts".into(), Json::Object(parts));
     }
@@ -421,6 +442,10 @@ pub fn json(study: &Study) -> Json {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn json(study: &Study) -> Json {
+        super::json(&Kept::of(study).expect("a study without a stream"))
+    }
 
     #[test]
     fn regression_not_applicable_is_a_dash_or_an_empty_cell_not_nan() {
