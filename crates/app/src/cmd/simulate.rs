@@ -19,7 +19,7 @@ use smact_plot::{Figure, Panel, Series};
 use super::common::MaterialArgs;
 use crate::output::OutputArgs;
 use crate::render::Format;
-use crate::study::{RowSource, StreamedTable, Study, Table, Value};
+use crate::study::{RowSource, SourceFailure, StreamedTable, Study, Table, Value};
 
 /// Most time-series rows one command keeps in memory, for the aligned-text
 /// and JSON reports (each row holds some 25 numbers: 5e6 rows are about 1 GB
@@ -558,12 +558,6 @@ impl SeriesLayout {
     }
 }
 
-/// Whether step `step` of `total` is a row of a series kept every `every`
-/// steps (the rule of [`Recorder`]: every `every`-th step, and the last).
-fn is_row(step: u64, total: u64, every: u64) -> bool {
-    step % every == 0 || step == total
-}
-
 /// The first pass of a streamed series: counts its rows, takes the largest
 /// magnitude of each column (the renderers' noise rule needs it before the
 /// first row is written) and the samples of the figure, in memory
@@ -601,7 +595,7 @@ impl<'a> Scan<'a> {
 impl Sink for Scan<'_> {
     #[inline]
     fn wants(&self, step: u64, total: u64) -> bool {
-        is_row(step, total, self.every)
+        Recorder::keeps(step, total, self.every)
     }
     fn record(&mut self, sample: &Sample) {
         self.layout.row(self.sim, sample, &mut self.row);
@@ -727,7 +721,7 @@ struct RowSink<'a, 'b> {
 impl Sink for RowSink<'_, '_> {
     #[inline]
     fn wants(&self, step: u64, total: u64) -> bool {
-        self.error.is_none() && is_row(step, total, self.every)
+        self.error.is_none() && Recorder::keeps(step, total, self.every)
     }
     fn record(&mut self, sample: &Sample) {
         self.layout.row(self.sim, sample, &mut self.row);
@@ -765,7 +759,7 @@ impl RowSource for SeriesRows {
                 break;
             }
             if let Err(e) = run {
-                result = Err(std::io::Error::other(format!("simulation: {e}")));
+                result = Err(SourceFailure::error(format!("simulation: {e}")));
                 break;
             }
         }
