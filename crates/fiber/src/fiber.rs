@@ -450,7 +450,7 @@ impl FiberModel {
             (hi, lo)
         };
         // The phase and its slope dRm/dTg from one exponential (a separate
-        // `PhaseModel::slope` call took two more per Newton step).
+        // slope function took two more per Newton step).
         let eval = |sigma: f64| {
             let tg = self.phase.generalised_c(temperature_c, sigma);
             let (ph, d_rm) = self.phase.advance_with_slope(&s.phase, tg);

@@ -270,10 +270,12 @@ impl PhaseModel {
     }
 
     /// [`PhaseModel::advance`] together with the derivative of the new
-    /// fraction with respect to `tg_c` (what [`PhaseModel::slope`] gives),
-    /// both from one exponential: for Newton iterations that need the phase
-    /// and its slope at each trial point (the latent-heat balance). The
-    /// fraction agrees with `advance` to rounding, not bit for bit.
+    /// fraction with respect to `tg_c` (0 inside the held region; the slope
+    /// of the branch it switches to beyond it), both from one exponential:
+    /// for Newton iterations that need the phase and its slope at each trial
+    /// point (the latent-heat balance, the stress solve of stress-induced
+    /// Martensite). The fraction agrees with `advance` to rounding, not bit
+    /// for bit.
     #[inline]
     pub fn advance_with_slope(&self, s: &PhaseState, tg_c: f64) -> (PhaseState, f64) {
         let switch = match s.branch {
@@ -352,37 +354,6 @@ impl PhaseModel {
         };
         -k * left * (1.0 - f)
     }
-
-    /// Derivative of the fraction that [`PhaseModel::advance`] would give at
-    /// `tg_c` from state `s`, with respect to `tg_c` (0 inside the held
-    /// region). Used by Newton solves of stress-induced Martensite.
-    #[inline]
-    pub fn slope(&self, s: &PhaseState, tg_c: f64) -> f64 {
-        let n = match s.branch {
-            Branch::Heating if tg_c < s.extreme_tg_c - self.deadband_c => {
-                self.state_at(s.extreme_tg_c - self.deadband_c, s.rm, Branch::Cooling)
-            }
-            Branch::Cooling if tg_c > s.extreme_tg_c + self.deadband_c => {
-                self.state_at(s.extreme_tg_c + self.deadband_c, s.rm, Branch::Heating)
-            }
-            _ => *s,
-        };
-        let beyond = match n.branch {
-            Branch::Heating => tg_c > n.extreme_tg_c,
-            Branch::Cooling => tg_c < n.extreme_tg_c,
-        };
-        if !beyond {
-            return 0.0;
-        }
-        let u = branch_u(self, n.branch, tg_c);
-        let r = Self::ratio(&n, u);
-        let sig = 1.0 / (1.0 + (-u).exp());
-        // dRm/dtg = -anchor_share * k * ratio * sigmoid(u) on either branch.
-        match n.branch {
-            Branch::Heating => -n.anchor_rm * self.k_heat * r * sig,
-            Branch::Cooling => -(1.0 - n.anchor_rm) * self.k_cool * r * sig,
-        }
-    }
 }
 
 #[cfg(test)]
@@ -399,5 +370,84 @@ mod saturation_tests {
         // And the threshold is not far beyond where the sum stops being 1
         // (e^-36 = 2.3e-16 > 2^-53), so little is left on the table.
         assert!(1.0 + (-36.0f64).exp() > 1.0);
+    }
+}
+
+#[cfg(test)]
+mod slope_tests {
+    use super::{Branch, PhaseModel, PhaseState};
+    use crate::Material;
+
+    /// States on both branches: the major curves and minor loops anchored
+    /// below and above the branch's centre (`anchor_u` of either sign).
+    fn states(p: &PhaseModel) -> Vec<PhaseState> {
+        let mut v = vec![
+            p.major_state(p.t0_heat_c - 30.0, Branch::Heating),
+            p.major_state(p.t0_cool_c + 30.0, Branch::Cooling),
+        ];
+        for (rm, dt) in [(0.2, -3.0), (0.7, 4.0), (0.5, 0.0)] {
+            v.push(p.state_at(p.t0_heat_c + dt, rm, Branch::Heating));
+            v.push(p.state_at(p.t0_cool_c + dt, rm, Branch::Cooling));
+        }
+        v
+    }
+
+    #[test]
+    fn advance_with_slope_is_the_derivative_of_advance() {
+        for material in [
+            Material::thesis_niti(),
+            Material::preset("flexinol-lt-100um").unwrap(),
+        ] {
+            let p = PhaseModel::from_material(&material);
+            let k = p.k_heat.max(p.k_cool);
+            // Central difference step, degC. Its truncation error is
+            // h^2/6 |Rm'''| and |Rm'''| <= k^3 for the logistic branches
+            // (k^3 times the third derivative of the logistic, at most 1/8),
+            // its rounding error ~2e-16/h: with h = 1e-5 both are far below
+            // the tolerance k^3 h^2 + 1e-10.
+            let h = 1e-5;
+            let tol = k.powi(3) * h * h + 1e-10;
+            let mut checked = 0;
+            for s in states(&p) {
+                // Kinks of advance in tg: the extreme (the held region's
+                // edge) and the switch points a dead band beyond it.
+                let kinks = [
+                    s.extreme_tg_c,
+                    s.extreme_tg_c - p.deadband_c,
+                    s.extreme_tg_c + p.deadband_c,
+                ];
+                for i in 0..=400 {
+                    let tg = s.extreme_tg_c - 40.0 + 0.2 * i as f64;
+                    if kinks.iter().any(|&c| (tg - c).abs() < 4.0 * h) {
+                        continue;
+                    }
+                    let (n, d) = p.advance_with_slope(&s, tg);
+                    let plain = p.advance(&s, tg);
+                    assert!(
+                        (n.rm - plain.rm).abs() <= 4.0 * f64::EPSILON,
+                        "{}: rm {} vs {} at {tg}",
+                        material.name,
+                        n.rm,
+                        plain.rm
+                    );
+                    assert_eq!(n.branch, plain.branch);
+                    let fd = (p.advance(&s, tg + h).rm - p.advance(&s, tg - h).rm) / (2.0 * h);
+                    assert!(
+                        (d - fd).abs() <= tol,
+                        "{}: slope {d} vs central difference {fd} at tg {tg} from {s:?}",
+                        material.name
+                    );
+                    if d != 0.0 {
+                        checked += 1;
+                    }
+                }
+            }
+            // The grid must reach the transforming parts, not only held ones.
+            assert!(
+                checked > 500,
+                "{}: {checked} transforming points",
+                material.name
+            );
+        }
     }
 }
