@@ -13,6 +13,13 @@
 //! `(1 - cos t)/t = sin(t/2) * sinc(t/2)` and `sin(t)/t = sinc(t)`, and
 //! `sinc` uses its Taylor series near 0, so `theta = 0` gives the straight
 //! segment exactly.
+//!
+//! Their rates in `theta` (for the statics' length derivatives), exact and
+//! likewise free of quotients that cancel near 0:
+//! - `d/dt [(1 - cos t)/t] = sinc(t) - sinc(t/2)^2 / 2` (from
+//!   `sin t / t - (1 - cos t)/t^2` and `(1 - cos t)/t^2 = sinc(t/2)^2 / 2`);
+//! - `d/dt [sin(t)/t] = (cos t - sinc t)/t`, [`sinc_rate`], by its Taylor
+//!   series for small `t`, where the difference would cancel.
 
 /// Below this `|x|` [`sinc`] uses `1 - x^2/6`; the next term, `x^4/120`, is
 /// then under `1e-18`, below `f64` resolution of 1.
@@ -33,6 +40,39 @@ pub fn sinc(x: f64) -> f64 {
     }
 }
 
+/// Below this `|x|` [`sinc_rate`] uses its Taylor series through `x^13`:
+/// the first term left out, `16 x^15 / 17!`, is under `1.5e-18` there,
+/// against `|sinc'(x)| >= 0.16`, so it is below `f64` resolution. Above,
+/// the direct `(cos x - sinc x)/x` loses `~2 eps / (x^2/3) < 6e-15`
+/// relative to cancellation.
+const SINC_RATE_SERIES_BELOW: f64 = 0.5;
+
+/// `d/dx sinc(x) = (cos x - sin(x)/x) / x`, with `sinc'(0) = 0`, accurate to
+/// ~1e-14 relative for every `x`.
+///
+/// ```
+/// use smact_bend::arc::sinc_rate;
+/// assert_eq!(sinc_rate(0.0), 0.0);
+/// let x = 1.0f64;
+/// assert!((sinc_rate(x) - (x.cos() - x.sin())).abs() < 1e-15);
+/// // Near 0: -x/3 to first order.
+/// assert!((sinc_rate(1e-3) + 1e-3 / 3.0).abs() < 1e-10);
+/// ```
+pub fn sinc_rate(x: f64) -> f64 {
+    if x.abs() < SINC_RATE_SERIES_BELOW {
+        // sum_{n>=1} (-1)^n 2n x^(2n-1) / (2n+1)!, n = 1..7, Horner in x^2.
+        let y = x * x;
+        x * (-1.0 / 3.0
+            + y * (1.0 / 30.0
+                + y * (-1.0 / 840.0
+                    + y * (1.0 / 45_360.0
+                        + y * (-1.0 / 3_991_680.0
+                            + y * (1.0 / 518_918_400.0 + y * (-1.0 / 93_405_312_000.0)))))))
+    } else {
+        (x.cos() - sinc(x)) / x
+    }
+}
+
 /// Offsets of the far end of a segment of length `d_mm` bent by `theta_rad`:
 /// `(lateral, axial)` in mm, Eq. 5.4 and 5.5.
 ///
@@ -47,4 +87,27 @@ pub fn sinc(x: f64) -> f64 {
 pub fn end_offsets(d_mm: f64, theta_rad: f64) -> (f64, f64) {
     let half = 0.5 * theta_rad;
     (d_mm * half.sin() * sinc(half), d_mm * sinc(theta_rad))
+}
+
+/// Rates of [`end_offsets`] in the bend angle: `(d lateral / d theta,
+/// d axial / d theta)` in mm per rad, for a segment of length `d_mm` bent by
+/// `theta_rad` (see the module doc for the forms).
+///
+/// ```
+/// use smact_bend::arc::{end_offset_rates, end_offsets};
+/// // Straight: the end moves sideways at d/2 per rad, not axially.
+/// assert_eq!(end_offset_rates(3.0, 0.0), (1.5, 0.0));
+/// // Against a central difference (truncation ~h^2 d / 6 ~ 1e-12 here).
+/// let (d, t, h) = (3.0, 0.7, 1e-6);
+/// let ((l1, a1), (l0, a0)) = (end_offsets(d, t + h), end_offsets(d, t - h));
+/// let (dl, da) = end_offset_rates(d, t);
+/// assert!((dl - (l1 - l0) / (2.0 * h)).abs() < 1e-9);
+/// assert!((da - (a1 - a0) / (2.0 * h)).abs() < 1e-9);
+/// ```
+pub fn end_offset_rates(d_mm: f64, theta_rad: f64) -> (f64, f64) {
+    let s_half = sinc(0.5 * theta_rad);
+    (
+        d_mm * (sinc(theta_rad) - 0.5 * s_half * s_half),
+        d_mm * sinc_rate(theta_rad),
+    )
 }

@@ -12,13 +12,21 @@
 //!
 //! [`Actuator::bend_into`] reuses a [`BentActuator`]'s storage, so repeated
 //! evaluation (sweeps, the reachable-angle search) allocates nothing.
+//!
+//! Length rates ([`Actuator::fiber_length_rates_into`], for the statics):
+//! a segment from notch `p0` to `p1` has `dl = (p1 - p0) . (dp1 - dp0) / l`,
+//! exact, with each notch's velocity from its disk's rate
+//! (`pose::DiskRate`, module `pose`) in the angle theta, and in the axis
+//! psi from the whole pose turning with psi about +Y while the notches stay
+//! fixed on their disks: a notch at `n` on disk `i` (position `p`) moves at
+//! `dp/dpsi = Y x p - Q_i (Y x n)`.
 
 use nalgebra::{Isometry3, Matrix3, Point3, Unit, UnitQuaternion, Vector3};
 
 use crate::arc::end_offsets;
 use crate::error::Result;
 use crate::geometry::Actuator;
-use crate::pose::{Bend, disk_poses_into};
+use crate::pose::{Bend, DiskRate, disk_poses_and_rates_into, disk_poses_into};
 
 /// Strains within this of zero count as unchanged: far above round-off of a
 /// length difference (~1e-15) and far below any strain that matters for SMA
@@ -157,9 +165,21 @@ impl Actuator {
 pub struct FiberLengths {
     segment_angles_rad: Vec<f64>,
     disk_poses: Vec<Isometry3<f64>>,
+    disk_rates: Vec<DiskRate>,
     frames: Vec<(Matrix3<f64>, Vector3<f64>)>,
     lengths_mm: Vec<f64>,
     strains: Vec<f64>,
+    angle_rates: Vec<f64>,
+    axis_rates: Vec<f64>,
+}
+
+/// Which length rates [`Actuator::fiber_length_rates_into`] computes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LengthRates {
+    /// `dl/dtheta` only (theta the bend's angle value, psi fixed).
+    Angle,
+    /// `dl/dtheta` and `dl/dpsi`.
+    AngleAndAxis,
 }
 
 impl FiberLengths {
@@ -172,6 +192,21 @@ impl FiberLengths {
     /// straight length).
     pub fn fiber_strain(&self, fiber: usize) -> f64 {
         self.strains[fiber]
+    }
+
+    /// Rate of fiber `fiber`'s length in the bend's angle value theta (psi
+    /// fixed), mm per rad; 0 unless made by
+    /// [`Actuator::fiber_length_rates_into`].
+    pub fn fiber_angle_rate_mm(&self, fiber: usize) -> f64 {
+        self.angle_rates.get(fiber).copied().unwrap_or(0.0)
+    }
+
+    /// Rate of fiber `fiber`'s length in the bending axis psi (theta
+    /// fixed), mm per rad; 0 unless made by
+    /// [`Actuator::fiber_length_rates_into`] with
+    /// [`LengthRates::AngleAndAxis`].
+    pub fn fiber_axis_rate_mm(&self, fiber: usize) -> f64 {
+        self.axis_rates.get(fiber).copied().unwrap_or(0.0)
     }
 }
 
@@ -196,6 +231,60 @@ impl Actuator {
     /// ```
     pub fn fiber_lengths_into(&self, bend: &Bend, out: &mut FiberLengths) -> Result<()> {
         disk_poses_into(self, bend, &mut out.segment_angles_rad, &mut out.disk_poses)?;
+        out.disk_rates.clear();
+        self.lengths_from_poses(None, out);
+        Ok(())
+    }
+
+    /// As [`Actuator::fiber_lengths_into`] (the same lengths and strains, bit
+    /// for bit), and the exact rates of every fiber's length
+    /// ([`FiberLengths::fiber_angle_rate_mm`], and with
+    /// [`LengthRates::AngleAndAxis`] [`FiberLengths::fiber_axis_rate_mm`]),
+    /// from the disks' rates (module doc).
+    ///
+    /// ```
+    /// use smact_bend::{Bend, BendAngle, FiberLengths, LengthRates, Preset};
+    /// let act = Preset::TwoPair.actuator();
+    /// let (psi, theta, h) = (0.3, 0.5, 1e-5);
+    /// let mut at = FiberLengths::default();
+    /// let bend = Bend { axis_rad: psi, angle: BendAngle::Total(theta) };
+    /// act.fiber_length_rates_into(&bend, LengthRates::AngleAndAxis, &mut at)?;
+    /// assert_eq!(at.fiber_length_mm(0), act.bend(&bend)?.fiber_length_mm(0));
+    /// let len = |p: f64, t: f64| act.bend(&Bend { axis_rad: p, angle: BendAngle::Total(t) })
+    ///     .unwrap().fiber_length_mm(0);
+    /// // Central differences: truncation h^2 l'''/6 ~ 1e-10 mm/rad (l''' of
+    /// // order the notch radius, 5 mm), rounding 1e-14 mm / h ~ 1e-9.
+    /// let fd = (len(psi, theta + h) - len(psi, theta - h)) / (2.0 * h);
+    /// assert!((at.fiber_angle_rate_mm(0) - fd).abs() < 1e-8);
+    /// let fd = (len(psi + h, theta) - len(psi - h, theta)) / (2.0 * h);
+    /// assert!((at.fiber_axis_rate_mm(0) - fd).abs() < 1e-8);
+    /// # Ok::<(), smact_bend::BendError>(())
+    /// ```
+    pub fn fiber_length_rates_into(
+        &self,
+        bend: &Bend,
+        rates: LengthRates,
+        out: &mut FiberLengths,
+    ) -> Result<()> {
+        disk_poses_and_rates_into(
+            self,
+            bend,
+            &mut out.segment_angles_rad,
+            &mut out.disk_poses,
+            &mut out.disk_rates,
+        )?;
+        self.lengths_from_poses(Some((bend.axis(), rates)), out);
+        Ok(())
+    }
+
+    /// The fiber lengths and strains from `out`'s disk poses, and with
+    /// `rates` (the bending axis `u` and which rates) the length rates from
+    /// its disk rates.
+    fn lengths_from_poses(
+        &self,
+        rates: Option<(Vector3<f64>, LengthRates)>,
+        out: &mut FiberLengths,
+    ) {
         out.frames.clear();
         out.frames.extend(out.disk_poses.iter().map(|pose| {
             (
@@ -207,27 +296,76 @@ impl Actuator {
         let flat = self.fiber_flat_notches();
         let local = self.local_notches();
         let frames = &out.frames;
-        // Entry `k` of a fiber's notches is on disk `k`.
+        let disk_rates = &out.disk_rates;
+        // Entry `k` of a fiber's notches is on disk `k`: its position and
+        // its offset from the disk centre, `Q_k n`.
         let at = |k: usize, notch: usize| {
             let (r, t) = &frames[k];
-            Point3::from(r * local[notch].coords + t)
+            let turned = r * local[notch].coords;
+            (Point3::from(turned + t), turned)
+        };
+        // That notch's velocities in theta and psi (zero unless asked).
+        let velocity = |u: &Vector3<f64>,
+                        axis_too: bool,
+                        k: usize,
+                        notch: usize,
+                        p: &Point3<f64>,
+                        turned: &Vector3<f64>| {
+            let DiskRate { turn, centre } = disk_rates[k];
+            let d_theta = u.cross(turned) * turn + centre;
+            let d_psi = if axis_too {
+                let n = local[notch].coords;
+                Vector3::new(p.z, 0.0, -p.x) - frames[k].0 * Vector3::new(n.z, 0.0, -n.x)
+            } else {
+                Vector3::zeros()
+            };
+            (d_theta, d_psi)
         };
         out.lengths_mm.clear();
         out.strains.clear();
+        out.angle_rates.clear();
+        out.axis_rates.clear();
         for f in 0..self.weave().fibers().len() {
             let idx = &flat[f * n_disks..(f + 1) * n_disks];
             let mut total = 0.0;
-            let mut prev = at(0, idx[0]);
+            let (mut prev, turned) = at(0, idx[0]);
+            let mut prev_v = rates.map(|(u, which)| {
+                velocity(
+                    &u,
+                    which == LengthRates::AngleAndAxis,
+                    0,
+                    idx[0],
+                    &prev,
+                    &turned,
+                )
+            });
+            let (mut dl_theta, mut dl_psi) = (0.0, 0.0);
             for (k, &notch) in idx.iter().enumerate().skip(1) {
-                let p = at(k, notch);
-                total += (p - prev).norm();
+                let (p, turned) = at(k, notch);
+                let chord = p - prev;
+                let l = chord.norm();
+                total += l;
+                if let (Some((v0_theta, v0_psi)), Some((u, which))) = (prev_v, rates) {
+                    let axis_too = which == LengthRates::AngleAndAxis;
+                    let (v_theta, v_psi) = velocity(&u, axis_too, k, notch, &p, &turned);
+                    dl_theta += chord.dot(&(v_theta - v0_theta)) / l;
+                    if axis_too {
+                        dl_psi += chord.dot(&(v_psi - v0_psi)) / l;
+                    }
+                    prev_v = Some((v_theta, v_psi));
+                }
                 prev = p;
             }
             let l0 = self.straight_fiber_mm(f);
             out.lengths_mm.push(total);
             out.strains.push((total - l0) / l0);
+            if let Some((_, which)) = rates {
+                out.angle_rates.push(dl_theta);
+                if which == LengthRates::AngleAndAxis {
+                    out.axis_rates.push(dl_psi);
+                }
+            }
         }
-        Ok(())
     }
 }
 

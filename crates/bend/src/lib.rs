@@ -47,11 +47,13 @@ pub mod reach;
 pub mod statics;
 pub mod weave;
 
-pub use bent::{BentActuator, FiberAction, FiberLengths, STRAIN_DEAD_BAND};
+pub use bent::{BentActuator, FiberAction, FiberLengths, LengthRates, STRAIN_DEAD_BAND};
 pub use config::{BendConfig, DiskConfig, DisksConfig, FiberConfig, Preset, WeaveConfig};
 pub use error::{BendError, Result};
 pub use geometry::{Actuator, Disk, Notch, angle_distance, in_plane_direction};
-pub use pose::{Bend, BendAngle, MAX_SEGMENT_ANGLE_RAD, disk_poses_into};
+pub use pose::{
+    Bend, BendAngle, DiskRate, MAX_SEGMENT_ANGLE_RAD, disk_poses_and_rates_into, disk_poses_into,
+};
 pub use reach::{
     EXTREME_PSI_TOL_RAD, Limit, LimitBasis, Reach, StrainLimits, reach_extremes, reachable_angle,
     reachable_directions,

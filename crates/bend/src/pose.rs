@@ -17,10 +17,20 @@
 //! rigid motion taking the centre onto the arc and the normal onto the arc's
 //! tangent (erratum 6). All turns share the axis `u`, so they compose by
 //! adding angles.
+//!
+//! Rates (for the statics' length derivatives, [`disk_poses_and_rates_into`]):
+//! differentiating that recursion in the bend's angle value theta (psi
+//! fixed), with segment `j` bending by `t_j = r_j theta` (`r_j = d_j / L`
+//! for a total angle, 1 per segment), disk `i`'s turn `Theta_i` grows at
+//! `sum_{j<i} r_j` and its centre moves at
+//! `c'_{i+1} = c'_i + Theta'_i u x (Q_i w_j) + r_j Q_i w'_j`, with
+//! `w_j = lateral_j b + axial_j Y` and `w'_j` its rate in `t_j`
+//! (`arc::end_offset_rates`); a point `n` fixed on disk `i` moves at
+//! `Theta'_i u x (Q_i n) + c'_i`.
 
 use nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
 
-use crate::arc::end_offsets;
+use crate::arc::{end_offset_rates, end_offsets};
 use crate::error::{BendError, Result, finite};
 use crate::geometry::{Actuator, in_plane_direction};
 
@@ -115,6 +125,25 @@ impl Bend {
             BendAngle::Total(t) => t * actuator.segment_length_mm(j) / actuator.length_mm(),
         }
     }
+
+    /// Rate of segment `j`'s bend angle in the angle value, rad per rad:
+    /// `d_j / L` for a total angle, 1 per segment.
+    pub fn segment_angle_rate(&self, actuator: &Actuator, j: usize) -> f64 {
+        match self.angle {
+            BendAngle::PerSegment(_) => 1.0,
+            BendAngle::Total(_) => actuator.segment_length_mm(j) / actuator.length_mm(),
+        }
+    }
+}
+
+/// Rate of one disk's rigid motion in the bend's angle value theta (psi
+/// fixed): see the module doc.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct DiskRate {
+    /// Rate of the disk's turn about the bending axis, rad per rad.
+    pub turn: f64,
+    /// Velocity of the disk's centre, mm per rad.
+    pub centre: Vector3<f64>,
 }
 
 /// Fill `angles` with every segment's bend angle and `poses` with every
@@ -125,6 +154,29 @@ pub fn disk_poses_into(
     bend: &Bend,
     angles: &mut Vec<f64>,
     poses: &mut Vec<Isometry3<f64>>,
+) -> Result<()> {
+    poses_into(actuator, bend, angles, poses, None)
+}
+
+/// As [`disk_poses_into`] (the same poses, bit for bit), and `rates` with
+/// every disk's [`DiskRate`] in the bend's angle value (module doc).
+pub fn disk_poses_and_rates_into(
+    actuator: &Actuator,
+    bend: &Bend,
+    angles: &mut Vec<f64>,
+    poses: &mut Vec<Isometry3<f64>>,
+    rates: &mut Vec<DiskRate>,
+) -> Result<()> {
+    poses_into(actuator, bend, angles, poses, Some(rates))
+}
+
+/// The poses, and their rates if asked: one recursion for both.
+fn poses_into(
+    actuator: &Actuator,
+    bend: &Bend,
+    angles: &mut Vec<f64>,
+    poses: &mut Vec<Isometry3<f64>>,
+    mut rates: Option<&mut Vec<DiskRate>>,
 ) -> Result<()> {
     let n_seg = actuator.segment_count();
     angles.clear();
@@ -139,7 +191,8 @@ pub fn disk_poses_into(
         }
         angles.push(t);
     }
-    let axis = Unit::new_unchecked(bend.axis());
+    let u = bend.axis();
+    let axis = Unit::new_unchecked(u);
     let b = bend.bend_direction();
     let y = Vector3::y();
     poses.clear();
@@ -147,8 +200,15 @@ pub fn disk_poses_into(
     let mut centre = Vector3::zeros();
     let mut q = UnitQuaternion::identity();
     poses.push(Isometry3::identity());
-    // Equal segments (the usual case) share their end offsets: skip the sines.
+    let mut rate = DiskRate::default();
+    if let Some(r) = rates.as_deref_mut() {
+        r.clear();
+        r.push(rate);
+    }
+    // Equal segments (the usual case) share their end offsets (and rates):
+    // skip the sines.
     let mut last: Option<(f64, f64, (f64, f64))> = None;
+    let mut last_rates: Option<(f64, f64, (f64, f64))> = None;
     for (j, &t) in angles.iter().enumerate() {
         let d = actuator.segment_length_mm(j);
         let (lateral, axial) = match last {
@@ -159,7 +219,22 @@ pub fn disk_poses_into(
                 offsets
             }
         };
-        centre += q * (b * lateral + y * axial);
+        let step = q * (b * lateral + y * axial);
+        if let Some(r) = rates.as_deref_mut() {
+            let (d_lateral, d_axial) = match last_rates {
+                Some((ld, lt, offsets)) if ld == d && lt == t => offsets,
+                _ => {
+                    let offsets = end_offset_rates(d, t);
+                    last_rates = Some((d, t, offsets));
+                    offsets
+                }
+            };
+            let r_j = bend.segment_angle_rate(actuator, j);
+            rate.centre += u.cross(&step) * rate.turn + q * (b * d_lateral + y * d_axial) * r_j;
+            rate.turn += r_j;
+            r.push(rate);
+        }
+        centre += step;
         turned += t;
         // From the accumulated angle, not by composing turns, so round-off
         // does not build up along long actuators.

@@ -19,12 +19,11 @@
 //!   `U(theta, psi) = EI theta^2/(2L) + sum_i W_i(l_i)`, `dW_i/dl = t_i`:
 //!   `dU/dtheta = EI theta/L + sum_i t_i dl_i/dtheta = 0` (the fibers' moment
 //!   `-sum t_i dl_i/dtheta` balances the tube's) and
-//!   `dU/dpsi = sum_i t_i dl_i/dpsi = 0`. The length derivatives are central
-//!   differences of the kinematics (fiber lengths only,
-//!   `Actuator::fiber_lengths_into`: the same bits as a full pose). In
-//!   `-dU/dtheta` the fiber's strain at `theta` is taken from the mean of its
-//!   lengths at `theta -/+ h` (second order, ~1e-13 in strain), so one
-//!   moment costs two poses, not three.
+//!   `dU/dpsi = sum_i t_i dl_i/dpsi = 0`. The length derivatives are the
+//!   kinematics' exact rates (`Actuator::fiber_length_rates_into`: the
+//!   chain rule through the constant-curvature backbone, module `bent`),
+//!   from the same pose whose lengths give the strains, so one moment costs
+//!   one pose.
 //!
 //! Solution: for each psi of a grid, theta*(psi) is the first root of
 //! `-dU/dtheta` from 0 upward (scan, then Illinois regula falsi of `smact-root`
@@ -34,19 +33,19 @@
 //! `dU/dpsi` next to it; the grid's own solves at that point and its
 //! neighbours, and the one at the refined root, are reused, not redone.
 //!
-//! Precision: the moment carries rounding noise (the central difference of
-//! lengths, the stress solve's 1e-9 relative tolerance) of ~3e-8 N mm
-//! against a slope of ~80 N mm/rad on the presets, so a root is defined to
-//! ~4e-10 rad, below which the 1e-10 rad bracket cannot resolve it; any
-//! change of evaluation points moves theta and psi by that much
-//! (docs/PERFORMANCE.md, "Bending statics").
+//! Precision: the moment carries the noise of the stress solve's 1e-9
+//! relative tolerance (up to ~1e-9 * 4 N * 5 mm ~ 2e-8 N mm on the
+//! presets; the exact length rates add only round-off) against a slope of
+//! ~80 N mm/rad, so a root is defined to a few 1e-10 rad, about the 1e-10
+//! rad bracket; any change of evaluation points moves theta and psi by that
+//! much (docs/PERFORMANCE.md, "Bending statics").
 
 use smact_fiber::{Branch, FiberModel, Material, Range};
 use std::convert::Infallible;
 
 use smact_root::Point;
 
-use crate::bent::FiberLengths;
+use crate::bent::{FiberLengths, LengthRates};
 use crate::error::{BendError, Result, finite, positive};
 use crate::geometry::Actuator;
 use crate::pose::{Bend, BendAngle};
@@ -246,17 +245,13 @@ pub struct StaticsModel {
 /// Largest total bend searched, rad (180 deg, as the reach's default cap).
 pub const STATICS_ANGLE_CAP_RAD: f64 = std::f64::consts::PI;
 
-/// Step of the central differences of fiber lengths, rad: small against any
-/// bend of interest, large enough that the length difference (~r h, with
-/// r ~ mm) is far above round-off (~1e-15 mm), so the derivative is good to
-/// ~1e-8 relative.
-const DIFF_STEP_RAD: f64 = 1e-6;
-
-/// A solved theta below this counts as straight, rad: the fibers' net moment
-/// at theta = 0 carries central-difference noise of about
-/// `t * 1e-14 mm / DIFF_STEP_RAD ~ 1e-7 N mm`, against a restoring slope of
-/// order `t r^2 / L ~ 1 N mm/rad`, so a spurious root sits below ~1e-7 rad;
-/// no bend of interest is that small (a 30 mm actuator's tip moves 3 nm).
+/// A solved theta below this counts as straight, rad: where the fibers'
+/// moments cancel at theta = 0 (a symmetric load) their sum is round-off,
+/// `~t * 1e-15 mm ~ 1e-14 N mm` from the exact length rates (the
+/// central differences this once had: up to 1e-7 N mm), against a
+/// restoring slope of order `t r^2 / L ~ 1 N mm/rad`, so a spurious root
+/// sits far below 1e-7 rad; no bend of interest is that small (a 30 mm
+/// actuator's tip moves 3 nm).
 pub const STRAIGHT_BELOW_RAD: f64 = 1e-7;
 
 /// Bisection stops at this bracket width, rad.
@@ -464,83 +459,75 @@ impl Equilibrium {
     }
 }
 
-/// Scratch poses for the solver (reused; the search allocates nothing per
+/// Scratch pose for the solver (reused; the search allocates nothing per
 /// evaluation).
 struct Work<'a> {
     act: &'a Actuator,
     model: &'a StaticsModel,
     temps: &'a [f64],
-    lo: FiberLengths,
-    hi: FiberLengths,
-    mid: FiberLengths,
+    /// Each fiber's tension on the straight actuator (at the prestrain), N:
+    /// every direction's first moment is taken there.
+    straight_tension_n: Vec<f64>,
+    pose: FiberLengths,
 }
 
 impl Work<'_> {
-    fn bend(&mut self, which: u8, psi: f64, theta: f64) {
+    /// Fiber lengths and strains at (psi, theta), and their rates if asked.
+    fn bend(&mut self, psi: f64, theta: f64, rates: Option<LengthRates>) {
         let b = Bend {
             axis_rad: psi,
             angle: BendAngle::Total(theta),
         };
-        let out = match which {
-            0 => &mut self.lo,
-            1 => &mut self.hi,
-            _ => &mut self.mid,
-        };
         // Angles are kept within the cap, far below the segment limit.
-        self.act
-            .fiber_lengths_into(&b, out)
-            .expect("statics angles stay below the segment limit");
+        match rates {
+            Some(r) => self.act.fiber_length_rates_into(&b, r, &mut self.pose),
+            None => self.act.fiber_lengths_into(&b, &mut self.pose),
+        }
+        .expect("statics angles stay below the segment limit");
     }
 
-    /// `-dU/dtheta`: fibers' moment minus the tube's, N mm.
-    ///
-    /// Two poses, at `theta -/+ DIFF_STEP_RAD`: the fiber's length at
-    /// `theta` is their mean (second order: off by `h^2 l''/2`, ~1e-12 mm,
-    /// a strain of ~1e-13, far below the central difference's own rounding
-    /// noise of ~1e-8 relative in the moment).
+    /// Tension of fiber `f` in the current pose, N.
+    fn tension(&self, f: usize) -> f64 {
+        let strain = self.pose.fiber_strain(f);
+        if strain == 0.0 {
+            return self.straight_tension_n[f];
+        }
+        self.model
+            .fiber_tension_n(self.temps[f], self.model.prestrain + strain)
+    }
+
+    /// `-dU/dtheta`: fibers' moment minus the tube's, N mm, from one pose
+    /// and its exact length rates `dl/dtheta`.
     fn net_moment(&mut self, psi: f64, theta: f64) -> f64 {
-        self.bend(0, psi, theta - DIFF_STEP_RAD);
-        self.bend(1, psi, theta + DIFF_STEP_RAD);
+        self.bend(psi, theta, Some(LengthRates::Angle));
         let mut m = 0.0;
-        for (f, &t_c) in self.temps.iter().enumerate() {
-            let (l_lo, l_hi) = (self.lo.fiber_length_mm(f), self.hi.fiber_length_mm(f));
-            let l0 = self.act.straight_fiber_mm(f);
-            let strain = (0.5 * (l_lo + l_hi) - l0) / l0;
-            let t = self
-                .model
-                .fiber_tension_n(t_c, self.model.prestrain + strain);
+        for f in 0..self.temps.len() {
+            let t = self.tension(f);
             if t == 0.0 {
                 continue;
             }
-            let dl = (l_hi - l_lo) / (2.0 * DIFF_STEP_RAD);
-            m -= t * dl;
+            m -= t * self.pose.fiber_angle_rate_mm(f);
         }
         m - self.model.bending_stiffness_n_mm2 * theta / self.act.length_mm()
     }
 
-    /// `dU/dpsi`, N mm, at (psi, theta).
+    /// `dU/dpsi`, N mm, at (psi, theta), from one pose and its exact length
+    /// rates `dl/dpsi`.
     fn axis_force(&mut self, psi: f64, theta: f64) -> f64 {
-        self.bend(2, psi, theta);
-        self.bend(0, psi - DIFF_STEP_RAD, theta);
-        self.bend(1, psi + DIFF_STEP_RAD, theta);
+        self.bend(psi, theta, Some(LengthRates::AngleAndAxis));
         let mut g = 0.0;
-        for (f, &t_c) in self.temps.iter().enumerate() {
-            let t = self
-                .model
-                .fiber_tension_n(t_c, self.model.prestrain + self.mid.fiber_strain(f));
-            let dl =
-                (self.hi.fiber_length_mm(f) - self.lo.fiber_length_mm(f)) / (2.0 * DIFF_STEP_RAD);
-            g += t * dl;
+        for f in 0..self.temps.len() {
+            g += self.tension(f) * self.pose.fiber_axis_rate_mm(f);
         }
         g
     }
 
     /// Potential energy U(theta, psi) relative to the straight actuator, N mm.
     fn energy(&mut self, psi: f64, theta: f64) -> f64 {
-        self.bend(2, psi, theta);
+        self.bend(psi, theta, None);
         let mut u = 0.5 * self.model.bending_stiffness_n_mm2 * theta * theta / self.act.length_mm();
         for (f, &t_c) in self.temps.iter().enumerate() {
-            let eps = self.model.prestrain + self.mid.fiber_strain(f);
+            let eps = self.model.prestrain + self.pose.fiber_strain(f);
             u += self.act.straight_fiber_mm(f) * self.model.energy_density(t_c, eps);
         }
         u
@@ -623,9 +610,11 @@ pub fn solve_equilibrium(
         act: actuator,
         model,
         temps: temperatures_c,
-        lo: FiberLengths::default(),
-        hi: FiberLengths::default(),
-        mid: FiberLengths::default(),
+        straight_tension_n: temperatures_c
+            .iter()
+            .map(|&t_c| model.fiber_tension_n(t_c, model.prestrain))
+            .collect(),
+        pose: FiberLengths::default(),
     };
     let step = std::f64::consts::TAU / PSI_GRID as f64;
     // Per grid psi: (theta*, capped, energy).
@@ -719,12 +708,12 @@ pub fn solve_equilibrium(
     } else {
         0.0
     };
-    w.bend(2, psi, theta);
+    w.bend(psi, theta, None);
     let fibers = temperatures_c
         .iter()
         .enumerate()
         .map(|(f, &t_c)| {
-            let change = w.mid.fiber_strain(f);
+            let change = w.pose.fiber_strain(f);
             let strain = model.prestrain + change;
             let stress = model.fiber_stress_mpa(t_c, strain);
             let rm = model

@@ -1,5 +1,6 @@
 //! The statics solver (psi grid, theta scan and Illinois, psi refinement;
-//! moments from two poses, refinement reusing the grid's solves) against a
+//! moments from one pose and its exact length rates, refinement reusing
+//! the grid's solves) against a
 //! reference written here from the model's definition alone: the net
 //! moment `-dU/dtheta` by a central difference over three full poses
 //! (`Actuator::bend`), its first root from straight by a 0.05 deg scan and
