@@ -32,6 +32,11 @@
 //! potential `U(theta*(psi), psi)`, refined by Illinois on the sign change of
 //! `dU/dpsi` next to it; the grid's own solves at that point and its
 //! neighbours, and the one at the refined root, are reused, not redone.
+//! `dU/dpsi` at theta* (`= dE/dpsi`, the envelope theorem) is taken at
+//! every grid point, and the potential (a Simpson rule, 16 stress solves
+//! per fiber) only at the points next to a turn of it from - to +, the
+//! grid's local minima, which hold the least of the grid
+//! (`local_minimum_candidates`).
 //!
 //! Precision: the moment carries the noise of the stress solve's 1e-9
 //! relative tolerance (up to ~1e-9 * 4 N * 5 mm ~ 2e-8 N mm on the
@@ -384,16 +389,18 @@ impl StaticsModel {
     }
 
     /// Strain energy per unit straight length of a fiber stretched from the
-    /// prestrain to `strain`, N (= N mm / mm), Simpson's rule.
-    fn energy_density(&self, temperature_c: f64, strain: f64) -> f64 {
+    /// prestrain to `strain`, N (= N mm / mm), Simpson's rule;
+    /// `prestrain_tension_n` is the fiber's tension at the prestrain (the
+    /// first node, the same for every pose: solved once by the caller).
+    fn energy_density(&self, temperature_c: f64, strain: f64, prestrain_tension_n: f64) -> f64 {
         let a = self.prestrain;
         let h = (strain - a) / ENERGY_INTERVALS as f64;
         if h == 0.0 {
             return 0.0;
         }
-        let mut sum = 0.0;
-        for k in 0..=ENERGY_INTERVALS {
-            let w = if k == 0 || k == ENERGY_INTERVALS {
+        let mut sum = prestrain_tension_n;
+        for k in 1..=ENERGY_INTERVALS {
+            let w = if k == ENERGY_INTERVALS {
                 1.0
             } else if k % 2 == 1 {
                 4.0
@@ -471,6 +478,39 @@ struct Work<'a> {
     pose: FiberLengths,
 }
 
+impl<'a> Work<'a> {
+    fn new(act: &'a Actuator, model: &'a StaticsModel, temps: &'a [f64]) -> Work<'a> {
+        Work {
+            act,
+            model,
+            temps,
+            straight_tension_n: temps
+                .iter()
+                .map(|&t_c| model.fiber_tension_n(t_c, model.prestrain))
+                .collect(),
+            pose: FiberLengths::default(),
+        }
+    }
+
+    /// Per grid psi `k * 2 pi / PSI_GRID`: (theta*, capped, `dU/dpsi` at
+    /// theta*; 0 where straight).
+    fn psi_grid(&mut self) -> Vec<(f64, bool, f64)> {
+        let step = std::f64::consts::TAU / PSI_GRID as f64;
+        (0..PSI_GRID)
+            .map(|k| {
+                let psi = step * k as f64;
+                let (theta, capped) = self.solve_angle(psi);
+                let g = if theta == 0.0 {
+                    0.0
+                } else {
+                    self.axis_force(psi, theta)
+                };
+                (theta, capped, g)
+            })
+            .collect()
+    }
+}
+
 impl Work<'_> {
     /// Fiber lengths and strains at (psi, theta), and their rates if asked.
     fn bend(&mut self, psi: f64, theta: f64, rates: Option<LengthRates>) {
@@ -528,7 +568,10 @@ impl Work<'_> {
         let mut u = 0.5 * self.model.bending_stiffness_n_mm2 * theta * theta / self.act.length_mm();
         for (f, &t_c) in self.temps.iter().enumerate() {
             let eps = self.model.prestrain + self.pose.fiber_strain(f);
-            u += self.act.straight_fiber_mm(f) * self.model.energy_density(t_c, eps);
+            u += self.act.straight_fiber_mm(f)
+                * self
+                    .model
+                    .energy_density(t_c, eps, self.straight_tension_n[f]);
         }
         u
     }
@@ -561,6 +604,32 @@ impl Work<'_> {
         }
         (STATICS_ANGLE_CAP_RAD, true)
     }
+}
+
+/// Grid indices next to a turn of `dE/dpsi` from - to + (index order, round
+/// the turn), where `grid[k].2` is `dE/dpsi = dU/dpsi` at `theta*(psi_k)`
+/// (the envelope theorem: `dU/dtheta = 0` there), 0 where straight: the
+/// pairs `(k, k+1)` with `g_k < 0 <= g_{k+1}` or `g_k <= 0 < g_{k+1}`, and
+/// every bent point with `g_k = 0`.
+///
+/// The grid point of least `E(psi) = U(theta*(psi), psi)` is among them if
+/// `E` has at most one critical point between neighbouring grid points
+/// (the resolution the 5 deg grid's ranking assumes anyway): at that point
+/// `E_k <= E_{k-1}, E_{k+1}`; if `g_k < 0`, `E` falls from `psi_k` and is
+/// back up by `psi_{k+1}`, so it passes one minimum in between and rises
+/// into `psi_{k+1}` (`g_{k+1} > 0`), and likewise below for `g_k > 0`. So
+/// only these few need the potential's Simpson rule (17 stress solves per
+/// fiber), and the least of them is the least of the grid.
+fn local_minimum_candidates(grid: &[(f64, bool, f64)]) -> Vec<usize> {
+    let n = grid.len();
+    let g = |k: usize| grid[k % n].2;
+    let turns = |k: usize| {
+        let (a, b) = (g(k), g(k + 1));
+        (a < 0.0 && b >= 0.0) || (a <= 0.0 && b > 0.0)
+    };
+    (0..n)
+        .filter(|&k| turns(k) || turns(k + n - 1) || (grid[k].0 > 0.0 && grid[k].2 == 0.0))
+        .collect()
 }
 
 /// Solve the quasi-static equilibrium of `actuator` with fiber `i` at
@@ -606,30 +675,26 @@ pub fn solve_equilibrium(
             });
         }
     }
-    let mut w = Work {
-        act: actuator,
-        model,
-        temps: temperatures_c,
-        straight_tension_n: temperatures_c
-            .iter()
-            .map(|&t_c| model.fiber_tension_n(t_c, model.prestrain))
-            .collect(),
-        pose: FiberLengths::default(),
-    };
+    let mut w = Work::new(actuator, model, temperatures_c);
     let step = std::f64::consts::TAU / PSI_GRID as f64;
-    // Per grid psi: (theta*, capped, energy).
-    let grid: Vec<(f64, bool, f64)> = (0..PSI_GRID)
-        .map(|k| {
-            let psi = step * k as f64;
-            let (theta, capped) = w.solve_angle(psi);
-            (theta, capped, w.energy(psi, theta))
-        })
-        .collect();
-    let (best, &(theta0, capped0, _)) = grid
+    let grid = w.psi_grid();
+    // The potential ranks only the grid's local minima in psi (see
+    // `local_minimum_candidates`); if there are none, every grid point.
+    let candidates = local_minimum_candidates(&grid);
+    let energy_at = |w: &mut Work, k: usize| w.energy(step * k as f64, grid[k].0);
+    let ranked: Vec<(usize, f64)> = if candidates.is_empty() {
+        (0..PSI_GRID).map(|k| (k, energy_at(&mut w, k))).collect()
+    } else {
+        candidates
+            .into_iter()
+            .map(|k| (k, energy_at(&mut w, k)))
+            .collect()
+    };
+    let &(best, _) = ranked
         .iter()
-        .enumerate()
-        .min_by(|a, b| a.1.2.total_cmp(&b.1.2))
+        .min_by(|a, b| a.1.total_cmp(&b.1))
         .expect("the psi grid is not empty");
+    let (theta0, capped0, _) = grid[best];
     let theta0 = if theta0 < STRAIGHT_BELOW_RAD {
         0.0
     } else {
@@ -646,15 +711,8 @@ pub fn solve_equilibrium(
             solved.push((p, t, c));
             if t == 0.0 { 0.0 } else { w.axis_force(p, t) }
         };
-        // At a grid point (index taken round the turn), from the grid's theta.
-        let de_grid = |w: &mut Work, k: isize| {
-            let t = grid[k.rem_euclid(PSI_GRID as isize) as usize].0;
-            if t == 0.0 {
-                0.0
-            } else {
-                w.axis_force(step * k as f64, t)
-            }
-        };
+        // At a grid point (index taken round the turn): the grid's own.
+        let de_grid = |_: &mut Work, k: isize| grid[k.rem_euclid(PSI_GRID as isize) as usize].2;
         let best = best as isize;
         let g0 = de_grid(&mut w, best);
         let bracket = if g0 > 0.0 {
@@ -739,4 +797,63 @@ pub fn solve_equilibrium(
         capped,
         fibers,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::Preset;
+
+    /// The grid point of least potential among the local-minimum
+    /// candidates is the least of the whole grid, on the presets under the
+    /// loads the solver tests use and each fiber heated alone: the
+    /// resolution assumption of `local_minimum_candidates` holds there.
+    /// A preset, its heated fibers (name, degC) and a tube stiffness
+    /// (default tube if none).
+    type Load = (Preset, &'static [(&'static str, f64)], Option<f64>);
+
+    #[test]
+    fn candidates_hold_the_least_grid_energy() {
+        let loads: &[Load] = &[
+            (Preset::OnePair, &[("A1", 150.0)], None),
+            (Preset::TwoPair, &[("A1", 140.0)], None),
+            (Preset::TwoPair, &[("A1", 150.0), ("A2", 110.0)], None),
+            (Preset::TwoPair, &[("A1", 150.0)], Some(20.0)),
+            (Preset::TwoPair, &[("A2", 150.0)], None),
+            (Preset::TwoPair, &[("B1", 150.0)], None),
+            (Preset::TwoPair, &[("B2", 130.0)], None),
+            (Preset::ThreePair, &[("A1", 150.0)], None),
+            (Preset::ThreePair, &[("A1", 130.0), ("B1", 100.0)], None),
+            (Preset::ThreePair, &[("A1", 150.0)], Some(200.0)),
+            (Preset::ThreePair, &[("B3", 150.0), ("A1", 120.0)], None),
+        ];
+        for &(preset, heated, ei) in loads {
+            let act = preset.actuator();
+            let tube = ei.map_or_else(BackboneConfig::default, BackboneConfig::with_stiffness);
+            let model = StaticsModel::new(&tube, &FiberMountConfig::default()).unwrap();
+            let mut temps = vec![model.ambient_c(); act.weave().fibers().len()];
+            for &(name, c) in heated {
+                temps[act.weave().fiber_index(name).unwrap()] = c;
+            }
+            let mut w = Work::new(&act, &model, &temps);
+            let grid = w.psi_grid();
+            let step = std::f64::consts::TAU / PSI_GRID as f64;
+            let energies: Vec<f64> = (0..PSI_GRID)
+                .map(|k| w.energy(step * k as f64, grid[k].0))
+                .collect();
+            let least = |ks: &mut dyn Iterator<Item = usize>| {
+                ks.min_by(|&a, &b| energies[a].total_cmp(&energies[b]))
+                    .unwrap()
+            };
+            let all = least(&mut (0..PSI_GRID));
+            let candidates = local_minimum_candidates(&grid);
+            assert!(!candidates.is_empty(), "{preset:?} {heated:?}");
+            assert!(grid[all].0 > 0.01, "{preset:?} {heated:?}: bends");
+            assert_eq!(
+                least(&mut candidates.iter().copied()),
+                all,
+                "{preset:?} {heated:?}: candidates {candidates:?}"
+            );
+        }
+    }
 }
