@@ -475,12 +475,15 @@ struct Work<'a> {
     /// Each fiber's tension on the straight actuator (at the prestrain), N:
     /// every direction's first moment is taken there.
     straight_tension_n: Vec<f64>,
+    /// The fibers' moment on the straight actuator about the axes psi = 0
+    /// and psi = 90 deg, N mm (see [`Work::straight_moment`]).
+    straight_moments_n_mm: (f64, f64),
     pose: FiberLengths,
 }
 
 impl<'a> Work<'a> {
     fn new(act: &'a Actuator, model: &'a StaticsModel, temps: &'a [f64]) -> Work<'a> {
-        Work {
+        let mut w = Work {
             act,
             model,
             temps,
@@ -488,8 +491,27 @@ impl<'a> Work<'a> {
                 .iter()
                 .map(|&t_c| model.fiber_tension_n(t_c, model.prestrain))
                 .collect(),
+            straight_moments_n_mm: (0.0, 0.0),
             pose: FiberLengths::default(),
-        }
+        };
+        w.straight_moments_n_mm = (
+            w.net_moment(0.0, 0.0),
+            w.net_moment(std::f64::consts::FRAC_PI_2, 0.0),
+        );
+        w
+    }
+
+    /// `-dU/dtheta` at theta = 0 about the axis psi, N mm, from the two
+    /// axes of [`Work::new`]: every direction shares the straight pose, and
+    /// there a notch's velocity in theta is linear in the axis `u` and the
+    /// bend direction `b` (module `pose`: `Q_i = I`, `w_j = d_j Y`,
+    /// `w'_j = d_j b / 2`), which are `cos psi (u, b)(0) + sin psi (u,
+    /// b)(90 deg)`; so are the length rates and the moment (the tube's is 0
+    /// at theta = 0). Equal to the direct moment within round-off (tested).
+    fn straight_moment(&self, psi: f64) -> f64 {
+        let (s, c) = psi.sin_cos();
+        let (m0, m90) = self.straight_moments_n_mm;
+        c * m0 + s * m90
     }
 
     /// Per grid psi `k * 2 pi / PSI_GRID`: (theta*, capped, `dU/dpsi` at
@@ -578,7 +600,7 @@ impl Work<'_> {
 
     /// First equilibrium theta >= 0 at `psi` and whether the cap was hit.
     fn solve_angle(&mut self, psi: f64) -> (f64, bool) {
-        let m0 = self.net_moment(psi, 0.0);
+        let m0 = self.straight_moment(psi);
         if m0 <= 0.0 {
             return (0.0, false);
         }
@@ -808,6 +830,39 @@ mod tests {
     /// candidates is the least of the whole grid, on the presets under the
     /// loads the solver tests use and each fiber heated alone: the
     /// resolution assumption of `local_minimum_candidates` holds there.
+    /// The straight moment from its two axes equals the direct one: both
+    /// are sums of a few terms `t dl/dtheta` of ~3 N * 5 mm each, every one
+    /// rounded to ~2e-15 N mm, through a few dozen operations: they agree
+    /// to under 1e-13 N mm (1e-12 allowed, against moments of order 1).
+    #[test]
+    fn straight_moment_from_two_axes() {
+        for (preset, heated) in [
+            (Preset::OnePair, "A1"),
+            (Preset::TwoPair, "A1"),
+            (Preset::TwoPair, "B2"),
+            (Preset::ThreePair, "B3"),
+        ] {
+            let act = preset.actuator();
+            let model = StaticsModel::new(&BackboneConfig::default(), &FiberMountConfig::default())
+                .unwrap();
+            let mut temps = vec![model.ambient_c(); act.weave().fibers().len()];
+            temps[act.weave().fiber_index(heated).unwrap()] = 150.0;
+            let mut w = Work::new(&act, &model, &temps);
+            let mut largest: f64 = 0.0;
+            for k in 0..PSI_GRID {
+                let psi = std::f64::consts::TAU * k as f64 / PSI_GRID as f64 + 0.01;
+                let direct = w.net_moment(psi, 0.0);
+                largest = largest.max(direct.abs());
+                let combined = w.straight_moment(psi);
+                assert!(
+                    (combined - direct).abs() < 1e-12,
+                    "{preset:?} {heated}, psi {psi}: {combined} vs {direct}"
+                );
+            }
+            assert!(largest > 1e-3, "{preset:?} {heated}: a real moment");
+        }
+    }
+
     /// A preset, its heated fibers (name, degC) and a tube stiffness
     /// (default tube if none).
     type Load = (Preset, &'static [(&'static str, f64)], Option<f64>);
