@@ -296,75 +296,62 @@ impl Actuator {
         let flat = self.fiber_flat_notches();
         let local = self.local_notches();
         let frames = &out.frames;
-        let disk_rates = &out.disk_rates;
-        // Entry `k` of a fiber's notches is on disk `k`: its position and
-        // its offset from the disk centre, `Q_k n`.
-        let at = |k: usize, notch: usize| {
-            let (r, t) = &frames[k];
-            let turned = r * local[notch].coords;
-            (Point3::from(turned + t), turned)
-        };
-        // That notch's velocities in theta and psi (zero unless asked).
-        let velocity = |u: &Vector3<f64>,
-                        axis_too: bool,
-                        k: usize,
-                        notch: usize,
-                        p: &Point3<f64>,
-                        turned: &Vector3<f64>| {
-            let DiskRate { turn, centre } = disk_rates[k];
-            let d_theta = u.cross(turned) * turn + centre;
-            let d_psi = if axis_too {
-                let n = local[notch].coords;
-                Vector3::new(p.z, 0.0, -p.x) - frames[k].0 * Vector3::new(n.z, 0.0, -n.x)
-            } else {
-                Vector3::zeros()
-            };
-            (d_theta, d_psi)
-        };
         out.lengths_mm.clear();
         out.strains.clear();
         out.angle_rates.clear();
         out.axis_rates.clear();
         for f in 0..self.weave().fibers().len() {
+            // Entry `k` of a fiber's notches is on disk `k`.
             let idx = &flat[f * n_disks..(f + 1) * n_disks];
             let mut total = 0.0;
-            let (mut prev, turned) = at(0, idx[0]);
-            let mut prev_v = rates.map(|(u, which)| {
-                velocity(
-                    &u,
-                    which == LengthRates::AngleAndAxis,
-                    0,
-                    idx[0],
-                    &prev,
-                    &turned,
-                )
-            });
-            let (mut dl_theta, mut dl_psi) = (0.0, 0.0);
-            for (k, &notch) in idx.iter().enumerate().skip(1) {
-                let (p, turned) = at(k, notch);
-                let chord = p - prev;
-                let l = chord.norm();
-                total += l;
-                if let (Some((v0_theta, v0_psi)), Some((u, which))) = (prev_v, rates) {
-                    let axis_too = which == LengthRates::AngleAndAxis;
-                    let (v_theta, v_psi) = velocity(&u, axis_too, k, notch, &p, &turned);
-                    dl_theta += chord.dot(&(v_theta - v0_theta)) / l;
-                    if axis_too {
-                        dl_psi += chord.dot(&(v_psi - v0_psi)) / l;
+            match rates {
+                None => {
+                    let mut prev = Vector3::zeros();
+                    for (k, (&notch, (r, t))) in idx.iter().zip(frames).enumerate() {
+                        let p = r * local[notch].coords + t;
+                        if k > 0 {
+                            total += (p - prev).norm();
+                        }
+                        prev = p;
                     }
-                    prev_v = Some((v_theta, v_psi));
                 }
-                prev = p;
+                Some((u, which)) => {
+                    let axis_too = which == LengthRates::AngleAndAxis;
+                    let (mut dl_theta, mut dl_psi) = (0.0, 0.0);
+                    let mut prev = (Vector3::zeros(), Vector3::zeros(), Vector3::zeros());
+                    let disks = idx.iter().zip(frames).zip(&out.disk_rates);
+                    for (k, ((&notch, (r, t)), rate)) in disks.enumerate() {
+                        let n = local[notch].coords;
+                        // The notch's offset from the disk centre, position,
+                        // and velocities in theta and psi (module doc).
+                        let turned = r * n;
+                        let p = turned + t;
+                        let v_theta = u.cross(&turned) * rate.turn + rate.centre;
+                        let v_psi = if axis_too {
+                            Vector3::new(p.z, 0.0, -p.x) - r * Vector3::new(n.z, 0.0, -n.x)
+                        } else {
+                            Vector3::zeros()
+                        };
+                        if k > 0 {
+                            let chord = p - prev.0;
+                            let l = chord.norm();
+                            total += l;
+                            dl_theta += chord.dot(&(v_theta - prev.1)) / l;
+                            if axis_too {
+                                dl_psi += chord.dot(&(v_psi - prev.2)) / l;
+                            }
+                        }
+                        prev = (p, v_theta, v_psi);
+                    }
+                    out.angle_rates.push(dl_theta);
+                    if axis_too {
+                        out.axis_rates.push(dl_psi);
+                    }
+                }
             }
             let l0 = self.straight_fiber_mm(f);
             out.lengths_mm.push(total);
             out.strains.push((total - l0) / l0);
-            if let Some((_, which)) = rates {
-                out.angle_rates.push(dl_theta);
-                if which == LengthRates::AngleAndAxis {
-                    out.axis_rates.push(dl_psi);
-                }
-            }
         }
     }
 }
