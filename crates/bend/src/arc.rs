@@ -55,7 +55,7 @@ const SINC_RATE_SERIES_BELOW: f64 = 0.5;
 /// assert_eq!(sinc_rate(0.0), 0.0);
 /// let x = 1.0f64;
 /// assert!((sinc_rate(x) - (x.cos() - x.sin())).abs() < 1e-15);
-/// // Near 0: -x/3 to first order.
+/// // Near 0: -x/3 to first order (the next term, x^3/30, is 3e-11 here).
 /// assert!((sinc_rate(1e-3) + 1e-3 / 3.0).abs() < 1e-10);
 /// ```
 pub fn sinc_rate(x: f64) -> f64 {
@@ -97,7 +97,8 @@ pub fn end_offsets(d_mm: f64, theta_rad: f64) -> (f64, f64) {
 /// use smact_bend::arc::{end_offset_rates, end_offsets};
 /// // Straight: the end moves sideways at d/2 per rad, not axially.
 /// assert_eq!(end_offset_rates(3.0, 0.0), (1.5, 0.0));
-/// // Against a central difference (truncation ~h^2 d / 6 ~ 1e-12 here).
+/// // Against a central difference: truncation ~h^2 d / 6 ~ 5e-13, rounding
+/// // of the offsets (~1 mm) ~1e-16 mm / h ~ 1e-10 mm/rad.
 /// let (d, t, h) = (3.0, 0.7, 1e-6);
 /// let ((l1, a1), (l0, a0)) = (end_offsets(d, t + h), end_offsets(d, t - h));
 /// let (dl, da) = end_offset_rates(d, t);
