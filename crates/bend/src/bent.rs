@@ -158,9 +158,11 @@ impl Actuator {
     }
 }
 
-/// The whole-fiber lengths and strains of one bent pose, and nothing else:
-/// what the statics evaluate thousands of times. Made by
-/// [`Actuator::fiber_lengths_into`]; reused, it allocates nothing.
+/// The whole-fiber lengths and strains of one bent pose, and with
+/// [`Actuator::fiber_length_rates_into`] their rates in theta and psi, and
+/// nothing else: what the statics evaluate hundreds of times per solve.
+/// Made by [`Actuator::fiber_lengths_into`] or
+/// [`Actuator::fiber_length_rates_into`]; reused, it allocates nothing.
 #[derive(Debug, Clone, Default)]
 pub struct FiberLengths {
     segment_angles_rad: Vec<f64>,

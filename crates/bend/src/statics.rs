@@ -531,9 +531,7 @@ impl<'a> Work<'a> {
             })
             .collect()
     }
-}
 
-impl Work<'_> {
     /// Fiber lengths and strains at (psi, theta), and their rates if asked.
     fn bend(&mut self, psi: f64, theta: f64, rates: Option<LengthRates>) {
         let b = Bend {
@@ -639,8 +637,8 @@ impl Work<'_> {
 /// (the resolution the 5 deg grid's ranking assumes anyway): at that point
 /// `E_k <= E_{k-1}, E_{k+1}`; if `g_k < 0`, `E` falls from `psi_k` and is
 /// back up by `psi_{k+1}`, so it passes one minimum in between and rises
-/// into `psi_{k+1}` (`g_{k+1} > 0`), and likewise below for `g_k > 0`. So
-/// only these few need the potential's Simpson rule (17 stress solves per
+/// into `psi_{k+1}` (`g_{k+1} >= 0`), and likewise below for `g_k > 0`. So
+/// only these few need the potential's Simpson rule (16 stress solves per
 /// fiber), and the least of them is the least of the grid.
 fn local_minimum_candidates(grid: &[(f64, bool, f64)]) -> Vec<usize> {
     let n = grid.len();
@@ -734,9 +732,9 @@ pub fn solve_equilibrium(
             if t == 0.0 { 0.0 } else { w.axis_force(p, t) }
         };
         // At a grid point (index taken round the turn): the grid's own.
-        let de_grid = |_: &mut Work, k: isize| grid[k.rem_euclid(PSI_GRID as isize) as usize].2;
+        let de_grid = |k: isize| grid[k.rem_euclid(PSI_GRID as isize) as usize].2;
         let best = best as isize;
-        let g0 = de_grid(&mut w, best);
+        let g0 = de_grid(best);
         let bracket = if g0 > 0.0 {
             Some((best - 1, best))
         } else if g0 < 0.0 {
@@ -747,9 +745,9 @@ pub fn solve_equilibrium(
         if let Some((ka, kb)) = bracket {
             // One end is the best point itself, whose dU/dpsi is g0.
             let (da, db) = if ka == best {
-                (g0, de_grid(&mut w, kb))
+                (g0, de_grid(kb))
             } else {
-                (de_grid(&mut w, ka), g0)
+                (de_grid(ka), g0)
             };
             // The bracket's ends are the grid points `step * k` (the best
             // one is `psi` itself; the other is `psi -/+ step` within
