@@ -48,7 +48,8 @@ pub fn sinc(x: f64) -> f64 {
 const SINC_RATE_SERIES_BELOW: f64 = 0.5;
 
 /// `d/dx sinc(x) = (cos x - sin(x)/x) / x`, with `sinc'(0) = 0`, accurate to
-/// ~1e-14 relative for every `x`.
+/// ~5e-16 absolute for every `x` (round-off of `cos x - sinc x`, at most
+/// ~2.2e-16, over `x >= 0.5`; the series to its own round-off).
 ///
 /// ```
 /// use smact_bend::arc::sinc_rate;
@@ -111,4 +112,35 @@ pub fn end_offset_rates(d_mm: f64, theta_rad: f64) -> (f64, f64) {
         d_mm * (sinc(theta_rad) - 0.5 * s_half * s_half),
         d_mm * sinc_rate(theta_rad),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `sinc_rate` on both branches against a central difference of `sinc`
+    /// (step 1e-4: truncation `h^2 |sinc'''| / 6 < 1e-8 * 0.2 / 6 ~ 3e-10`,
+    /// rounding `1.1e-16 / 1e-4 ~ 1e-12`), so 1e-9; and the two branches
+    /// agree across the switch at 0.5 (direct form good to ~6e-15 relative
+    /// there, series to round-off).
+    #[test]
+    fn sinc_rate_matches_the_difference_of_sinc() {
+        let h = 1e-4;
+        for x in [1e-3, 0.05, 0.2, 0.35, 0.49, 0.5, 0.51, 0.8, 1.5, 3.0, 6.0] {
+            for x in [x, -x] {
+                let fd = (sinc(x + h) - sinc(x - h)) / (2.0 * h);
+                assert!(
+                    (sinc_rate(x) - fd).abs() < 1e-9,
+                    "x {x}: {} vs {fd}",
+                    sinc_rate(x)
+                );
+            }
+        }
+        let below = sinc_rate(SINC_RATE_SERIES_BELOW * (1.0 - f64::EPSILON));
+        let direct = (0.5f64.cos() - sinc(0.5)) / 0.5;
+        assert!(
+            (below - direct).abs() < 1e-14 * direct.abs(),
+            "{below} vs {direct}"
+        );
+    }
 }
