@@ -19,12 +19,11 @@
 //!   `U(theta, psi) = EI theta^2/(2L) + sum_i W_i(l_i)`, `dW_i/dl = t_i`:
 //!   `dU/dtheta = EI theta/L + sum_i t_i dl_i/dtheta = 0` (the fibers' moment
 //!   `-sum t_i dl_i/dtheta` balances the tube's) and
-//!   `dU/dpsi = sum_i t_i dl_i/dpsi = 0`. The length derivatives are central
-//!   differences of the kinematics (fiber lengths only,
-//!   `Actuator::fiber_lengths_into`: the same bits as a full pose). In
-//!   `-dU/dtheta` the fiber's strain at `theta` is taken from the mean of its
-//!   lengths at `theta -/+ h` (second order, ~1e-13 in strain), so one
-//!   moment costs two poses, not three.
+//!   `dU/dpsi = sum_i t_i dl_i/dpsi = 0`. The length derivatives are the
+//!   kinematics' exact rates (`Actuator::fiber_length_rates_into`: the
+//!   chain rule through the constant-curvature backbone, module `bent`),
+//!   from the same pose whose lengths give the strains, so one moment costs
+//!   one pose.
 //!
 //! Solution: for each psi of a grid, theta*(psi) is the first root of
 //! `-dU/dtheta` from 0 upward (scan, then Illinois regula falsi of `smact-root`
@@ -33,20 +32,25 @@
 //! potential `U(theta*(psi), psi)`, refined by Illinois on the sign change of
 //! `dU/dpsi` next to it; the grid's own solves at that point and its
 //! neighbours, and the one at the refined root, are reused, not redone.
+//! `dU/dpsi` at theta* (`= dE/dpsi`, the envelope theorem) is taken at
+//! every grid point, and the potential (a Simpson rule, 16 stress solves
+//! per fiber) only at the points next to a turn of it from - to +, the
+//! grid's local minima, which hold the least of the grid
+//! (`local_minimum_candidates`).
 //!
-//! Precision: the moment carries rounding noise (the central difference of
-//! lengths, the stress solve's 1e-9 relative tolerance) of ~3e-8 N mm
-//! against a slope of ~80 N mm/rad on the presets, so a root is defined to
-//! ~4e-10 rad, below which the 1e-10 rad bracket cannot resolve it; any
-//! change of evaluation points moves theta and psi by that much
-//! (docs/PERFORMANCE.md, "Bending statics").
+//! Precision: the moment carries the noise of the stress solve's 1e-9
+//! relative tolerance (up to ~1e-9 * 4 N * 5 mm ~ 2e-8 N mm on the
+//! presets; the exact length rates add only round-off) against a slope of
+//! ~80 N mm/rad, so a root is defined to a few 1e-10 rad, about the 1e-10
+//! rad bracket; any change of evaluation points moves theta and psi by that
+//! much (docs/PERFORMANCE.md, "Bending statics").
 
 use smact_fiber::{Branch, FiberModel, Material, Range};
 use std::convert::Infallible;
 
 use smact_root::Point;
 
-use crate::bent::FiberLengths;
+use crate::bent::{FiberLengths, LengthRates};
 use crate::error::{BendError, Result, finite, positive};
 use crate::geometry::Actuator;
 use crate::pose::{Bend, BendAngle};
@@ -246,17 +250,13 @@ pub struct StaticsModel {
 /// Largest total bend searched, rad (180 deg, as the reach's default cap).
 pub const STATICS_ANGLE_CAP_RAD: f64 = std::f64::consts::PI;
 
-/// Step of the central differences of fiber lengths, rad: small against any
-/// bend of interest, large enough that the length difference (~r h, with
-/// r ~ mm) is far above round-off (~1e-15 mm), so the derivative is good to
-/// ~1e-8 relative.
-const DIFF_STEP_RAD: f64 = 1e-6;
-
-/// A solved theta below this counts as straight, rad: the fibers' net moment
-/// at theta = 0 carries central-difference noise of about
-/// `t * 1e-14 mm / DIFF_STEP_RAD ~ 1e-7 N mm`, against a restoring slope of
-/// order `t r^2 / L ~ 1 N mm/rad`, so a spurious root sits below ~1e-7 rad;
-/// no bend of interest is that small (a 30 mm actuator's tip moves 3 nm).
+/// A solved theta below this counts as straight, rad: where the fibers'
+/// moments cancel at theta = 0 (a symmetric load) their sum is round-off,
+/// `~t * 1e-15 mm ~ 1e-14 N mm` from the exact length rates (the
+/// central differences this once had: up to 1e-7 N mm), against a
+/// restoring slope of order `t r^2 / L ~ 1 N mm/rad`, so a spurious root
+/// sits far below 1e-7 rad; no bend of interest is that small (a 30 mm
+/// actuator's tip moves 3 nm).
 pub const STRAIGHT_BELOW_RAD: f64 = 1e-7;
 
 /// Bisection stops at this bracket width, rad.
@@ -389,16 +389,18 @@ impl StaticsModel {
     }
 
     /// Strain energy per unit straight length of a fiber stretched from the
-    /// prestrain to `strain`, N (= N mm / mm), Simpson's rule.
-    fn energy_density(&self, temperature_c: f64, strain: f64) -> f64 {
+    /// prestrain to `strain`, N (= N mm / mm), Simpson's rule;
+    /// `prestrain_tension_n` is the fiber's tension at the prestrain (the
+    /// first node, the same for every pose: solved once by the caller).
+    fn energy_density(&self, temperature_c: f64, strain: f64, prestrain_tension_n: f64) -> f64 {
         let a = self.prestrain;
         let h = (strain - a) / ENERGY_INTERVALS as f64;
         if h == 0.0 {
             return 0.0;
         }
-        let mut sum = 0.0;
-        for k in 0..=ENERGY_INTERVALS {
-            let w = if k == 0 || k == ENERGY_INTERVALS {
+        let mut sum = prestrain_tension_n;
+        for k in 1..=ENERGY_INTERVALS {
+            let w = if k == ENERGY_INTERVALS {
                 1.0
             } else if k % 2 == 1 {
                 4.0
@@ -464,91 +466,139 @@ impl Equilibrium {
     }
 }
 
-/// Scratch poses for the solver (reused; the search allocates nothing per
+/// Scratch pose for the solver (reused; the search allocates nothing per
 /// evaluation).
 struct Work<'a> {
     act: &'a Actuator,
     model: &'a StaticsModel,
     temps: &'a [f64],
-    lo: FiberLengths,
-    hi: FiberLengths,
-    mid: FiberLengths,
+    /// Each fiber's tension on the straight actuator (at the prestrain), N:
+    /// every direction's first moment is taken there.
+    straight_tension_n: Vec<f64>,
+    /// The fibers' moment on the straight actuator about the axes psi = 0
+    /// and psi = 90 deg, N mm (see [`Work::straight_moment`]).
+    straight_moments_n_mm: (f64, f64),
+    pose: FiberLengths,
 }
 
-impl Work<'_> {
-    fn bend(&mut self, which: u8, psi: f64, theta: f64) {
+impl<'a> Work<'a> {
+    fn new(act: &'a Actuator, model: &'a StaticsModel, temps: &'a [f64]) -> Work<'a> {
+        let mut w = Work {
+            act,
+            model,
+            temps,
+            straight_tension_n: temps
+                .iter()
+                .map(|&t_c| model.fiber_tension_n(t_c, model.prestrain))
+                .collect(),
+            straight_moments_n_mm: (0.0, 0.0),
+            pose: FiberLengths::default(),
+        };
+        w.straight_moments_n_mm = (
+            w.net_moment(0.0, 0.0),
+            w.net_moment(std::f64::consts::FRAC_PI_2, 0.0),
+        );
+        w
+    }
+
+    /// `-dU/dtheta` at theta = 0 about the axis psi, N mm, from the two
+    /// axes of [`Work::new`]: every direction shares the straight pose, and
+    /// there a notch's velocity in theta is linear in the axis `u` and the
+    /// bend direction `b` (module `pose`: `Q_i = I`, `w_j = d_j Y`,
+    /// `w'_j = d_j b / 2`), which are `cos psi (u, b)(0) + sin psi (u,
+    /// b)(90 deg)`; so are the length rates and the moment (the tube's is 0
+    /// at theta = 0). Equal to the direct moment within round-off (tested).
+    fn straight_moment(&self, psi: f64) -> f64 {
+        let (s, c) = psi.sin_cos();
+        let (m0, m90) = self.straight_moments_n_mm;
+        c * m0 + s * m90
+    }
+
+    /// Per grid psi `k * 2 pi / PSI_GRID`: (theta*, capped, `dU/dpsi` at
+    /// theta*; 0 where straight).
+    fn psi_grid(&mut self) -> Vec<(f64, bool, f64)> {
+        let step = std::f64::consts::TAU / PSI_GRID as f64;
+        (0..PSI_GRID)
+            .map(|k| {
+                let psi = step * k as f64;
+                let (theta, capped) = self.solve_angle(psi);
+                let g = if theta == 0.0 {
+                    0.0
+                } else {
+                    self.axis_force(psi, theta)
+                };
+                (theta, capped, g)
+            })
+            .collect()
+    }
+
+    /// Fiber lengths and strains at (psi, theta), and their rates if asked.
+    fn bend(&mut self, psi: f64, theta: f64, rates: Option<LengthRates>) {
         let b = Bend {
             axis_rad: psi,
             angle: BendAngle::Total(theta),
         };
-        let out = match which {
-            0 => &mut self.lo,
-            1 => &mut self.hi,
-            _ => &mut self.mid,
-        };
         // Angles are kept within the cap, far below the segment limit.
-        self.act
-            .fiber_lengths_into(&b, out)
-            .expect("statics angles stay below the segment limit");
+        match rates {
+            Some(r) => self.act.fiber_length_rates_into(&b, r, &mut self.pose),
+            None => self.act.fiber_lengths_into(&b, &mut self.pose),
+        }
+        .expect("statics angles stay below the segment limit");
     }
 
-    /// `-dU/dtheta`: fibers' moment minus the tube's, N mm.
-    ///
-    /// Two poses, at `theta -/+ DIFF_STEP_RAD`: the fiber's length at
-    /// `theta` is their mean (second order: off by `h^2 l''/2`, ~1e-12 mm,
-    /// a strain of ~1e-13, far below the central difference's own rounding
-    /// noise of ~1e-8 relative in the moment).
+    /// Tension of fiber `f` in the current pose, N.
+    fn tension(&self, f: usize) -> f64 {
+        let strain = self.pose.fiber_strain(f);
+        if strain == 0.0 {
+            return self.straight_tension_n[f];
+        }
+        self.model
+            .fiber_tension_n(self.temps[f], self.model.prestrain + strain)
+    }
+
+    /// `-dU/dtheta`: fibers' moment minus the tube's, N mm, from one pose
+    /// and its exact length rates `dl/dtheta`.
     fn net_moment(&mut self, psi: f64, theta: f64) -> f64 {
-        self.bend(0, psi, theta - DIFF_STEP_RAD);
-        self.bend(1, psi, theta + DIFF_STEP_RAD);
+        self.bend(psi, theta, Some(LengthRates::Angle));
         let mut m = 0.0;
-        for (f, &t_c) in self.temps.iter().enumerate() {
-            let (l_lo, l_hi) = (self.lo.fiber_length_mm(f), self.hi.fiber_length_mm(f));
-            let l0 = self.act.straight_fiber_mm(f);
-            let strain = (0.5 * (l_lo + l_hi) - l0) / l0;
-            let t = self
-                .model
-                .fiber_tension_n(t_c, self.model.prestrain + strain);
+        for f in 0..self.temps.len() {
+            let t = self.tension(f);
             if t == 0.0 {
                 continue;
             }
-            let dl = (l_hi - l_lo) / (2.0 * DIFF_STEP_RAD);
-            m -= t * dl;
+            m -= t * self.pose.fiber_angle_rate_mm(f);
         }
         m - self.model.bending_stiffness_n_mm2 * theta / self.act.length_mm()
     }
 
-    /// `dU/dpsi`, N mm, at (psi, theta).
+    /// `dU/dpsi`, N mm, at (psi, theta), from one pose and its exact length
+    /// rates `dl/dpsi`.
     fn axis_force(&mut self, psi: f64, theta: f64) -> f64 {
-        self.bend(2, psi, theta);
-        self.bend(0, psi - DIFF_STEP_RAD, theta);
-        self.bend(1, psi + DIFF_STEP_RAD, theta);
+        self.bend(psi, theta, Some(LengthRates::AngleAndAxis));
         let mut g = 0.0;
-        for (f, &t_c) in self.temps.iter().enumerate() {
-            let t = self
-                .model
-                .fiber_tension_n(t_c, self.model.prestrain + self.mid.fiber_strain(f));
-            let dl =
-                (self.hi.fiber_length_mm(f) - self.lo.fiber_length_mm(f)) / (2.0 * DIFF_STEP_RAD);
-            g += t * dl;
+        for f in 0..self.temps.len() {
+            g += self.tension(f) * self.pose.fiber_axis_rate_mm(f);
         }
         g
     }
 
     /// Potential energy U(theta, psi) relative to the straight actuator, N mm.
     fn energy(&mut self, psi: f64, theta: f64) -> f64 {
-        self.bend(2, psi, theta);
+        self.bend(psi, theta, None);
         let mut u = 0.5 * self.model.bending_stiffness_n_mm2 * theta * theta / self.act.length_mm();
         for (f, &t_c) in self.temps.iter().enumerate() {
-            let eps = self.model.prestrain + self.mid.fiber_strain(f);
-            u += self.act.straight_fiber_mm(f) * self.model.energy_density(t_c, eps);
+            let eps = self.model.prestrain + self.pose.fiber_strain(f);
+            u += self.act.straight_fiber_mm(f)
+                * self
+                    .model
+                    .energy_density(t_c, eps, self.straight_tension_n[f]);
         }
         u
     }
 
     /// First equilibrium theta >= 0 at `psi` and whether the cap was hit.
     fn solve_angle(&mut self, psi: f64) -> (f64, bool) {
-        let m0 = self.net_moment(psi, 0.0);
+        let m0 = self.straight_moment(psi);
         if m0 <= 0.0 {
             return (0.0, false);
         }
@@ -574,6 +624,32 @@ impl Work<'_> {
         }
         (STATICS_ANGLE_CAP_RAD, true)
     }
+}
+
+/// Grid indices next to a turn of `dE/dpsi` from - to + (index order, round
+/// the turn), where `grid[k].2` is `dE/dpsi = dU/dpsi` at `theta*(psi_k)`
+/// (the envelope theorem: `dU/dtheta = 0` there), 0 where straight: the
+/// pairs `(k, k+1)` with `g_k < 0 <= g_{k+1}` or `g_k <= 0 < g_{k+1}`, and
+/// every bent point with `g_k = 0`.
+///
+/// The grid point of least `E(psi) = U(theta*(psi), psi)` is among them if
+/// `E` has at most one critical point between neighbouring grid points
+/// (the resolution the 5 deg grid's ranking assumes anyway): at that point
+/// `E_k <= E_{k-1}, E_{k+1}`; if `g_k < 0`, `E` falls from `psi_k` and is
+/// back up by `psi_{k+1}`, so it passes one minimum in between and rises
+/// into `psi_{k+1}` (`g_{k+1} >= 0`), and likewise below for `g_k > 0`. So
+/// only these few need the potential's Simpson rule (16 stress solves per
+/// fiber), and the least of them is the least of the grid.
+fn local_minimum_candidates(grid: &[(f64, bool, f64)]) -> Vec<usize> {
+    let n = grid.len();
+    let g = |k: usize| grid[k % n].2;
+    let turns = |k: usize| {
+        let (a, b) = (g(k), g(k + 1));
+        (a < 0.0 && b >= 0.0) || (a <= 0.0 && b > 0.0)
+    };
+    (0..n)
+        .filter(|&k| turns(k) || turns(k + n - 1) || (grid[k].0 > 0.0 && grid[k].2 == 0.0))
+        .collect()
 }
 
 /// Solve the quasi-static equilibrium of `actuator` with fiber `i` at
@@ -619,28 +695,26 @@ pub fn solve_equilibrium(
             });
         }
     }
-    let mut w = Work {
-        act: actuator,
-        model,
-        temps: temperatures_c,
-        lo: FiberLengths::default(),
-        hi: FiberLengths::default(),
-        mid: FiberLengths::default(),
-    };
+    let mut w = Work::new(actuator, model, temperatures_c);
     let step = std::f64::consts::TAU / PSI_GRID as f64;
-    // Per grid psi: (theta*, capped, energy).
-    let grid: Vec<(f64, bool, f64)> = (0..PSI_GRID)
-        .map(|k| {
-            let psi = step * k as f64;
-            let (theta, capped) = w.solve_angle(psi);
-            (theta, capped, w.energy(psi, theta))
-        })
-        .collect();
-    let (best, &(theta0, capped0, _)) = grid
+    let grid = w.psi_grid();
+    // The potential ranks only the grid's local minima in psi (see
+    // `local_minimum_candidates`); if there are none, every grid point.
+    let candidates = local_minimum_candidates(&grid);
+    let energy_at = |w: &mut Work, k: usize| w.energy(step * k as f64, grid[k].0);
+    let ranked: Vec<(usize, f64)> = if candidates.is_empty() {
+        (0..PSI_GRID).map(|k| (k, energy_at(&mut w, k))).collect()
+    } else {
+        candidates
+            .into_iter()
+            .map(|k| (k, energy_at(&mut w, k)))
+            .collect()
+    };
+    let &(best, _) = ranked
         .iter()
-        .enumerate()
-        .min_by(|a, b| a.1.2.total_cmp(&b.1.2))
+        .min_by(|a, b| a.1.total_cmp(&b.1))
         .expect("the psi grid is not empty");
+    let (theta0, capped0, _) = grid[best];
     let theta0 = if theta0 < STRAIGHT_BELOW_RAD {
         0.0
     } else {
@@ -657,17 +731,10 @@ pub fn solve_equilibrium(
             solved.push((p, t, c));
             if t == 0.0 { 0.0 } else { w.axis_force(p, t) }
         };
-        // At a grid point (index taken round the turn), from the grid's theta.
-        let de_grid = |w: &mut Work, k: isize| {
-            let t = grid[k.rem_euclid(PSI_GRID as isize) as usize].0;
-            if t == 0.0 {
-                0.0
-            } else {
-                w.axis_force(step * k as f64, t)
-            }
-        };
+        // At a grid point (index taken round the turn): the grid's own.
+        let de_grid = |k: isize| grid[k.rem_euclid(PSI_GRID as isize) as usize].2;
         let best = best as isize;
-        let g0 = de_grid(&mut w, best);
+        let g0 = de_grid(best);
         let bracket = if g0 > 0.0 {
             Some((best - 1, best))
         } else if g0 < 0.0 {
@@ -678,9 +745,9 @@ pub fn solve_equilibrium(
         if let Some((ka, kb)) = bracket {
             // One end is the best point itself, whose dU/dpsi is g0.
             let (da, db) = if ka == best {
-                (g0, de_grid(&mut w, kb))
+                (g0, de_grid(kb))
             } else {
-                (de_grid(&mut w, ka), g0)
+                (de_grid(ka), g0)
             };
             // The bracket's ends are the grid points `step * k` (the best
             // one is `psi` itself; the other is `psi -/+ step` within
@@ -719,12 +786,12 @@ pub fn solve_equilibrium(
     } else {
         0.0
     };
-    w.bend(2, psi, theta);
+    w.bend(psi, theta, None);
     let fibers = temperatures_c
         .iter()
         .enumerate()
         .map(|(f, &t_c)| {
-            let change = w.mid.fiber_strain(f);
+            let change = w.pose.fiber_strain(f);
             let strain = model.prestrain + change;
             let stress = model.fiber_stress_mpa(t_c, strain);
             let rm = model
@@ -750,4 +817,96 @@ pub fn solve_equilibrium(
         capped,
         fibers,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::Preset;
+
+    /// The grid point of least potential among the local-minimum
+    /// candidates is the least of the whole grid, on the presets under the
+    /// loads the solver tests use and each fiber heated alone: the
+    /// resolution assumption of `local_minimum_candidates` holds there.
+    /// The straight moment from its two axes equals the direct one: both
+    /// are sums of a few terms `t dl/dtheta` of ~3 N * 5 mm each, every one
+    /// rounded to ~2e-15 N mm, through a few dozen operations: they agree
+    /// to under 1e-13 N mm (1e-12 allowed, against moments of order 1).
+    #[test]
+    fn straight_moment_from_two_axes() {
+        for (preset, heated) in [
+            (Preset::OnePair, "A1"),
+            (Preset::TwoPair, "A1"),
+            (Preset::TwoPair, "B2"),
+            (Preset::ThreePair, "B3"),
+        ] {
+            let act = preset.actuator();
+            let model = StaticsModel::new(&BackboneConfig::default(), &FiberMountConfig::default())
+                .unwrap();
+            let mut temps = vec![model.ambient_c(); act.weave().fibers().len()];
+            temps[act.weave().fiber_index(heated).unwrap()] = 150.0;
+            let mut w = Work::new(&act, &model, &temps);
+            let mut largest: f64 = 0.0;
+            for k in 0..PSI_GRID {
+                let psi = std::f64::consts::TAU * k as f64 / PSI_GRID as f64 + 0.01;
+                let direct = w.net_moment(psi, 0.0);
+                largest = largest.max(direct.abs());
+                let combined = w.straight_moment(psi);
+                assert!(
+                    (combined - direct).abs() < 1e-12,
+                    "{preset:?} {heated}, psi {psi}: {combined} vs {direct}"
+                );
+            }
+            assert!(largest > 1e-3, "{preset:?} {heated}: a real moment");
+        }
+    }
+
+    /// A preset, its heated fibers (name, degC) and a tube stiffness
+    /// (default tube if none).
+    type Load = (Preset, &'static [(&'static str, f64)], Option<f64>);
+
+    #[test]
+    fn candidates_hold_the_least_grid_energy() {
+        let loads: &[Load] = &[
+            (Preset::OnePair, &[("A1", 150.0)], None),
+            (Preset::TwoPair, &[("A1", 140.0)], None),
+            (Preset::TwoPair, &[("A1", 150.0), ("A2", 110.0)], None),
+            (Preset::TwoPair, &[("A1", 150.0)], Some(20.0)),
+            (Preset::TwoPair, &[("A2", 150.0)], None),
+            (Preset::TwoPair, &[("B1", 150.0)], None),
+            (Preset::TwoPair, &[("B2", 130.0)], None),
+            (Preset::ThreePair, &[("A1", 150.0)], None),
+            (Preset::ThreePair, &[("A1", 130.0), ("B1", 100.0)], None),
+            (Preset::ThreePair, &[("A1", 150.0)], Some(200.0)),
+            (Preset::ThreePair, &[("B3", 150.0), ("A1", 120.0)], None),
+        ];
+        for &(preset, heated, ei) in loads {
+            let act = preset.actuator();
+            let tube = ei.map_or_else(BackboneConfig::default, BackboneConfig::with_stiffness);
+            let model = StaticsModel::new(&tube, &FiberMountConfig::default()).unwrap();
+            let mut temps = vec![model.ambient_c(); act.weave().fibers().len()];
+            for &(name, c) in heated {
+                temps[act.weave().fiber_index(name).unwrap()] = c;
+            }
+            let mut w = Work::new(&act, &model, &temps);
+            let grid = w.psi_grid();
+            let step = std::f64::consts::TAU / PSI_GRID as f64;
+            let energies: Vec<f64> = (0..PSI_GRID)
+                .map(|k| w.energy(step * k as f64, grid[k].0))
+                .collect();
+            let least = |ks: &mut dyn Iterator<Item = usize>| {
+                ks.min_by(|&a, &b| energies[a].total_cmp(&energies[b]))
+                    .unwrap()
+            };
+            let all = least(&mut (0..PSI_GRID));
+            let candidates = local_minimum_candidates(&grid);
+            assert!(!candidates.is_empty(), "{preset:?} {heated:?}");
+            assert!(grid[all].0 > 0.01, "{preset:?} {heated:?}: bends");
+            assert_eq!(
+                least(&mut candidates.iter().copied()),
+                all,
+                "{preset:?} {heated:?}: candidates {candidates:?}"
+            );
+        }
+    }
 }
