@@ -259,7 +259,7 @@ pub const STATICS_ANGLE_CAP_RAD: f64 = std::f64::consts::PI;
 /// actuator's tip moves 3 nm).
 pub const STRAIGHT_BELOW_RAD: f64 = 1e-7;
 
-/// Bisection stops at this bracket width, rad.
+/// The angle roots (Illinois) stop at this bracket width, rad.
 const ANGLE_TOL_RAD: f64 = 1e-10;
 
 /// Steps of the theta scan that brackets the first equilibrium.
