@@ -14,7 +14,7 @@ use smact::actuator::{ActuatorModel, ActuatorSpec, Drive, StrainModel};
 use smact::fiber::Branch;
 use smact_plot::{Figure, Panel, Series};
 
-use super::common::{MaterialArgs, current, non_negative, points, positive, temperature, within};
+use super::common::{MaterialArgs, current, non_negative, points, positive, within};
 use crate::output::OutputArgs;
 use crate::study::{Study, Table, Value};
 
@@ -165,20 +165,20 @@ impl DriveArgs {
     pub fn drives(&self, default: &[Drive]) -> Result<Vec<Drive>> {
         rated_margin("--rated-margin-c", self.rated_margin_c)?;
         let mut d = Vec::new();
+        // The library's ranges of a drive (FRACTION_RANGE, TEMPERATURE_RANGE_C),
+        // the error naming the flag.
         for &rm in &self.rm {
-            within("--rm", rm, 0.0, 1.0)?;
-            d.push(Drive::Fraction(rm));
+            d.push(Drive::fraction("--rm", rm)?);
         }
         for &t in &self.temperature_c {
-            temperature("--temperature-c", t)?;
-            d.push(Drive::heated_to(t));
+            d.push(Drive::temperature("--temperature-c", t, Branch::Heating)?);
         }
         for &t in &self.cooling_temperature_c {
-            temperature("--cooling-temperature-c", t)?;
-            d.push(Drive::Temperature {
-                celsius: t,
-                branch: Branch::Cooling,
-            });
+            d.push(Drive::temperature(
+                "--cooling-temperature-c",
+                t,
+                Branch::Cooling,
+            )?);
         }
         for &i in &self.current_a {
             current("--current-a", i)?;

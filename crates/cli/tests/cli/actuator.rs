@@ -294,11 +294,15 @@ fn strokes_beyond_20_percent_fiber_strain_are_refused() {
 fn drive_temperatures_currents_and_margins_are_bounded() {
     fails_with(
         &["actuator", "force-stroke", "--temperature-c", "1e9"],
-        "--temperature-c (1e9) must be a temperature between -273.15 and 2000 C",
+        "--temperature-c = 1e9 is invalid: must be between -273.15 and 2000 degC",
     );
     fails_with(
         &["actuator", "force-stroke", "--cooling-temperature-c=-300"],
-        "--cooling-temperature-c (-300) must be a temperature",
+        "--cooling-temperature-c = -300 is invalid: must be between -273.15 and 2000 degC",
+    );
+    fails_with(
+        &["actuator", "force-stroke", "--rm", "1.5"],
+        "--rm = 1.5 is invalid: must be between 0 and 1 (0 = Austenite, 1 = Martensite)",
     );
     fails_with(
         &["actuator", "force-stroke", "--current-a", "1e300"],
