@@ -248,9 +248,9 @@ impl Fiber {
         for &t in &path {
             common::temperature("temperature_c", t).map_err(err)?;
         }
-        let stress = common::within("stress_mpa", stress_mpa, 0.0, 3000.0).map_err(err)?;
+        let stress = common::stress("stress_mpa", stress_mpa).map_err(err)?;
         if let Some(rm) = start_rm {
-            common::within("start_rm", rm, 0.0, 1.0).map_err(err)?;
+            common::fraction("start_rm", rm).map_err(err)?;
         }
         let p = self.model.phase;
         let out = py.detach(|| {
@@ -282,7 +282,7 @@ impl Fiber {
         strain: PyArrayLikeDyn<'py, f64, AllowTypeChange>,
         rm: f64,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-        let rm = common::within("rm", rm, 0.0, 1.0).map_err(err)?;
+        let rm = common::fraction("rm", rm).map_err(err)?;
         let e = strain.as_array();
         if let Some(&bad) = e.iter().find(|x| !x.is_finite() || x.abs() > 1.0) {
             return Err(PyValueError::new_err(format!(
@@ -303,10 +303,10 @@ impl Fiber {
         stress_mpa: PyArrayLikeDyn<'py, f64, AllowTypeChange>,
         rm: f64,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-        let rm = common::within("rm", rm, 0.0, 1.0).map_err(err)?;
+        let rm = common::fraction("rm", rm).map_err(err)?;
         let s = stress_mpa.as_array();
         for &x in s.iter() {
-            common::within("stress_mpa", x, 0.0, 3000.0).map_err(err)?;
+            common::stress("stress_mpa", x).map_err(err)?;
         }
         let mech = self.model.mech;
         Ok(s.map(|&x| mech.strain(x, rm)).into_pyarray(py))
@@ -485,7 +485,7 @@ impl Actuator {
     /// Resistance between the terminals at a Martensite fraction, ohm.
     #[pyo3(signature = (rm = 0.0))]
     fn resistance_ohm(&self, rm: f64) -> PyResult<f64> {
-        let rm = common::within("rm", rm, 0.0, 1.0).map_err(err)?;
+        let rm = common::fraction("rm", rm).map_err(err)?;
         Ok(self.model.resistance_at_ohm(rm))
     }
 
@@ -572,7 +572,7 @@ fn actuator_values(a: &smact::sim::ActuatorSample) -> [f64; ACTUATOR_KEYS.len()]
 
 impl Sink for Columns {
     fn wants(&self, step: u64, total: u64) -> bool {
-        step % self.every == 0 || step == total
+        smact::sim::Recorder::keeps(step, total, self.every)
     }
     fn record(&mut self, s: &Sample) {
         self.count = s.count;

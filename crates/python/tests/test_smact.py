@@ -147,6 +147,33 @@ def test_fiber_rejects_bad_numbers_with_the_field_name():
         f.phase([20.0, float("nan")])
 
 
+def test_rm_and_stress_ranges_are_the_clis():
+    # Every Rm argument is held to the library's FRACTION_RANGE (0 to 1, the
+    # CLI's --rm) and every stress_mpa to the one dead-load limit, 0 to
+    # 3000 MPa (the CLI's --stress-mpa): both ends accepted, just beyond refused.
+    f = smact.Fiber()
+    a = smact.Actuator.preset("thesis-prototype")
+    rm_calls = [
+        lambda rm: f.stress_strain([0.01], rm=rm),
+        lambda rm: f.strain([100.0], rm=rm),
+        lambda rm: a.resistance_ohm(rm),
+        lambda rm: f.phase([20.0, 30.0], start_rm=rm),
+    ]
+    for call in rm_calls:
+        call(0.0)
+        call(1.0)
+        for rm in (1.5, -0.01, float("nan")):
+            with pytest.raises(ValueError, match=r"rm = \S+ is invalid: must be between 0 and 1 \(0 = Austenite"):
+                call(rm)
+    f.strain([0.0, 3000.0], rm=0.0)
+    f.phase([20.0, 30.0], stress_mpa=3000.0)
+    for s in (3000.5, -1.0, float("nan")):
+        with pytest.raises(ValueError, match=r"^stress_mpa \(\S+\) must be between 0 and 3000$"):
+            f.strain([s], rm=0.0)
+        with pytest.raises(ValueError, match=r"^stress_mpa \(\S+\) must be between 0 and 3000$"):
+            f.phase([20.0, 30.0], stress_mpa=s)
+
+
 # ------------------------------------------------------------------- actuator
 
 

@@ -203,6 +203,28 @@ pub const TEMPERATURE_RANGE_C: (f64, f64) = (
     smact::fiber::range::MEASURED_TEMPERATURE_C.hi,
 );
 
+/// Dead-load stresses any flag or argument accepts, MPa: 0 to 3000 (NiTi
+/// breaks near 1500 MPa); the one limit of `--stress-mpa` and of the Python
+/// `stress_mpa` arguments.
+pub const STRESS_RANGE_MPA: (f64, f64) = (0.0, 3000.0);
+
+/// A dead-load stress flag: finite, within [`STRESS_RANGE_MPA`].
+pub fn stress(flag: &str, value: f64) -> Result<f64> {
+    let (lo, hi) = STRESS_RANGE_MPA;
+    within(flag, value, lo, hi)
+}
+
+/// A Martensite fraction flag: the library's range,
+/// [`smact::actuator::FRACTION_RANGE`] (the one of `Drive::fraction`); the
+/// refusal names `flag`, the value and the range.
+pub fn fraction(flag: &str, value: f64) -> Result<f64> {
+    Ok(smact::actuator::FRACTION_RANGE.check(
+        flag,
+        value,
+        smact::actuator::ActuatorError::invalid,
+    )?)
+}
+
 /// A current flag: finite, `0 <= value <= MAX_CURRENT_A`.
 pub fn current(flag: &str, value: f64) -> Result<f64> {
     if value.is_finite() && (0.0..=MAX_CURRENT_A).contains(&value) {

@@ -11,7 +11,9 @@ use smact::fiber::isobaric::{IsobaricLoop, isobaric_loop, predict};
 use smact::fiber::{Branch, FiberModel, Material};
 use smact_plot::{Figure, Panel, Series};
 
-use super::common::{current, linspace, load_material, points, positive, temperature, within};
+use super::common::{
+    current, fraction, linspace, load_material, points, positive, stress, temperature, within,
+};
 use crate::output::OutputArgs;
 use crate::study::{Study, Table, Value};
 
@@ -449,12 +451,12 @@ pub fn phase(a: &PhaseArgs) -> Result<(Study, Figure)> {
             w[1]
         );
     }
-    let stress = within("--stress-mpa", a.stress_mpa, 0.0, 3000.0)?;
+    let stress = stress("--stress-mpa", a.stress_mpa)?;
     let step = within("--step-c", a.step_c, 1e-4, 100.0)?;
     let p = f.phase;
     let start_rm = a
         .start_rm
-        .map(|rm| within("--start-rm", rm, 0.0, 1.0))
+        .map(|rm| fraction("--start-rm", rm))
         .transpose()?;
     let mut s = phase_start(&p, a.path_c[0], a.path_c[1] > a.path_c[0], stress, start_rm);
     let mut table = Table::new("phase", &["temperature_c", "rm", "branch"]);
@@ -587,7 +589,7 @@ pub fn stress_strain(a: &StressStrainArgs) -> Result<(Study, Figure)> {
         None => {
             let mut out = (Vec::new(), Vec::new());
             for &rm in &a.rm {
-                within("--rm", rm, 0.0, 1.0)?;
+                fraction("--rm", rm)?;
                 out.0.push(format!("stress_mpa@rm{rm}"));
                 out.1.push(
                     linspace(0.0, eps_max, n)
@@ -673,7 +675,7 @@ pub fn strain_fraction(a: &StrainFractionArgs) -> Result<(Study, Figure)> {
         bail!("--stress-mpa: give at least one load");
     }
     for &s in &a.stress_mpa {
-        within("--stress-mpa", s, 0.0, 3000.0)?;
+        stress("--stress-mpa", s)?;
     }
     let mut cols = vec!["rm".to_string()];
     cols.extend(a.stress_mpa.iter().map(|s| format!("strain@{s}mpa")));
@@ -980,7 +982,7 @@ pub fn fit(a: &FitArgs) -> Result<(Study, Figure)> {
 /// The model's isobaric loop, optionally against measured loops.
 pub fn isobaric(a: &IsobaricArgs) -> Result<(Study, Figure)> {
     let (m, f) = model(&a.material)?;
-    let stress = within("--stress-mpa", a.stress_mpa, 0.0, 3000.0)?;
+    let stress = stress("--stress-mpa", a.stress_mpa)?;
     let n = points("--points", a.points)?;
     let loops = a
         .data
