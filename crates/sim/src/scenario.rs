@@ -468,14 +468,20 @@ impl Scenario {
                 "must be a positive number of seconds",
             ));
         }
+        // One rule of two fields: the step count, named by both (either may
+        // be the one to change), every number in a readable form.
         let n = t.duration_s / t.step_s;
         if n > MAX_STEPS as f64 {
+            let show = smact_fiber::range::show;
             return Err(SimError::invalid(
-                "time.step_s",
-                t.step_s,
+                "time.duration_s / time.step_s",
+                show(n),
                 format!(
-                    "gives {n:.3e} steps over {} s, more than the limit {MAX_STEPS:.0e}",
-                    t.duration_s
+                    "the number of steps (time.duration_s = {} s over time.step_s = {} s) \
+                     must be at most {MAX_STEPS:.0e}: a shorter time.duration_s or a longer \
+                     time.step_s",
+                    show(t.duration_s),
+                    show(t.step_s)
                 ),
             ));
         }

@@ -69,18 +69,7 @@ proptest! {
         // name one of them (the base scenario is valid, so the fault is in a
         // changed field), not merely some key of the scenario.
         let changed: Vec<&str> = changes.iter().map(|(k, _)| KEYS[*k]).collect();
-        let named = |msg: &str| {
-            changed.iter().any(|k| msg.contains(k))
-                // One rule of two fields names only one of them: a step
-                // count beyond the limit (time.duration_s / time.step_s >
-                // 1e10) is refused as `time.step_s = ...` also when the
-                // duration is what changed. A defect of that message (it
-                // should name time.duration_s as well), allowed here by name
-                // so that nothing else slips through with it.
-                || (changed.contains(&"time.duration_s")
-                    && msg.starts_with("time.step_s = ")
-                    && msg.contains("steps over"))
-        };
+        let named = |msg: &str| changed.iter().any(|k| msg.contains(k));
         let scenario = match doc.scenario() {
             Ok(s) => s,
             Err(e) => {
@@ -128,4 +117,48 @@ fn each_key_given_a_value_of_the_wrong_kind_is_named_in_its_refusal() {
             assert!(msg.contains(key), "{key}={v}: {msg}");
         }
     }
+}
+
+#[test]
+fn huge_duration_step_count_refusal_names_both_time_fields_in_exponent_form() {
+    // The proptest's regression seed (random_inputs.proptest-regressions):
+    // time.duration_s = 5.606334278743326e251 s at time.step_s = 1e-3 s was
+    // refused as `time.step_s = 0.001 is invalid: gives ... steps over <252
+    // digits> s`, naming only the step. The count is
+    // 5.606334278743326e251 / 1e-3 = 5.606334278743326e254 steps, beyond the
+    // limit of 1e10 (smact_sim::MAX_STEPS).
+    let mut doc = ScenarioDoc::parse(BASE).unwrap();
+    doc.set_assignment("time.duration_s=5.606334278743326e251")
+        .unwrap();
+    let msg = doc.scenario().unwrap_err().to_string();
+    assert_eq!(
+        msg,
+        "time.duration_s / time.step_s = 5.606334278743326e254 is invalid: the number of \
+         steps (time.duration_s = 5.606334278743326e251 s over time.step_s = 0.001 s) must be \
+         at most 1e10: a shorter time.duration_s or a longer time.step_s"
+    );
+    // Just beyond the limit from the other field: 2e7 s / 1e-3 s = 2e10 steps.
+    let mut doc = ScenarioDoc::parse(BASE).unwrap();
+    doc.set_assignment("time.duration_s=2e7").unwrap();
+    let msg = doc.scenario().unwrap_err().to_string();
+    assert!(
+        msg.starts_with("time.duration_s / time.step_s = 2e10 is invalid")
+            && msg.contains("time.duration_s = 20000000 s over time.step_s = 0.001 s")
+            && msg.contains("must be at most 1e10"),
+        "{msg}"
+    );
+    // A step small enough for the count: 0.1 s / 1e-12 s = 1e11 steps.
+    let mut doc = ScenarioDoc::parse(BASE).unwrap();
+    doc.set_assignment("time.step_s=1e-12").unwrap();
+    let msg = doc.scenario().unwrap_err().to_string();
+    assert!(
+        msg.contains("time.duration_s = 0.1 s over time.step_s = 1e-12 s"),
+        "{msg}"
+    );
+    // At the limit it is accepted: 1e4 s / 1e-6 s = 1e10 steps (the f64
+    // quotient of the two decimal values is exactly 1e10, not one ulp above).
+    let mut doc = ScenarioDoc::parse(BASE).unwrap();
+    doc.set_assignment("time.duration_s=1e4").unwrap();
+    doc.set_assignment("time.step_s=1e-6").unwrap();
+    assert!(doc.scenario().is_ok());
 }
