@@ -288,9 +288,14 @@ impl ActuatorSpec {
             return Err(ActuatorError::invalid(
                 "spring_free_gap_mm",
                 self.spring_free_gap_mm,
+                // A rule of four fields, named by all (any may be the one
+                // to change).
                 format!(
-                    "must exceed the contracted disk gap La/(Ns-1) = {gap} mm, \
-                     or the springs would not preload the fibers"
+                    "must exceed the contracted disk gap La/(Ns-1) = length_mm / (disks - 1) \
+                     = {} mm while springs are fitted (spring_rate_n_per_mm = {}), or the \
+                     springs would not preload the fibers",
+                    smact_fiber::range::show(gap),
+                    smact_fiber::range::show(self.spring_rate_n_per_mm)
                 ),
             ));
         }

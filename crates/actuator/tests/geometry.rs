@@ -241,6 +241,22 @@ fn bad_specs_name_the_field() {
         let e = spec.validate().unwrap_err().to_string();
         assert!(e.contains(field), "{field}: {e}");
     }
+    // The spring rule joins four fields and names them all: the prototype's
+    // gap is La/(Ns-1) = 14 mm / 7 = 2 mm.
+    let e = ActuatorSpec {
+        spring_rate_n_per_mm: 1.0,
+        spring_free_gap_mm: 1.5,
+        ..base.clone()
+    }
+    .validate()
+    .unwrap_err()
+    .to_string();
+    assert_eq!(
+        e,
+        "spring_free_gap_mm = 1.5 is invalid: must exceed the contracted disk gap La/(Ns-1) = \
+         length_mm / (disks - 1) = 2 mm while springs are fitted (spring_rate_n_per_mm = 1), \
+         or the springs would not preload the fibers"
+    );
     assert!(
         ActuatorSpec::preset("nope")
             .unwrap_err()

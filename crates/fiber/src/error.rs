@@ -12,7 +12,7 @@ pub enum FiberError {
         field: String,
         /// The offending value.
         value: f64,
-        /// What is allowed, in words ("must be above As (97 C)").
+        /// What is allowed, in words ("must be above as_c = 97 degC (Af above As)").
         allowed: String,
     },
     /// A field that the rest of the description requires is absent.

@@ -67,6 +67,7 @@ use std::fmt;
 use serde::{Deserialize, Serialize};
 
 use crate::error::FiberError;
+use crate::range::show;
 
 /// The shipped Flexinol fatigue table, TOML with its sources in the header.
 pub const FLEXINOL_FATIGUE_TOML: &str = include_str!("../data/flexinol-fatigue.toml");
@@ -273,9 +274,9 @@ impl FatigueTable {
                     &key("cycles"),
                     p.cycles,
                     format!(
-                        "must be above the cycles of fatigue.points[{}] ({}): points go in increasing cycles",
+                        "must be above fatigue.points[{}].cycles = {}: points go in increasing cycles",
                         i - 1,
-                        q.cycles
+                        show(q.cycles)
                     ),
                 ));
             }
@@ -284,11 +285,11 @@ impl FatigueTable {
                     &key("stress_mpa"),
                     p.stress_mpa,
                     format!(
-                        "must be at most the stress of fatigue.points[{}] ({} MPa at {} cycles): \
+                        "must be at most fatigue.points[{}].stress_mpa = {} MPa (at {} cycles): \
                          more cycles cannot allow more stress",
                         i - 1,
-                        q.stress_mpa,
-                        q.cycles
+                        show(q.stress_mpa),
+                        show(q.cycles)
                     ),
                 ));
             }
@@ -297,11 +298,11 @@ impl FatigueTable {
                     &key("strain"),
                     p.strain,
                     format!(
-                        "must be at most the strain of fatigue.points[{}] ({} at {} cycles): \
+                        "must be at most fatigue.points[{}].strain = {} (at {} cycles): \
                          more cycles cannot allow more strain",
                         i - 1,
-                        q.strain,
-                        q.cycles
+                        show(q.strain),
+                        show(q.cycles)
                     ),
                 ));
             }

@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::FiberError;
 use crate::fatigue::{FatigueTable, Life, Limits};
-use crate::range::Range;
+use crate::range::{Range, show};
 
 /// Which stress-strain law a material uses (key `strain_model`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -566,42 +566,49 @@ impl Material {
             return Err(FiberError::invalid(
                 "mf_c",
                 self.mf_c,
-                format!("Mf ({} C) must be below Ms ({} C)", self.mf_c, self.ms_c),
+                format!(
+                    "must be below ms_c = {} degC (Mf below Ms)",
+                    show(self.ms_c)
+                ),
             ));
         }
         if self.af_c <= self.as_c {
             return Err(FiberError::invalid(
                 "af_c",
                 self.af_c,
-                format!("Af ({} C) must be above As ({} C)", self.af_c, self.as_c),
+                format!(
+                    "must be above as_c = {} degC (Af above As)",
+                    show(self.as_c)
+                ),
             ));
         }
         // The hysteresis must run forwards: the cooling branch (Ms to Mf)
         // lies below the heating branch (As to Af) at both ends, or the
         // loop crosses itself and Rm is meaningless.
-        for (field, name, v, above, w, why) in [
+        for (field, v, above, w, why) in [
             (
                 "ms_c",
-                "Ms",
                 self.ms_c,
-                "Af",
+                "af_c",
                 self.af_c,
-                "start below where heating ends",
+                "start below where heating ends (Ms below Af)",
             ),
             (
                 "mf_c",
-                "Mf",
                 self.mf_c,
-                "As",
+                "as_c",
                 self.as_c,
-                "end below where heating starts",
+                "end below where heating starts (Mf below As)",
             ),
         ] {
             if v >= w {
                 return Err(FiberError::invalid(
                     field,
                     v,
-                    format!("{name} ({v} C) must be below {above} ({w} C): cooling must {why}"),
+                    format!(
+                        "must be below {above} = {} degC: cooling must {why}",
+                        show(w)
+                    ),
                 ));
             }
         }
@@ -612,8 +619,9 @@ impl Material {
                     "et_mpa",
                     self.et_mpa,
                     format!(
-                        "the detwinning modulus Et ({} MPa) must be below {name} ({e} MPa)",
-                        self.et_mpa
+                        "must be below {name} = {} MPa (the detwinning modulus Et is softer \
+                         than both elastic phases)",
+                        show(e)
                     ),
                 ));
             }

@@ -339,6 +339,25 @@ fn validation_names_the_key_path() {
         text.starts_with("fatigue.points[2].stress_mpa = 500 is invalid"),
         "{text}"
     );
+    // An ordering rule names the neighbour by its key path too, its value
+    // in exponent form when huge (the actuator proptest's case: 1e218
+    // cycles before 1e6 was written out as 219 digits).
+    let mut p = ok();
+    p[1].cycles = 1e218;
+    p[2].cycles = 1e6;
+    assert_eq!(
+        FatigueTable::new(p, None).unwrap_err().to_string(),
+        "fatigue.points[2].cycles = 1000000 is invalid: must be above \
+         fatigue.points[1].cycles = 1e218: points go in increasing cycles"
+    );
+    let mut p = ok();
+    p[2].stress_mpa = 500.0;
+    assert!(
+        FatigueTable::new(p, None)
+            .unwrap_err()
+            .to_string()
+            .contains("must be at most fatigue.points[1].stress_mpa = 457 MPa (at 100 cycles)"),
+    );
 }
 
 #[test]

@@ -545,7 +545,28 @@ fn transformation_order_message_quotes_both_temperatures() {
     m.as_c = 97.0;
     m.af_c = 95.0;
     let msg = m.validate().unwrap_err().to_string();
-    assert!(msg.contains("Af (95 C) must be above As (97 C)"), "{msg}");
+    // Both fields named by their keys, each with its value.
+    assert!(
+        msg.contains("af_c = 95 is invalid: must be above as_c = 97 degC (Af above As)"),
+        "{msg}"
+    );
+    // The same for the cooling pair and for a loop crossing itself (the
+    // actuator proptest's case: a changed ms_c was refused naming only Mf).
+    // Thesis NiTi: Ms 72, Mf 62, As 87.5, Af 97.5 degC.
+    let mut m = niti();
+    m.ms_c = 61.0;
+    let msg = m.validate().unwrap_err().to_string();
+    assert_eq!(
+        msg,
+        "mf_c = 62 is invalid: must be below ms_c = 61 degC (Mf below Ms)"
+    );
+    let mut m = niti();
+    m.ms_c = 98.5;
+    let msg = m.validate().unwrap_err().to_string();
+    assert!(
+        msg.starts_with("ms_c = 98.5 is invalid: must be below af_c = 97.5 degC"),
+        "{msg}"
+    );
 }
 
 #[test]

@@ -70,7 +70,10 @@ fn martensite_start_above_austenite_finish_is_refused() {
     // the hysteresis backwards.
     let err = with("ms_c", "100.0").unwrap_err();
     assert_eq!(field_of(&err), "ms_c");
-    assert!(err.to_string().contains("below Af (97.5 C)"), "{err}");
+    assert!(
+        err.to_string().contains("must be below af_c = 97.5 degC"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -82,7 +85,10 @@ fn martensite_finish_above_austenite_start_is_refused() {
         .replace("mf_c = 62.0", "mf_c = 90.0");
     let err = Material::from_toml_str(&text).unwrap_err();
     assert_eq!(field_of(&err), "mf_c");
-    assert!(err.to_string().contains("below As (87.5 C)"), "{err}");
+    assert!(
+        err.to_string().contains("must be below as_c = 87.5 degC"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -90,10 +96,16 @@ fn detwinning_modulus_above_the_elastic_moduli_is_refused() {
     // Em = 55784 MPa; Et = 60000 is stiffer than the elastic Martensite.
     let err = with("et_mpa", "56000.0").unwrap_err();
     assert_eq!(field_of(&err), "et_mpa");
-    assert!(err.to_string().contains("em_mpa (55784 MPa)"), "{err}");
+    assert!(
+        err.to_string().contains("must be below em_mpa = 55784 MPa"),
+        "{err}"
+    );
     // Above Ep too (60000): Ep is named first.
     let err = with("et_mpa", "70000.0").unwrap_err();
-    assert!(err.to_string().contains("ep_mpa (60000 MPa)"), "{err}");
+    assert!(
+        err.to_string().contains("must be below ep_mpa = 60000 MPa"),
+        "{err}"
+    );
 }
 
 #[test]

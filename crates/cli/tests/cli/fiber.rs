@@ -79,11 +79,9 @@ fn bad_material_file_names_the_field_and_exits_non_zero() {
         .arg(&path)
         .assert()
         .failure()
-        .stderr(
-            predicate::str::contains("af_c").and(predicate::str::contains(
-                "Af (85 C) must be above As (87.5 C)",
-            )),
-        );
+        .stderr(predicate::str::contains(
+            "af_c = 85 is invalid: must be above as_c = 87.5 degC (Af above As)",
+        ));
 }
 
 #[test]
