@@ -595,15 +595,18 @@ impl DesignProblem {
                 };
                 self.model.force_at_geometry(&g, x, &phase)
             };
-            let peak = match (var, self.length_bound(&phase)) {
-                (DesignVariable::Length, Some(b)) => {
+            // The length bound (a stress solve) only where it is used.
+            let bound = match var {
+                DesignVariable::Length => self.length_bound(&base, &phase),
+                _ => None,
+            };
+            let peak = match bound {
+                Some(b) => {
                     let eval = |v: f64| {
                         let p = self
                             .model
                             .force_parts_at_geometry(&base.with_length(v), x, &phase);
-                        let f =
-                            p.factor * p.stress_mpa * self.model.fiber.area_mm2 - p.spring_force_n;
-                        (f - f_req, p)
+                        (p.net_n(self.model.fiber.area_mm2) - f_req, p)
                     };
                     let bound = |a: f64, pa: &ForceParts, b_: f64, pb: &ForceParts| {
                         b.bounds(a, pa, b_, pb, self.model.fiber.area_mm2, f_req)
@@ -658,7 +661,7 @@ impl DesignProblem {
     /// The bound of the force over a range of lengths, when it is proven
     /// (module doc, "The length scan"): a fixed Martensite fraction and a
     /// stress law whose stress does not fall as the strain grows.
-    fn length_bound(&self, phase: &crate::Phase) -> Option<LengthBound> {
+    fn length_bound(&self, base: &Geometry, phase: &crate::Phase) -> Option<LengthBound> {
         let crate::Phase::Fraction(rm) = *phase else {
             return None;
         };
@@ -680,7 +683,6 @@ impl DesignProblem {
         if !(monotone && springs.rate_n_per_mm >= 0.0 && springs.free_gap_mm.is_finite()) {
             return None;
         }
-        let base = self.params.geometry();
         let (c, gaps, x) = (base.chord_mm, base.gaps(), self.requirement.stroke_mm);
         // The length of largest strain: d0 solving d0^2 + (x/gaps) d0 = c^2
         // (exact strain), d0 = c (Eq. 4.8's linear strain).

@@ -78,21 +78,21 @@ impl Geometry {
         offset_angle_deg: f64,
     ) -> Self {
         let chord = disk_diameter_mm * (0.5 * offset_angle_deg.to_radians()).sin();
-        let d0 = length_mm / (disks - 1) as f64;
+        // The length's fields by the one formula, `with_length`.
         Geometry {
             notches,
             disks,
             length_mm,
             chord_mm: chord,
-            spacing0_mm: d0,
-            segment0_mm: (d0 * d0 + chord * chord).sqrt(),
+            spacing0_mm: 0.0,
+            segment0_mm: 0.0,
         }
+        .with_length(length_mm)
     }
 
     /// The same geometry with another contracted length `La` (the chord
     /// does not depend on it): the fields [`Geometry::from_parts`] computes
-    /// for `length_mm`, by the same formulas (so the same bits), without its
-    /// trigonometry.
+    /// for `length_mm` (it calls this), without its trigonometry.
     ///
     /// ```
     /// use smact_actuator::Geometry;

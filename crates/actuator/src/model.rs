@@ -137,6 +137,16 @@ pub struct ForceParts {
     pub spring_force_n: f64,
 }
 
+impl ForceParts {
+    /// The net pulling force of these parts for fibers of cross-section
+    /// `area_mm2`, N: `factor * stress_mpa * area - spring_force_n`, in that
+    /// order of operations ([`ActuatorModel::force_at_geometry`]'s bits).
+    #[inline]
+    pub fn net_n(&self, area_mm2: f64) -> f64 {
+        self.factor * self.stress_mpa * area_mm2 - self.spring_force_n
+    }
+}
+
 /// Result of [`ActuatorModel::strain_recover`]: pre-stretch cold, unload to an
 /// external force, heat under it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -441,13 +451,12 @@ impl ActuatorModel {
     /// design solvers evaluate trial geometries with it.
     #[inline]
     pub fn force_at_geometry(&self, geometry: &Geometry, stroke_mm: f64, phase: &Phase) -> f64 {
-        let p = self.force_parts_at_geometry(geometry, stroke_mm, phase);
-        p.factor * p.stress_mpa * self.fiber.area_mm2 - p.spring_force_n
+        self.force_parts_at_geometry(geometry, stroke_mm, phase)
+            .net_n(self.fiber.area_mm2)
     }
 
     /// The parts of [`ActuatorModel::force_at_geometry`]: the net force is
-    /// `factor * stress_mpa * fiber area - spring_force_n` (in that order of
-    /// operations).
+    /// [`ForceParts::net_n`].
     #[inline]
     pub fn force_parts_at_geometry(
         &self,

@@ -155,14 +155,17 @@ fn unreachable_and_invalid_inputs_are_errors_not_nan() {
     assert!(m.phase(&Drive::heated_to(f64::INFINITY)).is_err());
     // A drive built without its constructor is held to the same ranges:
     // Rm 0 to 1, temperatures -273.15 to 2000 degC, both ends included.
+    // The messages written out (not the checker's own output compared with
+    // itself).
+    let allowed = "is invalid: must be between 0 and 1 (0 = Austenite, 1 = Martensite)";
     assert_eq!(
-        m.phase(&Drive::Fraction(1.5)).unwrap_err(),
-        Drive::fraction("rm", 1.5).unwrap_err()
+        m.phase(&Drive::Fraction(1.5)).unwrap_err().to_string(),
+        format!("rm = 1.5 {allowed}")
     );
-    for rm in [1.5, f64::NAN] {
+    for (rm, shown) in [(1.5, "1.5"), (f64::NAN, "NaN")] {
         assert_eq!(
             m.spring_back(6.0, rm).unwrap_err().to_string(),
-            Drive::fraction("rm", rm).unwrap_err().to_string()
+            format!("rm = {shown} {allowed}")
         );
     }
     let e = m.phase(&Drive::heated_to(2000.5)).unwrap_err().to_string();
