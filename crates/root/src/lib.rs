@@ -742,15 +742,11 @@ impl<T: Copy, E: Fn(f64) -> (f64, T), B: Fn(f64, &T, f64, &T) -> (f64, f64)>
         }
         if j == i + 1 {
             let (g0, g1) = (pi.0, pj.0);
-            if g0 != 0.0
-                && g1 != 0.0
-                && (g0 > 0.0) != (g1 > 0.0)
-                && g0.is_finite()
-                && g1.is_finite()
-            {
+            let usable = g0 != 0.0 && g1 != 0.0 && g0.is_finite() && g1.is_finite();
+            if usable && (g0 > 0.0) != (g1 > 0.0) {
                 let r = brent(|x| self.g(x), xi, xj, g0, g1, self.abs_tol(xj)).x;
                 self.roots.push(r);
-            } else if !free && g0 != 0.0 && g1 != 0.0 && g0.is_finite() && g1.is_finite() {
+            } else if usable && !free {
                 self.cell(xi, pi, xj, pj, CELL_DEPTH);
             }
             return;
@@ -762,13 +758,10 @@ impl<T: Copy, E: Fn(f64) -> (f64, T), B: Fn(f64, &T, f64, &T) -> (f64, f64)>
         self.range(m, xm, pm, j, xj, pj);
     }
 
-    /// A cell whose ends have one sign but whose bound allows a crossing:
-    /// bisect it for the crossing (a hump or dip between grid points).
+    /// A cell whose ends have one sign but whose bound allows a crossing
+    /// (the caller has asked `root_free`): bisect it for the crossing (a hump
+    /// or dip between grid points).
     fn cell(&mut self, a: f64, pa: (f64, T), b: f64, pb: (f64, T), depth: u32) {
-        let (free, _) = self.root_free(a, &pa.1, b, &pb.1);
-        if free {
-            return;
-        }
         if depth == 0 {
             // Unresolved by the bound: the extremum between, as `all_roots`.
             let sign = if pa.0 < 0.0 { 1.0 } else { -1.0 };
@@ -799,7 +792,7 @@ impl<T: Copy, E: Fn(f64) -> (f64, T), B: Fn(f64, &T, f64, &T) -> (f64, f64)>
             if (p0.0 > 0.0) != (p1.0 > 0.0) {
                 let r = brent(|x| self.g(x), x0, x1, p0.0, p1.0, self.abs_tol(x1)).x;
                 self.roots.push(r);
-            } else {
+            } else if !self.root_free(x0, &p0.1, x1, &p1.1).0 {
                 self.cell(x0, p0, x1, p1, depth - 1);
             }
         }
@@ -946,7 +939,9 @@ mod tests {
         let d = (0.5f64 / 400.0).sqrt();
         assert_eq!(roots.len(), 2, "{roots:?}");
         assert!((roots[0] - (0.55 - d)).abs() < 1e-11 && (roots[1] - (0.55 + d)).abs() < 1e-11);
-        assert!(peak.value > 0.45, "{peak:?}");
+        // The hump's top is 0.5; a maximiser within 1e-6 of x = 0.55 leaves
+        // at most 400 * (1e-6)^2 = 4e-10 of it.
+        assert!((peak.value - 0.5).abs() < 1e-9, "{peak:?}");
     }
 
     #[test]

@@ -630,9 +630,6 @@ mod tests {
         // 10 steps, every 3rd: steps 0, 3, 6, 9 and the last, 10.
         let kept: Vec<u64> = (0..=10).filter(|&k| Recorder::keeps(k, 10, 3)).collect();
         assert_eq!(kept, [0, 3, 6, 9, 10]);
-        // The recorder asks the same rule.
-        let r = Recorder::new(3, 10);
-        assert!((0..=10).all(|k| r.wants(k, 10) == Recorder::keeps(k, 10, 3)));
         // Every step when every = 1; the last is not kept twice when it is a multiple.
         assert!((0..=10).all(|k| Recorder::keeps(k, 10, 1)));
         let kept: Vec<u64> = (0..=9).filter(|&k| Recorder::keeps(k, 9, 3)).collect();

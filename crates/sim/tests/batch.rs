@@ -287,3 +287,20 @@ fn a_lane_that_cannot_hold_its_load_is_reported_by_its_index() {
     assert_eq!(batch.states()[0], alone);
     assert_eq!(batch.states()[2], alone);
 }
+
+#[test]
+fn of_two_failing_lanes_in_different_blocks_the_lowest_is_reported() {
+    // Lanes 1 and BLOCK_LANES + 1 fail, in the first and the second block
+    // (each block a rayon task): the error names lane 1 whichever block
+    // finishes first, serially and in parallel.
+    let n = BLOCK_LANES + 2;
+    let sims: Vec<Simulator> = (0..n).map(|_| sim(SINGLE, &[])).collect();
+    let mut inputs = vec![Inputs::current(0.0); n];
+    inputs[1].external_force_n = 500.0;
+    inputs[BLOCK_LANES + 1].external_force_n = 500.0;
+    for parallel in [false, true] {
+        let mut batch = Batch::new(sims.clone()).unwrap().with_parallel(parallel);
+        let e = batch.step(&inputs).unwrap_err();
+        assert!(matches!(e, SimError::Lane { lane: 1, .. }), "{e:?}");
+    }
+}
