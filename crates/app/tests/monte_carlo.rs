@@ -2,7 +2,7 @@
 //! the scalar simulator reproduces one by one, and they do not depend on the
 //! number of threads.
 
-use smact::sim::monte_carlo::{MonteCarlo, percentile};
+use smact::sim::monte_carlo::MonteCarlo;
 use smact::sim::{NullSink, ScenarioDoc, Simulator};
 use smact_app::Command;
 
@@ -90,7 +90,6 @@ fn monte_carlo_figures_are_the_scalar_runs_percentiles_whatever_the_threads() {
     assert_eq!(got[7], peaks[8]);
     // p5 of 9 values: h = 8 * 0.05 = 0.4, between the two smallest.
     assert_eq!(got[4], peaks[0] + 0.4 * (peaks[1] - peaks[0]));
-    assert_eq!(got[5], percentile(&peaks, 0.5));
     assert_eq!(got[5], peaks[4]);
     // The mean and the sample standard deviation (divided by n - 1 = 8, as
     // docs/MODEL-sim.md says), by hand from the nine peaks: within 1e-12
@@ -251,13 +250,10 @@ fn optimize_tolerances_scale_each_designs_force_with_the_fiber_area() {
             .map(|i| f_nom * (mc.values(i)[0] / d0).powi(2))
             .collect();
         f.sort_by(f64::total_cmp);
-        for (name, p) in [
-            ("force_p5_n", 0.05),
-            ("force_p50_n", 0.5),
-            ("force_p95_n", 0.95),
-        ] {
+        // The order statistics h = 40 p (above), not the crate's percentile.
+        for (name, k) in [("force_p5_n", 2), ("force_p50_n", 20), ("force_p95_n", 38)] {
             let got = num(&trow[col(t, name)]);
-            let want = percentile(&f, p);
+            let want = f[k];
             assert!(
                 (got - want).abs() <= 1e-12 * want,
                 "{name}: {got} vs {want}"

@@ -702,14 +702,12 @@ pub fn solve_equilibrium(
     // `local_minimum_candidates`); if there are none, every grid point.
     let candidates = local_minimum_candidates(&grid);
     let energy_at = |w: &mut Work, k: usize| w.energy(step * k as f64, grid[k].0);
-    let ranked: Vec<(usize, f64)> = if candidates.is_empty() {
-        (0..PSI_GRID).map(|k| (k, energy_at(&mut w, k))).collect()
+    let ks = if candidates.is_empty() {
+        (0..PSI_GRID).collect()
     } else {
         candidates
-            .into_iter()
-            .map(|k| (k, energy_at(&mut w, k)))
-            .collect()
     };
+    let ranked: Vec<(usize, f64)> = ks.into_iter().map(|k| (k, energy_at(&mut w, k))).collect();
     let &(best, _) = ranked
         .iter()
         .min_by(|a, b| a.1.total_cmp(&b.1))
@@ -824,10 +822,6 @@ mod tests {
     use super::*;
     use crate::config::Preset;
 
-    /// The grid point of least potential among the local-minimum
-    /// candidates is the least of the whole grid, on the presets under the
-    /// loads the solver tests use and each fiber heated alone: the
-    /// resolution assumption of `local_minimum_candidates` holds there.
     /// The straight moment from its two axes equals the direct one: both
     /// are sums of a few terms `t dl/dtheta` of ~3 N * 5 mm each, every one
     /// rounded to ~2e-15 N mm, through a few dozen operations: they agree
@@ -865,6 +859,10 @@ mod tests {
     /// (default tube if none).
     type Load = (Preset, &'static [(&'static str, f64)], Option<f64>);
 
+    /// The grid point of least potential among the local-minimum
+    /// candidates is the least of the whole grid, on the presets under the
+    /// loads the solver tests use and each fiber heated alone: the
+    /// resolution assumption of `local_minimum_candidates` holds there.
     #[test]
     fn candidates_hold_the_least_grid_energy() {
         let loads: &[Load] = &[
