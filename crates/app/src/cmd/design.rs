@@ -632,8 +632,10 @@ fn tolerance_table(
         "tolerance_analysis",
         &ToleranceFile::columns(&[var.key()], true),
     );
+    // One set of draws for every candidate (they depend on the description only).
+    let draws = file.draws(spec)?;
     for c in candidates {
-        let f = file.forces(spec, |spec_i| {
+        let f = draws.forces(|spec_i| {
             let p =
                 DesignProblem::new(spec_i, strain, req, constraints).map_err(|e| e.to_string())?;
             Ok(p.evaluate(var, c.value).force_n)

@@ -112,14 +112,20 @@ impl ToleranceFile {
         })
     }
 
-    /// The forces of the design `spec` over the runs: run `i` draws the
-    /// description (its material written out inline, so that the material's
-    /// numbers are fields the table can vary; means default to the design's
-    /// own values) and `force` evaluates it. Fails when every run fails.
+    /// The forces of the design `spec` over the runs: [`ToleranceFile::draws`]
+    /// then [`Draws::forces`].
     pub fn forces<F>(&self, spec: &ActuatorSpec, force: F) -> Result<Forces>
     where
         F: Fn(&ActuatorSpec) -> std::result::Result<f64, String> + Sync,
     {
+        self.draws(spec)?.forces(force)
+    }
+
+    /// The runs' descriptions of the design `spec`: run `i` draws the
+    /// description (its material written out inline, so that the material's
+    /// numbers are fields the table can vary; means default to the design's
+    /// own values). Draw once, evaluate many (one per design candidate).
+    pub fn draws(&self, spec: &ActuatorSpec) -> Result<Draws> {
         let ctx = &self.ctx;
         let mut inline = spec.clone();
         inline.material = MaterialChoice::Inline(Box::new(spec.fiber_material()?));
@@ -141,13 +147,42 @@ impl ToleranceFile {
         let mc = MonteCarlo::from_doc(&doc)
             .with_context(|| format!("{ctx} (keys are fields of the actuator description)"))?
             .context("no [monte_carlo] table")?;
-        let all: Vec<std::result::Result<f64, String>> = (0..mc.runs)
+        let specs = (0..mc.runs)
             .into_par_iter()
             .map(|i| {
                 let (_, d) = mc.run_doc(&doc, i).map_err(|e| e.to_string())?;
-                let spec_i: ActuatorSpec =
-                    toml::from_str(&d.to_toml_string()).map_err(|e| e.message().to_string())?;
-                let f = force(&spec_i)?;
+                toml::from_str(&d.to_toml_string()).map_err(|e| e.message().to_string())
+            })
+            .collect();
+        Ok(Draws {
+            runs: mc.runs,
+            specs,
+            ctx: ctx.clone(),
+        })
+    }
+}
+
+/// The drawn descriptions of one design ([`ToleranceFile::draws`]), a run's
+/// error in its place.
+pub struct Draws {
+    runs: u64,
+    specs: Vec<std::result::Result<ActuatorSpec, String>>,
+    ctx: String,
+}
+
+impl Draws {
+    /// The forces `force` gives the drawn descriptions. Fails when every run
+    /// fails.
+    pub fn forces<F>(&self, force: F) -> Result<Forces>
+    where
+        F: Fn(&ActuatorSpec) -> std::result::Result<f64, String> + Sync,
+    {
+        let ctx = &self.ctx;
+        let all: Vec<std::result::Result<f64, String>> = self
+            .specs
+            .par_iter()
+            .map(|spec_i| {
+                let f = force(spec_i.as_ref().map_err(Clone::clone)?)?;
                 if f.is_finite() {
                     Ok(f)
                 } else {
@@ -171,7 +206,7 @@ impl ToleranceFile {
         }
         forces_n.sort_by(f64::total_cmp);
         Ok(Forces {
-            runs: mc.runs,
+            runs: self.runs,
             forces_n,
             failed,
         })
