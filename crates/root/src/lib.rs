@@ -501,7 +501,7 @@ pub fn all_roots(
     roots: &mut Vec<f64>,
 ) -> Peak {
     let n = n.max(3);
-    let abs_tol = |x: f64| tol * x.abs().max(f64::MIN_POSITIVE) + f64::MIN_POSITIVE;
+    let abs_tol = |x: f64| abs_tol(tol, x);
     let mut peak = Peak {
         x: lo,
         value: f64::NEG_INFINITY,
@@ -556,8 +556,7 @@ pub fn all_roots(
         (xm, gm) = (x0, g0);
         (x0, g0) = (x1, g1);
     }
-    roots.sort_by(|a, b| a.total_cmp(b));
-    roots.dedup_by(|a, b| (*a - *b).abs() <= 4.0 * abs_tol(*b));
+    sort_roots(roots, tol);
     peak
 }
 
@@ -655,9 +654,7 @@ pub fn all_roots_bounded<T: Copy>(
         }
     }
     let peak = s.peak;
-    let abs_tol = |x: f64| tol * x.abs().max(f64::MIN_POSITIVE) + f64::MIN_POSITIVE;
-    roots.sort_by(|a, b| a.total_cmp(b));
-    roots.dedup_by(|a, b| (*a - *b).abs() <= 4.0 * abs_tol(*b));
+    sort_roots(roots, tol);
     peak
 }
 
@@ -701,7 +698,7 @@ impl<T: Copy, E: Fn(f64) -> (f64, T), B: Fn(f64, &T, f64, &T) -> (f64, f64)>
     }
 
     fn abs_tol(&self, x: f64) -> f64 {
-        self.tol * x.abs().max(f64::MIN_POSITIVE) + f64::MIN_POSITIVE
+        abs_tol(self.tol, x)
     }
 
     fn g(&self, x: f64) -> f64 {
@@ -797,6 +794,20 @@ impl<T: Copy, E: Fn(f64) -> (f64, T), B: Fn(f64, &T, f64, &T) -> (f64, f64)>
             }
         }
     }
+}
+
+/// The absolute x tolerance of the grid scans at `x` for relative `tol`
+/// (never zero, also at `x = 0`).
+#[inline]
+fn abs_tol(tol: f64, x: f64) -> f64 {
+    tol * x.abs().max(f64::MIN_POSITIVE) + f64::MIN_POSITIVE
+}
+
+/// The grid scans' roots in order, those within four tolerances of the
+/// next one merged (a root found from both of its cells).
+fn sort_roots(roots: &mut Vec<f64>, tol: f64) {
+    roots.sort_by(|a, b| a.total_cmp(b));
+    roots.dedup_by(|a, b| (*a - *b).abs() <= 4.0 * abs_tol(tol, *b));
 }
 
 #[cfg(test)]
