@@ -1005,17 +1005,17 @@ impl Batch {
                 "lanes = {n} is invalid: a batch has 1 to {MAX_BATCH_LANES} lanes"
             )));
         }
-        let mut sims = Vec::with_capacity(n);
-        for i in 0..n {
-            let mut sets = common_sets.clone();
-            for (key, values) in &columns {
-                sets.push((key.clone(), values[i].clone()));
-            }
-            let (_, sim) =
-                smact_app::cmd::simulate::scenario_from_text(text, origin, base_dir, &sets)
-                    .map_err(|e| PyValueError::new_err(format!("lane {i}: {}", e.message())))?;
-            sims.push(sim);
-        }
+        let runs: Vec<Vec<(String, toml::Value)>> = (0..n)
+            .map(|i| {
+                let mut sets = common_sets.clone();
+                for (key, values) in &columns {
+                    sets.push((key.clone(), values[i].clone()));
+                }
+                sets
+            })
+            .collect();
+        let sims = smact_app::cmd::simulate::simulators_from_text(text, origin, base_dir, &runs)
+            .map_err(|(i, e)| PyValueError::new_err(format!("lane {i}: {}", e.message())))?;
         Self::from_sims(sims)
     }
 

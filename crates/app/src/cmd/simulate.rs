@@ -1231,12 +1231,44 @@ pub fn scenario_from_text(
     base_dir: &Path,
     overrides: &[(String, toml::Value)],
 ) -> Result<(Scenario, Simulator)> {
-    let mut doc = ScenarioDoc::parse(text).map_err(|e| AppError::from(e).in_file(origin))?;
+    let doc = ScenarioDoc::parse(text).map_err(|e| AppError::from(e).in_file(origin))?;
+    scenario_from_doc(doc, origin, base_dir, overrides, &TableCache::new())
+}
+
+/// [`scenario_from_text`] for many runs of one text (the lanes of a batch):
+/// the text parsed once, its `input.file` read once; `runs[i]` the overrides
+/// of run `i`. The error of the first failing run, with its index (a text
+/// that does not parse fails as run 0).
+pub fn simulators_from_text(
+    text: &str,
+    origin: &str,
+    base_dir: &Path,
+    runs: &[Vec<(String, toml::Value)>],
+) -> std::result::Result<Vec<Simulator>, (usize, AppError)> {
+    let doc = ScenarioDoc::parse(text).map_err(|e| (0, AppError::from(e).in_file(origin)))?;
+    let table = TableCache::new();
+    runs.iter()
+        .enumerate()
+        .map(|(i, sets)| {
+            scenario_from_doc(doc.clone(), origin, base_dir, sets, &table)
+                .map(|(_, sim)| sim)
+                .map_err(|e| (i, e))
+        })
+        .collect()
+}
+
+fn scenario_from_doc(
+    mut doc: ScenarioDoc,
+    origin: &str,
+    base_dir: &Path,
+    overrides: &[(String, toml::Value)],
+    table: &TableCache,
+) -> Result<(Scenario, Simulator)> {
     for (key, value) in overrides {
         doc.set(key, value.clone())?;
     }
     let mut scenario = doc.scenario().with_context(|| origin.to_string())?;
-    load_table(&mut scenario, base_dir, &TableCache::new())?;
+    load_table(&mut scenario, base_dir, table)?;
     let sim = Simulator::new(&scenario).with_context(|| origin.to_string())?;
     Ok((scenario, sim))
 }
