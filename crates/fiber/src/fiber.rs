@@ -192,7 +192,7 @@ impl FiberModel {
     /// and bracketed; it is solved to 1e-9 degC (the energy balance exact,
     /// the fraction within 1e-9 degC of latent heat of its curve: see
     /// `balance_latent_stress`). Without latent heat this is `settle_stress`.
-    #[inline]
+    #[inline(always)]
     pub fn settle_stress_adiabatic(&self, s: &mut FiberState, stress_mpa: f64) {
         let latent = self.thermal.latent_c;
         if latent > 0.0 {

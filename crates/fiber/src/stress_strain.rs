@@ -63,6 +63,21 @@ pub struct StressStrain {
     pub h_sat: f64,
     /// Saturation stress scale sigma_t, MPa (transformation law).
     pub sigma_t: f64,
+    /// The thesis law's pure-phase stresses at the knots `eps_y` and `eps_d`
+    /// (Austenite `Ep*eps`, Martensite Eq. 3.11), derived from the fields
+    /// above by [`StressStrain::from_material`] so that the strain's piece
+    /// tests need no evaluation of the Martensite curve; the same bits as
+    /// evaluating them. MPa.
+    knots: Knots,
+}
+
+/// Stresses of the pure phases at the thesis law's knots, MPa.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Knots {
+    austenite_y: f64,
+    martensite_y: f64,
+    austenite_d: f64,
+    martensite_d: f64,
 }
 
 /// Mechanical memory of a fiber: for the thesis law the largest strain
@@ -104,7 +119,7 @@ fn blend_eps_t(eps_t: f64, rm_old: f64, rm_new: f64, h_new: f64) -> f64 {
 impl StressStrain {
     /// The stress-strain constants of a material.
     pub fn from_material(m: &Material) -> Self {
-        StressStrain {
+        let mut ss = StressStrain {
             ep: m.ep_mpa,
             em: m.em_mpa,
             et: m.et_mpa,
@@ -115,7 +130,15 @@ impl StressStrain {
             law: m.strain_model,
             h_sat: m.transformation_strain.unwrap_or(0.0),
             sigma_t: m.transformation_stress_mpa.unwrap_or(1.0),
-        }
+            knots: Knots::default(),
+        };
+        ss.knots = Knots {
+            austenite_y: ss.ep * ss.eps_y,
+            martensite_y: ss.martensite(ss.eps_y),
+            austenite_d: ss.ep * ss.eps_d,
+            martensite_d: ss.martensite(ss.eps_d),
+        };
+        ss
     }
 
     /// Transformation strain of Martensite formed (or reoriented) at
@@ -361,10 +384,12 @@ impl StressStrain {
         if self.law == StrainLaw::Transformation {
             return sigma * self.compliance(rm) + rm * self.transformation_strain(sigma);
         }
-        let sigma_y = self.stress(self.eps_y, rm);
-        if sigma < sigma_y {
+        // The loading curve's stresses at the knots: `stress(eps_y, rm)` and
+        // `stress(eps_d, rm)`, from the stored pure-phase stresses.
+        let k = &self.knots;
+        if sigma < mix(k.austenite_y, k.martensite_y, rm) {
             sigma / mix(self.ep, self.em, rm)
-        } else if sigma < self.stress(self.eps_d, rm) {
+        } else if sigma < mix(k.austenite_d, k.martensite_d, rm) {
             (sigma + rm * (self.et - self.em) * self.eps_y) / mix(self.ep, self.et, rm)
         } else {
             (sigma + rm * ((self.et - self.em) * self.eps_y + (self.ed - self.et) * self.eps_d))
@@ -451,7 +476,10 @@ impl StressStrain {
             }
             return self.strain(sigma, rm);
         }
-        let sigma_turn = self.stress(mem.eps_max, rm);
+        // The Martensite stress at the turning point, once for the turn test,
+        // the spring line and its crossing.
+        let top = self.martensite(mem.eps_max);
+        let sigma_turn = mix(self.ep * mem.eps_max, top, rm);
         if sigma >= sigma_turn || mem.eps_max <= 0.0 {
             return self.strain(sigma, rm);
         }
@@ -460,17 +488,16 @@ impl StressStrain {
             // Martensite part is the spring line down to where it meets the
             // elastic loading curve, and elastic below that. Both pieces are
             // linear, so each inverts in closed form.
-            let top = self.martensite(mem.eps_max);
             let on_line = (sigma - rm * (top - self.km * mem.eps_max))
                 / ((1.0 - rm) * self.ep + rm * self.km);
-            if on_line >= self.unloading_crossing(mem.eps_max) {
+            if on_line >= self.crossing_below(top, mem.eps_max) {
                 return on_line;
             }
             return sigma / ((1.0 - rm) * self.ep + rm * self.em);
         }
         // Below the turning point the curve is linear between consecutive
         // breakpoints (and below the first one), so each piece inverts exactly.
-        let crossing = self.unloading_crossing(mem.eps_max);
+        let crossing = self.crossing_below(top, mem.eps_max);
         let mut pts = [crossing, self.eps_y, self.eps_d, mem.eps_max];
         pts.sort_by(|a, b| a.total_cmp(b));
         let mut lo: Option<f64> = None;
@@ -491,8 +518,9 @@ impl StressStrain {
 
     /// Strain below which the spring-effect line from `eps_max` would rise
     /// above the Martensite loading curve (where the unloading rejoins it).
-    fn unloading_crossing(&self, eps_max: f64) -> f64 {
-        let top = self.martensite(eps_max);
+    /// `top` is `martensite(eps_max)`.
+    #[inline]
+    fn crossing_below(&self, top: f64, eps_max: f64) -> f64 {
         // Solve top - km*(eps_max - e) = martensite(e) on each loading segment.
         // The loading curve is steeper than km only on the elastic segment when
         // Em > km; on the others, the line stays below.
@@ -528,4 +556,46 @@ impl StressStrain {
 #[inline]
 pub(crate) fn mix(a: f64, b: f64, rm: f64) -> f64 {
     (1.0 - rm) * a + rm * b
+}
+
+#[cfg(test)]
+mod knot_tests {
+    use super::StressStrain;
+    use crate::material::{Material, PRESET_NAMES, StrainLaw};
+
+    /// The stored knot stresses are the loading curve's own, to the bit (the
+    /// strain's piece tests read them instead of evaluating the curve), and
+    /// the strain is continuous across each knot: at the knot's stress both
+    /// neighbouring pieces give the knot's strain.
+    #[test]
+    fn knot_stresses_are_the_curve_and_the_strain_is_continuous_there() {
+        let mut materials = vec![Material::thesis_niti()];
+        materials.extend(PRESET_NAMES.iter().map(|n| Material::preset(n).unwrap()));
+        for m in materials {
+            let ss = StressStrain::from_material(&m);
+            let k = ss.knots;
+            assert_eq!(k.austenite_y.to_bits(), (ss.ep * ss.eps_y).to_bits());
+            assert_eq!(k.martensite_y.to_bits(), ss.martensite(ss.eps_y).to_bits());
+            assert_eq!(k.austenite_d.to_bits(), (ss.ep * ss.eps_d).to_bits());
+            assert_eq!(k.martensite_d.to_bits(), ss.martensite(ss.eps_d).to_bits());
+            if ss.law != StrainLaw::ThesisMixture {
+                continue;
+            }
+            for rm in [0.0, 0.3, 0.7, 1.0] {
+                for knot in [ss.eps_y, ss.eps_d] {
+                    let sigma = ss.stress(knot, rm);
+                    // Just below and at the knot's stress: the two pieces
+                    // meet there, so both strains are the knot's, to a few
+                    // ulps of the strain (one division and a product each).
+                    for s in [sigma * (1.0 - 1e-15), sigma] {
+                        let eps = ss.strain(s, rm);
+                        assert!(
+                            (eps - knot).abs() <= 1e-14 * knot,
+                            "rm {rm} knot {knot}: {eps}"
+                        );
+                    }
+                }
+            }
+        }
+    }
 }
