@@ -430,7 +430,11 @@ impl FiberModel {
 
     /// Stress the fiber would carry at `temperature_c` and `strain`, starting
     /// from state `s` (which is not changed): solves stress-induced
-    /// Martensite self-consistently.
+    /// Martensite self-consistently: the root of the increasing residual
+    /// `h(sigma) = sigma - stress(strain, Rm(T - cm*sigma))`. Where the phase
+    /// keeps its fraction at the stress of the old fraction, that stress is
+    /// returned (an exact root); otherwise safeguarded Newton iteration
+    /// (`smact_root::rtsafe`) to `1e-9 (1 + |bound|)` MPa.
     pub fn solve_stress(&self, s: &FiberState, temperature_c: f64, strain: f64) -> StressSolution {
         let thesis = self.mech.law == StrainLaw::ThesisMixture;
         let mem = if thesis && strain > s.mem.eps_max {
@@ -449,6 +453,28 @@ impl FiberModel {
             let (lo, hi) = self.mech.stress_bounds(strain, mem);
             (hi, lo)
         };
+        // A fraction that does not move: the residual `h(sigma) = sigma -
+        // stress(Rm(sigma))` is increasing, so where the stress at the old
+        // fraction leaves the phase at that fraction, `h` is zero there to
+        // the bit and that stress is the root. The usual case away from a
+        // transformation: one phase evaluation (no exponential where the
+        // phase is held or saturated) instead of Newton's two or three.
+        let rm0 = s.phase.rm;
+        let held = if thesis {
+            crate::stress_strain::mix(a, b, rm0)
+        } else {
+            // `blend_memory` leaves `mem` as it is when the fraction stays.
+            self.mech.stress_mem(strain, rm0, mem)
+        };
+        let phase = self
+            .phase
+            .advance(&s.phase, self.phase.generalised_c(temperature_c, held));
+        if phase.rm == rm0 {
+            return StressSolution {
+                stress_mpa: held,
+                phase,
+            };
+        }
         // The phase and its slope dRm/dTg from one exponential (a separate
         // slope function took two more per Newton step).
         let eval = |sigma: f64| {

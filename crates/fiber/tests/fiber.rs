@@ -381,6 +381,71 @@ fn stress_induced_martensite_is_self_consistent() {
     }
 }
 
+/// The self-consistent stress against an independent bisection of its
+/// residual `h(sigma) = sigma - stress_mem(eps, Rm(T - cm*sigma))` (increasing,
+/// so its root is unique), written from the public phase and stress-strain
+/// functions: on both laws, with the fraction held (the solve's shortcut: the
+/// stress at the old fraction when the phase keeps it there) and while the
+/// fiber transforms (the safeguarded Newton iteration), both regimes counted.
+#[test]
+fn solve_stress_matches_a_bisection_whether_the_fraction_holds_or_moves() {
+    for material in [niti(), Material::preset("flexinol-lt-100um").unwrap()] {
+        let f = FiberModel::new(&material).unwrap();
+        let thesis = f.mech.law == smact_fiber::StrainLaw::ThesisMixture;
+        let (mut held, mut moved) = (0, 0);
+        for branch in [Branch::Heating, Branch::Cooling] {
+            for t0 in (0..=16).map(|i| 10.0 * i as f64) {
+                let major = f.state_on_major(t0, branch);
+                for eps in [0.001, 0.005, 0.01, 0.02, 0.035] {
+                    // A fiber settled at this strain and temperature: a small
+                    // change of temperature leaves its fraction held (inside
+                    // the dead band, or saturated), a large one moves it.
+                    let mut s = major;
+                    let settled = f.solve_stress(&s, t0, eps);
+                    f.commit_strain_solution(&mut s, eps, t0, settled);
+                    for dt in [0.0, 0.004, -0.004, 3.0, -3.0, 20.0, -20.0] {
+                        let t = t0 + dt;
+                        let mem = if thesis && eps > s.mem.eps_max {
+                            MechMemory {
+                                eps_max: eps,
+                                ..s.mem
+                            }
+                        } else {
+                            s.mem
+                        };
+                        let h = |sigma: f64| {
+                            let ph = f.phase.advance(&s.phase, f.phase.generalised_c(t, sigma));
+                            let m = f.mech.blend_memory(mem, s.strain, s.phase.rm, ph.rm, sigma);
+                            sigma - f.mech.stress_mem(eps, ph.rm, m)
+                        };
+                        let (mut lo, mut hi) = f.mech.stress_bounds(eps, mem);
+                        // The solve's tolerance is 1e-9 (1 + |bound|) MPa.
+                        let tol = 1e-9 * (1.0 + lo.abs().max(hi.abs()));
+                        for _ in 0..200 {
+                            let mid = 0.5 * (lo + hi);
+                            if h(mid) < 0.0 { lo = mid } else { hi = mid }
+                        }
+                        let sol = f.solve_stress(&s, t, eps);
+                        assert!(
+                            (sol.stress_mpa - lo).abs() <= tol,
+                            "{branch:?} T {t} eps {eps}: solve {} bisection {lo} tol {tol} rm {} -> {}",
+                            sol.stress_mpa,
+                            s.phase.rm,
+                            sol.phase.rm
+                        );
+                        if sol.phase.rm == s.phase.rm {
+                            held += 1
+                        } else {
+                            moved += 1
+                        }
+                    }
+                }
+            }
+        }
+        assert!(held > 50 && moved > 50, "held {held}, moved {moved}");
+    }
+}
+
 #[test]
 fn stress_at_temperature_limits() {
     let f = FiberModel::new(&niti()).unwrap();
