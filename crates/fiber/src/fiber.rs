@@ -506,7 +506,9 @@ impl FiberModel {
             |_| 1.0 + self.phase.cm_c_per_mpa * last.get().1 * (b - a),
             lo,
             hi,
-            s.stress_mpa,
+            // From the stress at the old fraction (where the fraction moves
+            // little, closer to the root than the previous stress).
+            held,
             tol,
             100,
         );
