@@ -33,21 +33,58 @@ pub(super) fn stroke_and_factor(g: &Geometry, eps: f64) -> (f64, f64) {
 }
 
 impl Simulator {
-    /// Equilibrium of the driven actuator with a force load, from its
-    /// previous state `prev` at the new temperature (old phase and memory).
-    /// Returns the fiber state, the stroke and the pulling force. With
-    /// `may_hold` (when `prev` was an equilibrium), a first evaluation that
-    /// leaves the strain exactly unchanged keeps the previous equilibrium.
+    /// Equilibrium of the driven actuator `a` with a force load, from its
+    /// state at the new temperature (old phase and memory), committed to `a`
+    /// (fiber state, stroke, pulling force). With `may_hold` (when `a` was an
+    /// equilibrium), a first evaluation that leaves the strain exactly
+    /// unchanged keeps the previous equilibrium: only the fiber's settle is
+    /// committed, the stroke and force stay. On an error `a` is unchanged.
     #[inline]
     pub(super) fn force_equilibrium(
         &self,
-        prev: &ActuatorState,
+        a: &mut ActuatorState,
         may_hold: bool,
         slope: &mut f64,
         time_s: f64,
         load: Load,
+    ) -> Result<(), SimError> {
+        let h = &self.hot[0];
+        let fm = &h.model.fiber;
+        let sigma0 = if may_hold {
+            a.fiber.stress_mpa.max(0.0)
+        } else {
+            0.0
+        };
+        // The first trial settles in place: on the quiet steps that keep the
+        // equilibrium nothing else is written (no copies of the state).
+        let base = a.fiber;
+        fm.settle_stress_adiabatic(&mut a.fiber, sigma0);
+        if may_hold && a.fiber.strain == base.strain {
+            // Same stress, same strain: the stroke and the load are unchanged.
+            return Ok(());
+        }
+        let s0 = a.fiber;
+        a.fiber = base;
+        let (s, x, p) = self.force_solve(&base, s0, sigma0, slope, time_s, load)?;
+        a.fiber = s;
+        a.stroke_mm = x;
+        a.force_n = p;
+        Ok(())
+    }
+
+    /// The equilibrium's solve once the first trial `s0` (the settle of
+    /// `base` at `sigma0`) has moved the strain: returns the fiber state,
+    /// the stroke and the pulling force.
+    #[inline]
+    fn force_solve(
+        &self,
+        base: &FiberState,
+        s0: FiberState,
+        sigma0: f64,
+        slope: &mut f64,
+        time_s: f64,
+        load: Load,
     ) -> Result<(FiberState, f64, f64), SimError> {
-        let base = &prev.fiber;
         let h = &self.hot[0];
         let fm = &h.model.fiber;
         let g = &h.model.geometry;
@@ -59,17 +96,6 @@ impl Simulator {
             let pull = area * factor * sigma.max(0.0);
             (pull - load.force(x), s, x, pull)
         };
-        let sigma0 = if may_hold {
-            base.stress_mpa.max(0.0)
-        } else {
-            0.0
-        };
-        let mut s0 = *base;
-        fm.settle_stress_adiabatic(&mut s0, sigma0);
-        if may_hold && s0.strain == base.strain {
-            // Same stress, same strain: the stroke and the load are unchanged.
-            return Ok((s0, prev.stroke_mm, prev.force_n));
-        }
         let (x0, factor0) = stroke_and_factor(g, s0.strain);
         let pull0 = area * factor0 * sigma0;
         let g0 = pull0 - load.force(x0);

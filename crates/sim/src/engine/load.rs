@@ -201,14 +201,9 @@ impl Simulator {
     ) -> Result<(), SimError> {
         match load {
             Load::Force { .. } => {
-                // By reference: a copy of the actuator's state (136 bytes)
-                // was a library `memcpy` call per step.
-                let (fiber, x, force) =
-                    self.force_equilibrium(&s.actuators[0], may_hold, &mut s.slope, t1, load)?;
-                let a = &mut s.actuators[0];
-                a.fiber = fiber;
-                a.stroke_mm = x;
-                a.force_n = force;
+                // In place: a copy of the actuator's state (136 bytes) was a
+                // library `memcpy` call per step.
+                self.force_equilibrium(&mut s.actuators[0], may_hold, &mut s.slope, t1, load)?;
             }
             Load::Pair { total, .. } => {
                 if !self.hold_if_phase_unchanged(s, 2) {
@@ -228,9 +223,9 @@ impl Simulator {
     pub(super) fn equilibrium_stroke(&self, s: &mut SimState) -> Result<f64, SimError> {
         Ok(match self.load {
             Load::Force { .. } => {
-                let prev = s.actuators[0];
-                self.force_equilibrium(&prev, false, &mut s.slope, 0.0, self.load)?
-                    .1
+                let mut a = s.actuators[0];
+                self.force_equilibrium(&mut a, false, &mut s.slope, 0.0, self.load)?;
+                a.stroke_mm
             }
             Load::Pair { total, .. } => {
                 let (a, b) = (s.actuators[0].fiber, s.actuators[1].fiber);
