@@ -170,6 +170,10 @@ pub fn disk_poses_and_rates_into(
     poses_into(actuator, bend, angles, poses, Some(rates))
 }
 
+/// A segment end's `(lateral, axial)` offsets, mm (`arc::end_offsets`), or
+/// their rates in the segment's angle, mm per rad (`arc::end_offset_rates`).
+type EndOffsets = (f64, f64);
+
 /// The poses, and their rates if asked: one recursion for both.
 fn poses_into(
     actuator: &Actuator,
@@ -205,30 +209,28 @@ fn poses_into(
         r.clear();
         r.push(rate);
     }
-    // Equal segments (the usual case) share their end offsets (and rates):
-    // skip the sines.
-    let mut last: Option<(f64, f64, (f64, f64))> = None;
-    let mut last_rates: Option<(f64, f64, (f64, f64))> = None;
+    // Equal segments (the usual case) share their end offsets and, if asked,
+    // their rates: skip the sines. One cache for both: they have the same key
+    // (d, t), and whether the rates are asked holds for the whole call.
+    let with_rates = rates.is_some();
+    let mut last: Option<(f64, f64, EndOffsets, EndOffsets)> = None;
     for (j, &t) in angles.iter().enumerate() {
         let d = actuator.segment_length_mm(j);
-        let (lateral, axial) = match last {
-            Some((ld, lt, offsets)) if ld == d && lt == t => offsets,
+        let ((lateral, axial), (d_lateral, d_axial)) = match last {
+            Some((ld, lt, offsets, offset_rates)) if ld == d && lt == t => (offsets, offset_rates),
             _ => {
                 let offsets = end_offsets(d, t);
-                last = Some((d, t, offsets));
-                offsets
+                let offset_rates = if with_rates {
+                    end_offset_rates(d, t)
+                } else {
+                    (0.0, 0.0)
+                };
+                last = Some((d, t, offsets, offset_rates));
+                (offsets, offset_rates)
             }
         };
         let step = q * (b * lateral + y * axial);
         if let Some(r) = rates.as_deref_mut() {
-            let (d_lateral, d_axial) = match last_rates {
-                Some((ld, lt, offsets)) if ld == d && lt == t => offsets,
-                _ => {
-                    let offsets = end_offset_rates(d, t);
-                    last_rates = Some((d, t, offsets));
-                    offsets
-                }
-            };
             let r_j = bend.segment_angle_rate(actuator, j);
             rate.centre += u.cross(&step) * rate.turn + q * (b * d_lateral + y * d_axial) * r_j;
             rate.turn += r_j;
