@@ -234,7 +234,10 @@ impl Actuator {
     pub fn fiber_lengths_into(&self, bend: &Bend, out: &mut FiberLengths) -> Result<()> {
         disk_poses_into(self, bend, &mut out.segment_angles_rad, &mut out.disk_poses)?;
         out.disk_rates.clear();
-        self.lengths_from_poses(None, out);
+        out.angle_rates.clear();
+        out.axis_rates.clear();
+        frames_from_poses(out);
+        self.lengths_and_rates(None, false, out);
         Ok(())
     }
 
@@ -275,87 +278,96 @@ impl Actuator {
             &mut out.disk_poses,
             &mut out.disk_rates,
         )?;
-        self.lengths_from_poses(Some((bend.axis(), rates)), out);
+        frames_from_poses(out);
+        let u = Some(bend.axis());
+        match rates {
+            LengthRates::Angle => {
+                out.axis_rates.clear();
+                self.lengths_and_rates(u, false, out);
+            }
+            LengthRates::AngleAndAxis => self.lengths_and_rates(u, true, out),
+        }
         Ok(())
     }
 
-    /// The fiber lengths and strains from `out`'s disk poses, and with
-    /// `rates` (the bending axis `u` and which rates) the length rates from
-    /// its disk rates.
-    fn lengths_from_poses(
-        &self,
-        rates: Option<(Vector3<f64>, LengthRates)>,
-        out: &mut FiberLengths,
-    ) {
-        out.frames.clear();
-        out.frames.extend(out.disk_poses.iter().map(|pose| {
-            (
-                *pose.rotation.to_rotation_matrix().matrix(),
-                pose.translation.vector,
-            )
-        }));
+    /// The fiber lengths and strains from `out`'s disk frames, one loop over
+    /// every fiber's notches; with `angle` (the bending axis `u`) also their
+    /// rates in theta from its disk rates, and with `axis` their rates in
+    /// psi (module doc). Each output it fills is cleared first; the others
+    /// are left as they are. Inlined, so that each caller's loop keeps only
+    /// what it asks for.
+    #[inline(always)]
+    fn lengths_and_rates(&self, angle: Option<Vector3<f64>>, axis: bool, out: &mut FiberLengths) {
         let n_disks = self.segment_count() + 1;
         let flat = self.fiber_flat_notches();
         let local = self.local_notches();
         let frames = &out.frames;
         out.lengths_mm.clear();
         out.strains.clear();
-        out.angle_rates.clear();
-        out.axis_rates.clear();
+        if angle.is_some() {
+            out.angle_rates.clear();
+        }
+        if axis {
+            out.axis_rates.clear();
+        }
         for f in 0..self.weave().fibers().len() {
             // Entry `k` of a fiber's notches is on disk `k`.
             let idx = &flat[f * n_disks..(f + 1) * n_disks];
-            let mut total = 0.0;
-            match rates {
-                None => {
-                    let mut prev = Vector3::zeros();
-                    for (k, (&notch, (r, t))) in idx.iter().zip(frames).enumerate() {
-                        let p = r * local[notch].coords + t;
-                        if k > 0 {
-                            total += (p - prev).norm();
-                        }
-                        prev = p;
+            let (mut total, mut dl_theta, mut dl_psi) = (0.0, 0.0, 0.0);
+            let mut prev = (Vector3::zeros(), Vector3::zeros(), Vector3::zeros());
+            for (k, (&notch, (r, t))) in idx.iter().zip(frames).enumerate() {
+                let n = local[notch].coords;
+                // The notch's offset from the disk centre, position, and
+                // velocities in theta and psi (module doc), those asked.
+                let turned = r * n;
+                let p = turned + t;
+                let v_theta = match angle {
+                    Some(u) => {
+                        let rate = &out.disk_rates[k];
+                        u.cross(&turned) * rate.turn + rate.centre
+                    }
+                    None => Vector3::zeros(),
+                };
+                let v_psi = if axis {
+                    Vector3::new(p.z, 0.0, -p.x) - r * Vector3::new(n.z, 0.0, -n.x)
+                } else {
+                    Vector3::zeros()
+                };
+                if k > 0 {
+                    let chord = p - prev.0;
+                    let l = chord.norm();
+                    total += l;
+                    if angle.is_some() {
+                        dl_theta += chord.dot(&(v_theta - prev.1)) / l;
+                    }
+                    if axis {
+                        dl_psi += chord.dot(&(v_psi - prev.2)) / l;
                     }
                 }
-                Some((u, which)) => {
-                    let axis_too = which == LengthRates::AngleAndAxis;
-                    let (mut dl_theta, mut dl_psi) = (0.0, 0.0);
-                    let mut prev = (Vector3::zeros(), Vector3::zeros(), Vector3::zeros());
-                    let disks = idx.iter().zip(frames).zip(&out.disk_rates);
-                    for (k, ((&notch, (r, t)), rate)) in disks.enumerate() {
-                        let n = local[notch].coords;
-                        // The notch's offset from the disk centre, position,
-                        // and velocities in theta and psi (module doc).
-                        let turned = r * n;
-                        let p = turned + t;
-                        let v_theta = u.cross(&turned) * rate.turn + rate.centre;
-                        let v_psi = if axis_too {
-                            Vector3::new(p.z, 0.0, -p.x) - r * Vector3::new(n.z, 0.0, -n.x)
-                        } else {
-                            Vector3::zeros()
-                        };
-                        if k > 0 {
-                            let chord = p - prev.0;
-                            let l = chord.norm();
-                            total += l;
-                            dl_theta += chord.dot(&(v_theta - prev.1)) / l;
-                            if axis_too {
-                                dl_psi += chord.dot(&(v_psi - prev.2)) / l;
-                            }
-                        }
-                        prev = (p, v_theta, v_psi);
-                    }
-                    out.angle_rates.push(dl_theta);
-                    if axis_too {
-                        out.axis_rates.push(dl_psi);
-                    }
-                }
+                prev = (p, v_theta, v_psi);
+            }
+            if angle.is_some() {
+                out.angle_rates.push(dl_theta);
+            }
+            if axis {
+                out.axis_rates.push(dl_psi);
             }
             let l0 = self.straight_fiber_mm(f);
             out.lengths_mm.push(total);
             out.strains.push((total - l0) / l0);
         }
     }
+}
+
+/// Every disk's rotation matrix and translation from `out`'s disk poses.
+fn frames_from_poses(out: &mut FiberLengths) {
+    out.frames.clear();
+    out.frames.extend(out.disk_poses.iter().map(|pose| {
+        (
+            *pose.rotation.to_rotation_matrix().matrix(),
+            pose.translation.vector,
+        )
+    }));
 }
 
 impl BentActuator {
