@@ -290,6 +290,15 @@ impl Actuator {
         Ok(())
     }
 
+    /// Add to `out`, a pose this actuator made ([`Actuator::fiber_lengths_into`]
+    /// or [`Actuator::fiber_length_rates_into`]), the rates of its fibers'
+    /// lengths in the axis psi, without making the pose again: the same bits
+    /// as [`LengthRates::AngleAndAxis`] at its bend. Its lengths and strains
+    /// come out the same bits, its angle rates (if any) are kept.
+    pub(crate) fn add_fiber_axis_rates(&self, out: &mut FiberLengths) {
+        self.lengths_and_rates(None, true, out);
+    }
+
     /// The fiber lengths and strains from `out`'s disk frames, one loop over
     /// every fiber's notches; with `angle` (the bending axis `u`) also their
     /// rates in theta from its disk rates, and with `axis` their rates in
@@ -520,5 +529,62 @@ impl BentActuator {
     /// Centre of curvature's direction in the bottom disk plane (unit).
     pub fn bend_direction(&self) -> Unit<Vector3<f64>> {
         Unit::new_unchecked(self.bend_direction)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::Preset;
+    use crate::pose::BendAngle;
+
+    /// The rates in psi added to a kept pose are those of a pose made with
+    /// both rates, bit for bit (the same operations on the same frames), and
+    /// the kept pose's lengths, strains and rates in theta do not change:
+    /// on the presets, straight to strongly bent, total and per-segment
+    /// angles, axes round the turn.
+    #[test]
+    fn axis_rates_added_to_a_kept_pose_are_those_made_with_it() {
+        for preset in [Preset::OnePair, Preset::TwoPair, Preset::ThreePair] {
+            let act = preset.actuator();
+            for (psi, theta) in [(0.0, 0.0), (0.3, 0.05), (2.0, 0.8), (-1.1, 2.5)] {
+                for angle in [BendAngle::Total(theta), BendAngle::PerSegment(theta / 4.0)] {
+                    let bend = Bend {
+                        axis_rad: psi,
+                        angle,
+                    };
+                    let mut both = FiberLengths::default();
+                    act.fiber_length_rates_into(&bend, LengthRates::AngleAndAxis, &mut both)
+                        .unwrap();
+                    let mut kept = FiberLengths::default();
+                    act.fiber_length_rates_into(&bend, LengthRates::Angle, &mut kept)
+                        .unwrap();
+                    act.add_fiber_axis_rates(&mut kept);
+                    let mut lean = FiberLengths::default();
+                    act.fiber_lengths_into(&bend, &mut lean).unwrap();
+                    act.add_fiber_axis_rates(&mut lean);
+                    let bits = |p: &FiberLengths| -> Vec<[u64; 4]> {
+                        (0..act.weave().fibers().len())
+                            .map(|f| {
+                                [
+                                    p.fiber_length_mm(f).to_bits(),
+                                    p.fiber_strain(f).to_bits(),
+                                    p.fiber_angle_rate_mm(f).to_bits(),
+                                    p.fiber_axis_rate_mm(f).to_bits(),
+                                ]
+                            })
+                            .collect()
+                    };
+                    let case = format!("{preset:?} psi {psi} {angle:?}");
+                    assert_eq!(bits(&kept), bits(&both), "{case}");
+                    // Made without the rates in theta: those stay 0.
+                    let without_angle: Vec<[u64; 4]> = bits(&both)
+                        .into_iter()
+                        .map(|[l, s, _, a]| [l, s, 0f64.to_bits(), a])
+                        .collect();
+                    assert_eq!(bits(&lean), without_angle, "{case}");
+                }
+            }
+        }
     }
 }

@@ -23,7 +23,10 @@
 //!   kinematics' exact rates (`Actuator::fiber_length_rates_into`: the
 //!   chain rule through the constant-curvature backbone, module `bent`),
 //!   from the same pose whose lengths give the strains, so one moment costs
-//!   one pose.
+//!   one pose. `dU/dpsi` at a root of the moment makes no pose and solves
+//!   no stress again: it adds the rates `dl/dpsi` to the pose of the root's
+//!   own moment and takes the tensions solved there (the latest moment of
+//!   each sign is kept, which holds the two ends of the root's bracket).
 //!
 //! Solution: for each psi of a grid, theta*(psi) is the first root of
 //! `-dU/dtheta` from 0 upward (scan, then Illinois regula falsi of `smact-root`
@@ -478,7 +481,30 @@ struct Work<'a> {
     /// The fibers' moment on the straight actuator about the axes psi = 0
     /// and psi = 90 deg, N mm (see [`Work::straight_moment`]).
     straight_moments_n_mm: (f64, f64),
+    /// Where every pose is made (and its tensions solved, if asked). Boxed,
+    /// as are the kept ones, so that keeping a moment swaps two pointers.
+    scratch: Box<Kept>,
+    /// The latest moment with `-dU/dtheta > 0` (index 0) and the latest
+    /// with `-dU/dtheta <= 0` (index 1), kept for [`Work::axis_force`]: a
+    /// root found on the moment's sign (the theta scan, then Illinois) is an
+    /// end of its last bracket, and each end is the latest moment of its
+    /// sign (Illinois's `lo` where `-M < 0`, `hi` where `-M >= 0`).
+    latest: [Box<Kept>; 2],
+}
+
+/// A pose (fiber lengths and strains) and the fibers' tensions in it.
+#[derive(Default)]
+struct Kept {
+    /// The `(psi, theta)` of the pose, as bits: set for a kept moment.
+    at: Option<(u64, u64)>,
     pose: FiberLengths,
+    /// Each fiber's tension in the pose, N.
+    tensions_n: Vec<f64>,
+}
+
+/// The key of a pose at `(psi, theta)`: the same bits, the same pose.
+fn pose_key(psi: f64, theta: f64) -> (u64, u64) {
+    (psi.to_bits(), theta.to_bits())
 }
 
 impl<'a> Work<'a> {
@@ -492,7 +518,8 @@ impl<'a> Work<'a> {
                 .map(|&t_c| model.fiber_tension_n(t_c, model.prestrain))
                 .collect(),
             straight_moments_n_mm: (0.0, 0.0),
-            pose: FiberLengths::default(),
+            scratch: Box::default(),
+            latest: Default::default(),
         };
         w.straight_moments_n_mm = (
             w.net_moment(0.0, 0.0),
@@ -532,7 +559,8 @@ impl<'a> Work<'a> {
             .collect()
     }
 
-    /// Fiber lengths and strains at (psi, theta), and their rates if asked.
+    /// Fiber lengths and strains at (psi, theta) in the scratch pose, and
+    /// their rates if asked.
     fn bend(&mut self, psi: f64, theta: f64, rates: Option<LengthRates>) {
         let b = Bend {
             axis_rad: psi,
@@ -540,15 +568,17 @@ impl<'a> Work<'a> {
         };
         // Angles are kept within the cap, far below the segment limit.
         match rates {
-            Some(r) => self.act.fiber_length_rates_into(&b, r, &mut self.pose),
-            None => self.act.fiber_lengths_into(&b, &mut self.pose),
+            Some(r) => self
+                .act
+                .fiber_length_rates_into(&b, r, &mut self.scratch.pose),
+            None => self.act.fiber_lengths_into(&b, &mut self.scratch.pose),
         }
         .expect("statics angles stay below the segment limit");
     }
 
-    /// Tension of fiber `f` in the current pose, N.
+    /// Tension of fiber `f` in the scratch pose, N.
     fn tension(&self, f: usize) -> f64 {
-        let strain = self.pose.fiber_strain(f);
+        let strain = self.scratch.pose.fiber_strain(f);
         if strain == 0.0 {
             return self.straight_tension_n[f];
         }
@@ -556,28 +586,57 @@ impl<'a> Work<'a> {
             .fiber_tension_n(self.temps[f], self.model.prestrain + strain)
     }
 
+    /// Every fiber's tension in the scratch pose, into its `tensions_n`.
+    fn solve_tensions(&mut self) {
+        let mut t = std::mem::take(&mut self.scratch.tensions_n);
+        t.clear();
+        t.extend((0..self.temps.len()).map(|f| self.tension(f)));
+        self.scratch.tensions_n = t;
+    }
+
     /// `-dU/dtheta`: fibers' moment minus the tube's, N mm, from one pose
-    /// and its exact length rates `dl/dtheta`.
+    /// and its exact length rates `dl/dtheta`; the pose and its tensions
+    /// are kept as the latest moment of its sign ([`Work::latest`]).
     fn net_moment(&mut self, psi: f64, theta: f64) -> f64 {
         self.bend(psi, theta, Some(LengthRates::Angle));
+        self.solve_tensions();
+        let s = &self.scratch;
         let mut m = 0.0;
-        for f in 0..self.temps.len() {
-            let t = self.tension(f);
+        for (f, &t) in s.tensions_n.iter().enumerate() {
             if t == 0.0 {
                 continue;
             }
-            m -= t * self.pose.fiber_angle_rate_mm(f);
+            m -= t * s.pose.fiber_angle_rate_mm(f);
         }
-        m - self.model.bending_stiffness_n_mm2 * theta / self.act.length_mm()
+        let m = m - self.model.bending_stiffness_n_mm2 * theta / self.act.length_mm();
+        self.scratch.at = Some(pose_key(psi, theta));
+        // Index 0 if m > 0, else 1 (a NaN too, as Illinois puts it at `hi`).
+        std::mem::swap(
+            &mut self.scratch,
+            &mut self.latest[usize::from(m <= 0.0 || m.is_nan())],
+        );
+        m
     }
 
-    /// `dU/dpsi`, N mm, at (psi, theta), from one pose and its exact length
-    /// rates `dl/dpsi`.
+    /// `dU/dpsi`, N mm, at (psi, theta), from the exact length rates
+    /// `dl/dpsi` of the pose there: a kept moment's pose and tensions if
+    /// one is at (psi, theta) (the same bits as made again), else a pose
+    /// made without the rates in theta.
     fn axis_force(&mut self, psi: f64, theta: f64) -> f64 {
-        self.bend(psi, theta, Some(LengthRates::AngleAndAxis));
+        let act = self.act;
+        let at = Some(pose_key(psi, theta));
+        let kept = match self.latest.iter().position(|k| k.at == at) {
+            Some(i) => &mut self.latest[i],
+            None => {
+                self.bend(psi, theta, None);
+                self.solve_tensions();
+                &mut self.scratch
+            }
+        };
+        act.add_fiber_axis_rates(&mut kept.pose);
         let mut g = 0.0;
-        for f in 0..self.temps.len() {
-            g += self.tension(f) * self.pose.fiber_axis_rate_mm(f);
+        for (f, &t) in kept.tensions_n.iter().enumerate() {
+            g += t * kept.pose.fiber_axis_rate_mm(f);
         }
         g
     }
@@ -587,7 +646,7 @@ impl<'a> Work<'a> {
         self.bend(psi, theta, None);
         let mut u = 0.5 * self.model.bending_stiffness_n_mm2 * theta * theta / self.act.length_mm();
         for (f, &t_c) in self.temps.iter().enumerate() {
-            let eps = self.model.prestrain + self.pose.fiber_strain(f);
+            let eps = self.model.prestrain + self.scratch.pose.fiber_strain(f);
             u += self.act.straight_fiber_mm(f)
                 * self
                     .model
@@ -789,7 +848,7 @@ pub fn solve_equilibrium(
         .iter()
         .enumerate()
         .map(|(f, &t_c)| {
-            let change = w.pose.fiber_strain(f);
+            let change = w.scratch.pose.fiber_strain(f);
             let strain = model.prestrain + change;
             let stress = model.fiber_stress_mpa(t_c, strain);
             let rm = model
@@ -852,6 +911,51 @@ mod tests {
                 );
             }
             assert!(largest > 1e-3, "{preset:?} {heated}: a real moment");
+        }
+    }
+
+    /// The theta root of every bent grid direction is one of the kept
+    /// moments (the ends of its bracket), so `dU/dpsi` there makes no pose
+    /// again; and it is the same bits as `dU/dpsi` from a pose made anew.
+    #[test]
+    fn axis_force_at_a_root_reuses_its_moment() {
+        for (preset, heated) in [
+            (Preset::OnePair, "A1"),
+            (Preset::TwoPair, "A1"),
+            (Preset::TwoPair, "B2"),
+            (Preset::ThreePair, "B3"),
+        ] {
+            let act = preset.actuator();
+            let model = StaticsModel::new(&BackboneConfig::default(), &FiberMountConfig::default())
+                .unwrap();
+            let mut temps = vec![model.ambient_c(); act.weave().fibers().len()];
+            temps[act.weave().fiber_index(heated).unwrap()] = 150.0;
+            let mut w = Work::new(&act, &model, &temps);
+            let mut bent = 0;
+            for k in 0..PSI_GRID {
+                let psi = std::f64::consts::TAU * k as f64 / PSI_GRID as f64;
+                let (theta, capped) = w.solve_angle(psi);
+                if theta == 0.0 || capped {
+                    continue;
+                }
+                bent += 1;
+                let at = Some(pose_key(psi, theta));
+                assert!(
+                    w.latest.iter().any(|m| m.at == at),
+                    "{preset:?} {heated}, psi {psi}: the root's moment is kept"
+                );
+                let kept = w.axis_force(psi, theta);
+                for m in &mut w.latest {
+                    m.at = None;
+                }
+                let anew = w.axis_force(psi, theta);
+                assert_eq!(
+                    kept.to_bits(),
+                    anew.to_bits(),
+                    "{preset:?} {heated}, psi {psi}"
+                );
+            }
+            assert!(bent > 0, "{preset:?} {heated}: some directions bend");
         }
     }
 
