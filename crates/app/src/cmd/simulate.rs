@@ -128,6 +128,8 @@ struct Done {
     value: Option<f64>,
     scenario: Scenario,
     sim: Simulator,
+    /// The columns of the run's time series (the sweep value first in a sweep).
+    layout: SeriesLayout,
     samples: Vec<Sample>,
     summary: RunSummary,
     /// For a streamed series: the run's rows and its columns' largest magnitudes.
@@ -394,6 +396,18 @@ fn progress_bar(quiet: bool, total: u64, len: u64, what: &str) -> Option<indicat
     Some(b)
 }
 
+/// The progress callback of a run that advances `bar` (if any) by the steps
+/// done since its last call.
+fn advance(bar: Option<&indicatif::ProgressBar>) -> impl FnMut(u64, u64) + '_ {
+    let mut last = 0u64;
+    move |done: u64, _total: u64| {
+        if let Some(b) = bar {
+            b.inc(done - last);
+        }
+        last = done;
+    }
+}
+
 /// The work of a run's steps, for the progress bar's threshold.
 fn work(sim: &Simulator) -> u64 {
     sim.steps() * sim.substeps() as u64 * sim.actuator_count() as u64
@@ -413,23 +427,19 @@ fn execute(prepared: Vec<Prepared>, quiet: bool, keep: Keep, sweep: bool) -> Res
     let results: Vec<Result<Done>> = prepared
         .into_par_iter()
         .map(|p| {
-            let mut last = 0u64;
-            let mut progress = |done: u64, _total: u64| {
-                if let Some(b) = &bar {
-                    b.inc(done - last);
-                }
-                last = done;
-            };
+            let mut progress = advance(bar.as_ref());
             let context = || format!("simulation{}", sweep_label(&p.scenario, p.value));
+            let layout = SeriesLayout::new(
+                &p.sim,
+                &p.scenario,
+                sweep.then(|| p.value.unwrap_or(f64::NAN)),
+            );
             let (samples, summary, scan) = match keep {
                 Keep::Summary | Keep::Rows => {
                     let every = if keep == Keep::Rows {
-                        p.scenario.output.every
+                        p.sim.every()
                     } else {
-                        p.scenario
-                            .output
-                            .every
-                            .max(p.sim.steps().div_ceil(PLOT_POINTS))
+                        p.sim.every().max(p.sim.steps().div_ceil(PLOT_POINTS))
                     };
                     let mut rec = Recorder::new(every, p.sim.steps());
                     let summary = p
@@ -439,15 +449,14 @@ fn execute(prepared: Vec<Prepared>, quiet: bool, keep: Keep, sweep: bool) -> Res
                     (rec.samples, summary, None)
                 }
                 Keep::Stream => {
-                    let layout = SeriesLayout::new(
-                        &p.sim,
-                        &p.scenario,
-                        sweep.then(|| p.value.unwrap_or(f64::NAN)),
-                    );
-                    let mut scan = Scan::new(&p.sim, layout, p.scenario.output.every);
+                    let mut scan = Scan::new(&p.sim);
+                    let mut sink = SeriesSink::new(&p.sim, &layout, |s: &Sample, row: &[f64]| {
+                        scan.take(s, row);
+                        true
+                    });
                     let summary = p
                         .sim
-                        .run_with_progress(&mut scan, &mut progress)
+                        .run_with_progress(&mut sink, &mut progress)
                         .with_context(context)?;
                     let (rows, scale, samples) = scan.finish();
                     (samples, summary, Some((rows, scale)))
@@ -457,6 +466,7 @@ fn execute(prepared: Vec<Prepared>, quiet: bool, keep: Keep, sweep: bool) -> Res
                 value: p.value,
                 scenario: p.scenario,
                 sim: p.sim,
+                layout,
                 samples,
                 summary,
                 scan,
@@ -558,57 +568,79 @@ impl SeriesLayout {
     }
 }
 
+/// The sink of both passes of a streamed series: keeps the steps the series
+/// keeps (every `output.every`-th, [`Recorder::keeps`]), makes each one's row
+/// by the run's layout and hands it, with its sample, to `take`; once `take`
+/// returns false, no more.
+struct SeriesSink<'a, F> {
+    sim: &'a Simulator,
+    layout: &'a SeriesLayout,
+    every: u64,
+    row: Vec<f64>,
+    take: F,
+    stopped: bool,
+}
+
+impl<'a, F: FnMut(&Sample, &[f64]) -> bool> SeriesSink<'a, F> {
+    fn new(sim: &'a Simulator, layout: &'a SeriesLayout, take: F) -> Self {
+        SeriesSink {
+            sim,
+            layout,
+            every: sim.every(),
+            row: Vec::new(),
+            take,
+            stopped: false,
+        }
+    }
+}
+
+impl<F: FnMut(&Sample, &[f64]) -> bool> Sink for SeriesSink<'_, F> {
+    #[inline]
+    fn wants(&self, step: u64, total: u64) -> bool {
+        !self.stopped && Recorder::keeps(step, total, self.every)
+    }
+    fn record(&mut self, sample: &Sample) {
+        self.layout.row(self.sim, sample, &mut self.row);
+        self.stopped = !(self.take)(sample, &self.row);
+    }
+}
+
 /// The first pass of a streamed series: counts its rows, takes the largest
 /// magnitude of each column (the renderers' noise rule needs it before the
 /// first row is written) and the samples of the figure, in memory
 /// independent of the run's length.
-struct Scan<'a> {
-    sim: &'a Simulator,
-    layout: SeriesLayout,
-    every: u64,
-    row: Vec<f64>,
+struct Scan {
     rows: u64,
     scale: Vec<f64>,
     figure: FigurePoints,
 }
 
-impl<'a> Scan<'a> {
-    fn new(sim: &'a Simulator, layout: SeriesLayout, every: u64) -> Self {
-        let every = every.max(1);
-        let expected = sim.steps() / every + 2;
+impl Scan {
+    fn new(sim: &Simulator) -> Self {
+        let expected = sim.steps() / sim.every() + 2;
         Scan {
-            sim,
-            layout,
-            every,
-            row: Vec::new(),
             rows: 0,
             scale: Vec::new(),
             figure: FigurePoints::new(sim.duration_s(), expected <= PLOT_POINTS),
         }
     }
 
-    fn finish(self) -> (u64, Vec<f64>, Vec<Sample>) {
-        (self.rows, self.scale, self.figure.finish())
-    }
-}
-
-impl Sink for Scan<'_> {
-    #[inline]
-    fn wants(&self, step: u64, total: u64) -> bool {
-        Recorder::keeps(step, total, self.every)
-    }
-    fn record(&mut self, sample: &Sample) {
-        self.layout.row(self.sim, sample, &mut self.row);
-        if self.scale.len() < self.row.len() {
-            self.scale.resize(self.row.len(), 0.0);
+    /// One row of the series and the sample it was made from.
+    fn take(&mut self, sample: &Sample, row: &[f64]) {
+        if self.scale.len() < row.len() {
+            self.scale.resize(row.len(), 0.0);
         }
-        for (m, v) in self.scale.iter_mut().zip(&self.row) {
+        for (m, v) in self.scale.iter_mut().zip(row) {
             if v.is_finite() {
                 *m = m.max(v.abs());
             }
         }
         self.rows += 1;
         self.figure.push(sample);
+    }
+
+    fn finish(self) -> (u64, Vec<f64>, Vec<Sample>) {
+        (self.rows, self.scale, self.figure.finish())
     }
 }
 
@@ -703,58 +735,29 @@ impl FigurePoints {
 /// deterministic, so the replay gives the first pass's states bit for bit)
 /// and hands each row to the renderer as it is made.
 struct SeriesRows {
-    runs: Vec<(Simulator, SeriesLayout, u64)>,
+    runs: Vec<(Simulator, SeriesLayout)>,
     quiet: bool,
-}
-
-/// The sink of the replay: each row to `out`; after `out`'s first error,
-/// no more rows (the error is kept and returned).
-struct RowSink<'a, 'b> {
-    sim: &'a Simulator,
-    layout: &'a SeriesLayout,
-    every: u64,
-    row: Vec<f64>,
-    out: &'b mut dyn FnMut(&[f64]) -> std::io::Result<()>,
-    error: Option<std::io::Error>,
-}
-
-impl Sink for RowSink<'_, '_> {
-    #[inline]
-    fn wants(&self, step: u64, total: u64) -> bool {
-        self.error.is_none() && Recorder::keeps(step, total, self.every)
-    }
-    fn record(&mut self, sample: &Sample) {
-        self.layout.row(self.sim, sample, &mut self.row);
-        if let Err(e) = (self.out)(&self.row) {
-            self.error = Some(e);
-        }
-    }
 }
 
 impl RowSource for SeriesRows {
     fn each_row(&self, row: &mut dyn FnMut(&[f64]) -> std::io::Result<()>) -> std::io::Result<()> {
-        let total: u64 = self.runs.iter().map(|(sim, _, _)| work(sim)).sum();
-        let len = self.runs.iter().map(|(sim, _, _)| sim.steps()).sum();
+        let total: u64 = self.runs.iter().map(|(sim, _)| work(sim)).sum();
+        let len = self.runs.iter().map(|(sim, _)| sim.steps()).sum();
         let bar = progress_bar(self.quiet, total, len, "steps written");
         let mut result = Ok(());
-        for (sim, layout, every) in &self.runs {
-            let mut sink = RowSink {
-                sim,
-                layout,
-                every: (*every).max(1),
-                row: Vec::new(),
-                out: &mut *row,
-                error: None,
-            };
-            let mut last = 0u64;
-            let mut progress = |done: u64, _total: u64| {
-                if let Some(b) = &bar {
-                    b.inc(done - last);
+        for (sim, layout) in &self.runs {
+            // Each row to `row`; after its first error, no more rows (the
+            // error is kept and returned).
+            let mut error = None;
+            let mut sink = SeriesSink::new(sim, layout, |_: &Sample, r: &[f64]| match row(r) {
+                Ok(()) => true,
+                Err(e) => {
+                    error = Some(e);
+                    false
                 }
-                last = done;
-            };
-            let run = sim.run_with_progress(&mut sink, &mut progress);
-            if let Some(e) = sink.error {
+            });
+            let run = sim.run_with_progress(&mut sink, &mut advance(bar.as_ref()));
+            if let Some(e) = error {
                 result = Err(e);
                 break;
             }
@@ -830,14 +833,14 @@ fn all_pairs(s: &RunSummary) -> Vec<(&'static str, Value)> {
     v
 }
 
-fn series_table(d: &Done, with_value: Option<(&str, f64)>) -> Table {
-    let layout = SeriesLayout::new(&d.sim, &d.scenario, with_value.map(|(_, v)| v));
-    let cols = layout.columns(with_value.map_or("", |(k, _)| k));
+/// The kept time series of a run; `key` names the sweep value's column.
+fn series_table(d: &Done, key: &str) -> Table {
+    let cols = d.layout.columns(key);
     let col_refs: Vec<&str> = cols.iter().map(String::as_str).collect();
     let mut t = Table::new("time_series", &col_refs);
     let mut row = Vec::with_capacity(cols.len());
     for s in &d.samples {
-        layout.row(&d.sim, s, &mut row);
+        d.layout.row(&d.sim, s, &mut row);
         t.push_nums(&row);
     }
     t
@@ -846,16 +849,9 @@ fn series_table(d: &Done, with_value: Option<(&str, f64)>) -> Table {
 /// The streamed time series of the runs (in order, as the kept table's rows
 /// would be), from the first pass's sizes and scales.
 fn series_stream(done: &[Done], key: Option<&str>, quiet: bool) -> StreamedTable {
-    let runs: Vec<(Simulator, SeriesLayout, u64)> = done
+    let runs: Vec<(Simulator, SeriesLayout)> = done
         .iter()
-        .map(|d| {
-            let value = key.map(|_| d.value.unwrap_or(f64::NAN));
-            (
-                d.sim.clone(),
-                SeriesLayout::new(&d.sim, &d.scenario, value),
-                d.scenario.output.every,
-            )
-        })
+        .map(|d| (d.sim.clone(), d.layout.clone()))
         .collect();
     let columns = runs[0].1.columns(key.unwrap_or(""));
     let mut scale = vec![0.0_f64; columns.len()];
@@ -920,7 +916,7 @@ fn build_report(
             }
             match keep {
                 Keep::Summary => {}
-                Keep::Rows => r.tables.push(series_table(first, None)),
+                Keep::Rows => r.tables.push(series_table(first, "")),
                 Keep::Stream => r.stream = Some(series_stream(done, None, quiet)),
             }
         }
@@ -942,7 +938,7 @@ fn build_report(
             } else if keep == Keep::Rows {
                 let mut all: Option<Table> = None;
                 for d in done {
-                    let part = series_table(d, Some((&leaf, d.value.unwrap_or(f64::NAN))));
+                    let part = series_table(d, &leaf);
                     match &mut all {
                         None => all = Some(part),
                         Some(t) => t.rows.extend(part.rows),
@@ -1286,6 +1282,26 @@ mod tests {
         s.actuators[0].contraction_mm = c;
         s.actuators[0].temperature_c = 25.0 + c;
         s
+    }
+
+    #[test]
+    fn the_replay_writes_no_row_after_the_first_write_error() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples");
+        let text = std::fs::read_to_string(dir.join("constant-force-step.toml")).unwrap();
+        let (scenario, sim) = scenario_from_text(&text, "scenario", &dir, &[]).unwrap();
+        assert!(sim.steps() / sim.every() > 10, "a series of many rows");
+        let layout = SeriesLayout::new(&sim, &scenario, None);
+        let rows = SeriesRows {
+            runs: vec![(sim.clone(), layout.clone()), (sim, layout)],
+            quiet: true,
+        };
+        let mut calls = 0;
+        let r = rows.each_row(&mut |_| {
+            calls += 1;
+            Err(std::io::Error::other("disk full"))
+        });
+        assert_eq!(r.unwrap_err().to_string(), "disk full");
+        assert_eq!(calls, 1, "rows were written after the first error");
     }
 
     #[test]
