@@ -11,7 +11,8 @@ pub enum SimError {
     InvalidField {
         /// Dotted path of the field in the scenario (`time.step_s`).
         field: String,
-        /// The offending value, as written.
+        /// The offending value, as written ([`SimError::invalid`] shows a
+        /// number by [`smact_fiber::range::show`]'s rule).
         value: String,
         /// What is allowed, in words.
         allowed: String,
@@ -82,53 +83,24 @@ pub enum SimError {
     },
 }
 
-/// The value of an invalid field as its message shows it: a huge or tiny
-/// number written out in full (an f64's `Display`: 1e308 has 309 digits) in
-/// exponent form ([`smact_fiber::range::show`]), but only when that form
-/// denotes the very number written; anything else as written, such as an
-/// integer or a decimal longer than an f64 holds (a count of 2^63 - 1, whose
-/// nearest f64 is 9.223372036854776e18).
+/// The value of an invalid field as its message shows it: as written,
+/// but for a number that [`smact_fiber::range::show`] (the one rule of
+/// numbers in messages) writes in exponent form, huge or tiny, when the text
+/// is that number printed in full (Rust's printing of an f64 or of an integer
+/// an f64 holds exactly; TOML's adds `.0` to an integral float): 1e308, not
+/// its 309 digits. Any other text as written: a word, a number written in a
+/// form of its own (`1e5`, `1.0`), an integer or a decimal longer than an
+/// f64 holds (a count of 2^63 - 1, whose nearest f64 is 2^63).
 fn shown(text: String) -> String {
-    if text.len() <= 17 {
-        return text;
-    }
     let Ok(v) = text.parse::<f64>() else {
         return text;
     };
-    let short = smact_fiber::range::show(v);
-    if decimal(&text).is_some_and(|d| decimal(&short) == Some(d)) {
+    let (full, short) = (v.to_string(), smact_fiber::range::show(v));
+    if short != full && text.strip_suffix(".0").unwrap_or(&text) == full {
         short
     } else {
         text
     }
-}
-
-/// A decimal numeral (`-12.5e3`) as the number it denotes: its sign, its
-/// significant digits (no leading or trailing zeros) and the power of ten
-/// of the first of them (zero as no digits, of either sign); `None` for
-/// anything else (`nan`, `inf`, a word).
-fn decimal(s: &str) -> Option<(bool, String, i64)> {
-    let (negative, s) = match s.strip_prefix('-') {
-        Some(rest) => (true, rest),
-        None => (false, s.strip_prefix('+').unwrap_or(s)),
-    };
-    let (mantissa, exp) = match s.find(['e', 'E']) {
-        Some(i) => (&s[..i], s[i + 1..].parse::<i64>().ok()?),
-        None => (s, 0),
-    };
-    let (int, frac) = mantissa.split_once('.').unwrap_or((mantissa, ""));
-    let digits = format!("{int}{frac}");
-    if digits.is_empty() || !digits.bytes().all(|c| c.is_ascii_digit()) {
-        return None;
-    }
-    let significant = digits.trim_start_matches('0');
-    let leading = (digits.len() - significant.len()) as i64;
-    let significant = significant.trim_end_matches('0');
-    if significant.is_empty() {
-        return Some((false, String::new(), 0));
-    }
-    let first = int.len() as i64 - 1 - leading + exp;
-    Some((negative, significant.to_string(), first))
 }
 
 fn load_text(load_n: f64) -> String {
@@ -223,15 +195,30 @@ mod tests {
     }
 
     #[test]
-    fn decimals_compare_by_the_number_they_denote() {
-        let d = |s: &str| decimal(s).unwrap();
-        assert_eq!(d("1500"), d("1.5e3"));
-        assert_eq!(d("0.00015"), d("1.5e-4"));
-        assert_eq!(d("-0.0"), d("0"));
-        assert_ne!(d("-1.5"), d("1.5"));
-        assert_ne!(d("15"), d("1.5"));
-        assert_eq!(decimal("nan"), None);
-        assert_eq!(decimal("1e"), None);
-        assert_eq!(decimal("."), None);
+    fn regression_a_number_is_shown_by_the_rule_of_show_whatever_the_length_of_its_text() {
+        // A text of at most 17 characters was shown as written, longer ones
+        // in exponent form beyond 1e-4..1e9: 5e9 was shown as 5000000000
+        // (10 characters) here and as 5e9 by the material and actuator
+        // errors (`smact_fiber::range::show`). One rule now, by value.
+        assert_eq!(value(SimError::invalid("a", 5e9, "")), "5e9");
+        assert_eq!(value(SimError::invalid("a", 10_000_000_000u64, "")), "1e10");
+        assert_eq!(value(SimError::invalid("a", 0.00002, "")), "2e-5");
+        // Inside 1e-4..1e9, as written, whatever the type.
+        assert_eq!(
+            value(SimError::invalid("a", 999_999_999u64, "")),
+            "999999999"
+        );
+        assert_eq!(value(SimError::invalid("a", 0.0001, "")), "0.0001");
+        // Not the number printed in full: as written (a TOML float keeps
+        // its `.0`, which tells a float from the integer a count needs).
+        assert_eq!(value(SimError::invalid("a", "1e5", "")), "1e5");
+        let one = toml::Value::Float(1.0);
+        assert_eq!(value(SimError::invalid("a", &one, "")), "1.0");
+        let big = toml::Value::Float(5e9);
+        assert_eq!(value(SimError::invalid("a", &big, "")), "5e9");
+        assert_eq!(value(SimError::invalid("a", "+5", "")), "+5");
+        // NaN and infinities as an f64 prints them.
+        assert_eq!(value(SimError::invalid("a", f64::NAN, "")), "NaN");
+        assert_eq!(value(SimError::invalid("a", f64::NEG_INFINITY, "")), "-inf");
     }
 }

@@ -475,7 +475,7 @@ impl Scenario {
             let show = smact_fiber::range::show;
             return Err(SimError::invalid(
                 "time.duration_s / time.step_s",
-                show(n),
+                n,
                 format!(
                     "the number of steps (time.duration_s = {} s over time.step_s = {} s) \
                      must be at most {MAX_STEPS:.0e}: a shorter time.duration_s or a longer \
