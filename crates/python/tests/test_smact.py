@@ -168,9 +168,9 @@ def test_rm_and_stress_ranges_are_the_clis():
     f.strain([0.0, 3000.0], rm=0.0)
     f.phase([20.0, 30.0], stress_mpa=3000.0)
     for s in (3000.5, -1.0, float("nan")):
-        with pytest.raises(ValueError, match=r"^stress_mpa \(\S+\) must be between 0 and 3000$"):
+        with pytest.raises(ValueError, match=r"^stress_mpa = \S+ is invalid: must be between 0 and 3000 MPa \("):
             f.strain([s], rm=0.0)
-        with pytest.raises(ValueError, match=r"^stress_mpa \(\S+\) must be between 0 and 3000$"):
+        with pytest.raises(ValueError, match=r"^stress_mpa = \S+ is invalid: must be between 0 and 3000 MPa \("):
             f.phase([20.0, 30.0], stress_mpa=s)
 
 

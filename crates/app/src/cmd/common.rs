@@ -196,22 +196,24 @@ pub fn set_count(
 /// `smact_sim::MAX_CURRENT_A` (flags, scenario fields, a caller's inputs).
 pub const MAX_CURRENT_A: f64 = smact::sim::MAX_CURRENT_A;
 
-/// Temperatures any flag accepts, degC: absolute zero up to 2000 C (NiTi
-/// melts near 1310 C); the one range, `smact_fiber::range::MEASURED_TEMPERATURE_C`.
-pub const TEMPERATURE_RANGE_C: (f64, f64) = (
-    smact::fiber::range::MEASURED_TEMPERATURE_C.lo,
-    smact::fiber::range::MEASURED_TEMPERATURE_C.hi,
-);
-
 /// Dead-load stresses any flag or argument accepts, MPa: 0 to 3000 (NiTi
-/// breaks near 1500 MPa); the one limit of `--stress-mpa` and of the Python
+/// breaks near 1500 MPa); the one range of `--stress-mpa` (but `fiber
+/// datasheet`'s, the library's `datasheet::regenerate`) and of the Python
 /// `stress_mpa` arguments.
-pub const STRESS_RANGE_MPA: (f64, f64) = (0.0, 3000.0);
+pub const STRESS_RANGE_MPA: smact::fiber::Range =
+    smact::fiber::Range::new(0.0, 3000.0, "MPa", "NiTi breaks near 1500 MPa");
 
-/// A dead-load stress flag: finite, within [`STRESS_RANGE_MPA`].
+/// The help of a `--stress-mpa` flag: `what`, its unit and
+/// [`STRESS_RANGE_MPA`] (`Dead load on the fiber, MPa (0 to 3000)`).
+pub fn stress_help(what: &str) -> String {
+    let r = STRESS_RANGE_MPA;
+    format!("{what}, {} ({} to {})", r.unit, r.lo, r.hi)
+}
+
+/// A dead-load stress flag: within [`STRESS_RANGE_MPA`]; the refusal names
+/// `flag`, the value and the range.
 pub fn stress(flag: &str, value: f64) -> Result<f64> {
-    let (lo, hi) = STRESS_RANGE_MPA;
-    within(flag, value, lo, hi)
+    Ok(STRESS_RANGE_MPA.check(flag, value, smact::fiber::FiberError::invalid)?)
 }
 
 /// A Martensite fraction flag: the library's range,
@@ -237,17 +239,16 @@ pub fn current(flag: &str, value: f64) -> Result<f64> {
     }
 }
 
-/// A temperature flag: finite, within [`TEMPERATURE_RANGE_C`].
+/// A temperature flag: the library's range,
+/// [`smact::actuator::TEMPERATURE_RANGE_C`] (the one of `Drive::temperature`,
+/// and of every temperature flag); the refusal names `flag`, the value and
+/// the range.
 pub fn temperature(flag: &str, value: f64) -> Result<f64> {
-    let (lo, hi) = TEMPERATURE_RANGE_C;
-    if value.is_finite() && (lo..=hi).contains(&value) {
-        Ok(value)
-    } else {
-        bail!(
-            "{flag} ({}) must be a temperature between {lo} and {hi} C",
-            quote(value)
-        )
-    }
+    Ok(smact::actuator::TEMPERATURE_RANGE_C.check(
+        flag,
+        value,
+        smact::actuator::ActuatorError::invalid,
+    )?)
 }
 
 /// A count of points for a curve: at least 2, at most 10 million.

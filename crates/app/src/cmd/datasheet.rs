@@ -8,7 +8,7 @@ use crate::prelude::*;
 use smact::fiber::datasheet::{CONTRACTED_RM, COOLED_RM, compare};
 use smact_plot::{Figure, Panel, Series};
 
-use super::common::{load_material, within};
+use super::common::{load_material, quote};
 use crate::output::OutputArgs;
 use crate::study::{Study, Table, Value};
 
@@ -28,9 +28,11 @@ pub struct DatasheetArgs {
 
 /// The report and figure of `smact fiber datasheet`.
 pub fn datasheet(a: &DatasheetArgs) -> Result<(Study, Figure)> {
-    let stress = within("--stress-mpa", a.stress_mpa, 0.0, 1000.0)?;
+    let stress = a.stress_mpa;
     let m = load_material(&a.material)?;
-    let rows = compare(&m, stress)?;
+    // The library's range of a datasheet's stress (`datasheet::regenerate`).
+    let rows = compare(&m, stress)
+        .with_context(|| format!("the datasheet at --stress-mpa {}", quote(stress)))?;
     let mut t = Table::new(
         "datasheet",
         &[

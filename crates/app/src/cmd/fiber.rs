@@ -81,8 +81,8 @@ pub struct IsobaricArgs {
     /// Material: preset name or TOML file.
     #[arg(long, default_value = "flexinol-lt")]
     pub material: String,
-    /// Dead load on the fiber, MPa (0 to 3000).
-    #[arg(long = "stress-mpa")]
+    /// Dead load on the fiber, MPa (`common::STRESS_RANGE_MPA`).
+    #[arg(long = "stress-mpa", help = super::common::stress_help("Dead load on the fiber"))]
     pub stress_mpa: f64,
     /// Cold end of the loop, degC (default 20, or the coldest --data point).
     #[arg(long = "from-c")]

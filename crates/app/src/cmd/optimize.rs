@@ -13,10 +13,11 @@ use smact::actuator::optimize::{
     Optimizer, RunOptions, SearchGrid,
 };
 use smact::actuator::{ActuatorModel, Drive};
+use smact::fiber::Branch;
 use smact_plot::{Figure, Panel, Series};
 
 use super::actuator::{ActuatorSource, rated_margin};
-use super::common::{positive, temperature, within};
+use super::common::{positive, within};
 use crate::output::OutputArgs;
 use crate::study::{Study, Table, Value};
 
@@ -365,7 +366,7 @@ fn drive(a: &Args) -> Result<Drive> {
             margin_c: a.rated_margin_c,
         },
         DriveArg::Temperature => match a.temperature_c {
-            Some(t) => Drive::heated_to(temperature("--temperature-c", t)?),
+            Some(t) => Drive::temperature("--temperature-c", t, Branch::Heating)?,
             None => bail!("--drive temperature needs --temperature-c"),
         },
     })

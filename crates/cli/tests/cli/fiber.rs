@@ -235,7 +235,7 @@ fn heat_with_a_huge_current_is_refused_not_nan() {
 fn heat_start_below_absolute_zero_is_refused() {
     fails_with(
         &["fiber", "heat", "--start-c=-500"],
-        "--start-c (-500) must be a temperature between -273.15 and 2000 C",
+        "--start-c = -500 is invalid: must be between -273.15 and 2000 degC",
     );
 }
 
@@ -307,5 +307,97 @@ fn calibrate_writes_no_material_when_the_out_folder_is_missing() {
             "/nonexistent-smact-dir/m.toml",
         ],
         "--write-material /nonexistent-smact-dir/m.toml: folder /nonexistent-smact-dir does not exist",
+    );
+}
+
+/// The exit code and the standard error of a refused command.
+fn refusal(args: &[&str]) -> (Option<i32>, String) {
+    let out = smact().args(args).output().unwrap();
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn regression_every_temperature_and_stress_flag_is_refused_by_the_library_range() {
+    // `--start-c`, `--path-c` and `fiber stress-strain --temperature-c` said
+    // "must be a temperature between -273.15 and 2000 C" while `actuator
+    // --temperature-c` gave the library's range (Drive::temperature);
+    // `--stress-mpa` said "must be between 0 and 3000", without its unit.
+    // Now each is the one range of its quantity, in its words.
+    let temperature = "is invalid: must be between -273.15 and 2000 degC \
+                       (above absolute zero; NiTi melts near 1310 C)";
+    for (args, named) in [
+        (&["fiber", "heat", "--start-c=-500"][..], "--start-c = -500"),
+        (
+            &["fiber", "phase", "--path-c", "130,2500"][..],
+            "--path-c = 2500",
+        ),
+        (
+            &["fiber", "stress-strain", "--temperature-c", "nan"][..],
+            "--temperature-c = NaN",
+        ),
+    ] {
+        let (code, err) = refusal(args);
+        assert_eq!(code, Some(2), "{args:?}: {err}");
+        assert!(
+            err.contains(&format!("{named} {temperature}")),
+            "{args:?}: {err}"
+        );
+    }
+    let stress = "is invalid: must be between 0 and 3000 MPa (NiTi breaks near 1500 MPa)";
+    for (args, named) in [
+        (
+            &["fiber", "phase", "--stress-mpa", "3000.5"][..],
+            "--stress-mpa = 3000.5",
+        ),
+        (
+            &["fiber", "isobaric", "--stress-mpa=-1"][..],
+            "--stress-mpa = -1",
+        ),
+    ] {
+        let (code, err) = refusal(args);
+        assert_eq!(code, Some(2), "{args:?}: {err}");
+        assert!(
+            err.contains(&format!("{named} {stress}")),
+            "{args:?}: {err}"
+        );
+    }
+    // Both ends of the stress range are allowed.
+    for s in ["0", "3000"] {
+        smact()
+            .args(["fiber", "phase", "--stress-mpa", s, "--path-c", "20,30"])
+            .assert()
+            .success();
+    }
+}
+
+#[test]
+fn regression_the_isobaric_stress_help_states_the_range_the_flag_is_held_to() {
+    // The help wrote "(0 to 3000)" by hand beside the rule's constant; it is
+    // now made from it. The range is the documented one (docs/RELIABILITY.md).
+    smact()
+        .args(["fiber", "isobaric", "--help"])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains(
+            "Dead load on the fiber, MPa (0 to 3000)",
+        ));
+}
+
+#[test]
+fn regression_datasheet_stress_is_refused_by_the_library_rule_naming_the_flag() {
+    // `fiber datasheet` held --stress-mpa to 0-1000 MPa by a check of its
+    // own, a copy of the library's (`datasheet::regenerate`); now the
+    // library's rule alone refuses it, with the flag as context.
+    let (code, err) = refusal(&["fiber", "datasheet", "--stress-mpa", "2000"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains(
+            "the datasheet at --stress-mpa 2000: stress_mpa = 2000 is invalid: \
+             must be between 0 and 1000 MPa"
+        ),
+        "{err}"
     );
 }

@@ -149,6 +149,13 @@ fn optimize_errors_name_the_flag() {
     fails_with(&with(&["--notches-min", "0"]), "--notches-min");
     fails_with(&with(&["--length-points", "0"]), "--length-points");
     fails_with(&with(&["--drive", "temperature"]), "--temperature-c");
+    // The library's range of a temperature (Drive::temperature), as for
+    // `actuator --temperature-c`: it said "must be a temperature between
+    // -273.15 and 2000 C" here.
+    fails_with(
+        &with(&["--drive", "temperature", "--temperature-c", "5000"]),
+        "--temperature-c = 5000 is invalid: must be between -273.15 and 2000 degC",
+    );
     fails_with(
         &with(&["--max-strain", "2"]),
         "--max-strain (2) must be between 0 and 1",
