@@ -12,7 +12,8 @@ use crate::prelude::*;
 use rayon::prelude::*;
 use smact::sim::thesis::{self, Family, ThermalReading};
 use smact::sim::{
-    CurrentInput, Recorder, RunSummary, Sample, Scenario, ScenarioDoc, Simulator, Sink,
+    ActuatorSample, CurrentInput, Recorder, RunSummary, Sample, Scenario, ScenarioDoc, Simulator,
+    Sink,
 };
 use smact_plot::{Figure, Panel, Series};
 
@@ -479,92 +480,116 @@ fn execute(prepared: Vec<Prepared>, quiet: bool, keep: Keep, sweep: bool) -> Res
     results.into_iter().collect()
 }
 
+/// A column of a run's time series: how its value is read off a sample.
+#[derive(Clone, Copy, Debug)]
+enum Column {
+    /// The run's sweep value.
+    Value,
+    /// The controller's set point at the sample's time.
+    Target,
+    /// A figure of the whole sample.
+    Sample(fn(&Sample) -> f64),
+    /// A figure of actuator `i` (0 the driven one, 1 the bias actuator).
+    Actuator(usize, fn(&ActuatorSample) -> f64),
+}
+
+/// A column's name and how its value is read: one table, so that a name
+/// and its value cannot drift apart.
+type Accessor<T> = (&'static str, fn(&T) -> f64);
+
+/// The driven actuator's currents, after the time and set point.
+const CURRENT_COLUMNS: [Accessor<ActuatorSample>; 2] = [
+    ("supply_current_a", |a| a.supply_current_a),
+    ("fiber_current_a", |a| a.fiber_current_a),
+];
+
+/// Each actuator's state (the bias actuator's names prefixed `bias_`).
+const ACTUATOR_COLUMNS: [Accessor<ActuatorSample>; 9] = [
+    ("temperature_c", |a| a.temperature_c),
+    ("rm", |a| a.rm),
+    ("stress_mpa", |a| a.stress_mpa),
+    ("strain", |a| a.strain),
+    ("force_n", |a| a.force_n),
+    ("stroke_mm", |a| a.stroke_mm),
+    ("length_mm", |a| a.length_mm),
+    ("contraction_mm", |a| a.contraction_mm),
+    ("resistance_ohm", |a| a.resistance_ohm),
+];
+
+/// The whole sample's figures after the actuators'.
+const TOTAL_COLUMNS: [Accessor<Sample>; 2] = [
+    ("energy_j", |s| {
+        s.actuators().iter().map(|a| a.energy_j).sum()
+    }),
+    ("work_j", |s| s.work_j),
+];
+
 /// The columns of a run's time series and how a sample becomes a row: the
 /// one definition of the series, for the kept table and the streamed one.
 #[derive(Clone, Debug)]
 struct SeriesLayout {
     /// The sweep value of the run, as the first column of a sweep's series.
     value: Option<f64>,
-    actuators: usize,
-    dynamic: bool,
-    controlled: bool,
+    /// Each column's name (the sweep value's named by [`Self::columns`]'s
+    /// key) and value, in order.
+    columns: Vec<(String, Column)>,
 }
 
 impl SeriesLayout {
     fn new(sim: &Simulator, scenario: &Scenario, value: Option<f64>) -> Self {
-        SeriesLayout {
-            value,
-            actuators: sim.actuator_count(),
-            dynamic: scenario.dynamics.is_some(),
-            controlled: sim.target_mm_at(0.0).is_some(),
+        let mut columns: Vec<(String, Column)> = Vec::new();
+        if value.is_some() {
+            columns.push((String::new(), Column::Value));
         }
+        columns.push(("time_s".into(), Column::Sample(|s| s.time_s)));
+        if sim.target_mm_at(0.0).is_some() {
+            columns.push(("target_mm".into(), Column::Target));
+        }
+        for (i, prefix) in ["", "bias_"].iter().enumerate().take(sim.actuator_count()) {
+            if i == 0 {
+                columns.extend(
+                    CURRENT_COLUMNS
+                        .iter()
+                        .map(|&(name, f)| (name.to_string(), Column::Actuator(i, f))),
+                );
+            }
+            columns.extend(
+                ACTUATOR_COLUMNS
+                    .iter()
+                    .map(|&(name, f)| (format!("{prefix}{name}"), Column::Actuator(i, f))),
+            );
+        }
+        columns.extend(
+            TOTAL_COLUMNS
+                .iter()
+                .map(|&(name, f)| (name.to_string(), Column::Sample(f))),
+        );
+        if scenario.dynamics.is_some() {
+            columns.push(("velocity_mm_s".into(), Column::Sample(|s| s.velocity_mm_s)));
+        }
+        SeriesLayout { value, columns }
     }
 
     /// The column names; `key` names the sweep value's column.
     fn columns(&self, key: &str) -> Vec<String> {
-        let mut cols: Vec<String> = Vec::new();
-        if self.value.is_some() {
-            cols.push(key.to_string());
-        }
-        cols.push("time_s".into());
-        if self.controlled {
-            cols.push("target_mm".into());
-        }
-        for (i, prefix) in ["", "bias_"].iter().enumerate().take(self.actuators) {
-            if i == 0 {
-                cols.extend(["supply_current_a", "fiber_current_a"].map(String::from));
-            }
-            for c in [
-                "temperature_c",
-                "rm",
-                "stress_mpa",
-                "strain",
-                "force_n",
-                "stroke_mm",
-                "length_mm",
-                "contraction_mm",
-                "resistance_ohm",
-            ] {
-                cols.push(format!("{prefix}{c}"));
-            }
-        }
-        cols.extend(["energy_j", "work_j"].map(String::from));
-        if self.dynamic {
-            cols.push("velocity_mm_s".into());
-        }
-        cols
+        self.columns
+            .iter()
+            .map(|(name, c)| match c {
+                Column::Value => key.to_string(),
+                _ => name.clone(),
+            })
+            .collect()
     }
 
     /// The row of sample `s` into `row` (cleared first).
     fn row(&self, sim: &Simulator, s: &Sample, row: &mut Vec<f64>) {
         row.clear();
-        if let Some(v) = self.value {
-            row.push(v);
-        }
-        row.push(s.time_s);
-        if let Some(target) = sim.target_mm_at(s.time_s) {
-            row.push(target);
-        }
-        for (i, a) in s.actuators().iter().enumerate() {
-            if i == 0 {
-                row.extend([a.supply_current_a, a.fiber_current_a]);
-            }
-            row.extend([
-                a.temperature_c,
-                a.rm,
-                a.stress_mpa,
-                a.strain,
-                a.force_n,
-                a.stroke_mm,
-                a.length_mm,
-                a.contraction_mm,
-                a.resistance_ohm,
-            ]);
-        }
-        row.extend([s.actuators().iter().map(|a| a.energy_j).sum(), s.work_j]);
-        if self.dynamic {
-            row.push(s.velocity_mm_s);
-        }
+        row.extend(self.columns.iter().map(|(_, c)| match *c {
+            Column::Value => self.value.unwrap_or(f64::NAN),
+            Column::Target => sim.target_mm_at(s.time_s).unwrap_or(f64::NAN),
+            Column::Sample(f) => f(s),
+            Column::Actuator(i, f) => f(&s.actuators[i]),
+        }));
     }
 }
 
@@ -1282,6 +1307,74 @@ mod tests {
         s.actuators[0].contraction_mm = c;
         s.actuators[0].temperature_c = 25.0 + c;
         s
+    }
+
+    #[test]
+    fn each_series_column_holds_the_figure_it_is_named_for() {
+        // A pair with a mass (bias_* and velocity columns) in a sweep: every
+        // figure of the sample a distinct number, each column's value looked
+        // up by its name here, independently of the layout's table.
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples");
+        let text = std::fs::read_to_string(dir.join("prototype-pair-mass.toml")).unwrap();
+        let (scenario, sim) = scenario_from_text(&text, "scenario", &dir, &[]).unwrap();
+        assert_eq!(sim.actuator_count(), 2);
+        let layout = SeriesLayout::new(&sim, &scenario, Some(7.0));
+        let mut s = Sample {
+            time_s: 0.5,
+            count: 2,
+            work_j: 0.25,
+            velocity_mm_s: -3.0,
+            ..Sample::default()
+        };
+        for (i, a) in s.actuators.iter_mut().enumerate() {
+            let b = 100.0 * i as f64;
+            *a = ActuatorSample {
+                supply_current_a: b + 1.0,
+                fiber_current_a: b + 2.0,
+                temperature_c: b + 3.0,
+                rm: b + 4.0,
+                stress_mpa: b + 5.0,
+                strain: b + 6.0,
+                force_n: b + 7.0,
+                stroke_mm: b + 8.0,
+                length_mm: b + 9.0,
+                contraction_mm: b + 10.0,
+                energy_j: b + 11.0,
+                resistance_ohm: b + 12.0,
+            };
+        }
+        let per_actuator = [
+            "temperature_c",
+            "rm",
+            "stress_mpa",
+            "strain",
+            "force_n",
+            "stroke_mm",
+            "length_mm",
+            "contraction_mm",
+            "resistance_ohm",
+        ];
+        let mut expected: Vec<(String, f64)> = vec![
+            ("amplitude_a".into(), 7.0),
+            ("time_s".into(), 0.5),
+            ("supply_current_a".into(), 1.0),
+            ("fiber_current_a".into(), 2.0),
+        ];
+        for (prefix, b) in [("", 0.0), ("bias_", 100.0)] {
+            for (name, v) in per_actuator
+                .iter()
+                .zip([3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 12.0])
+            {
+                expected.push((format!("{prefix}{name}"), b + v));
+            }
+        }
+        expected.push(("energy_j".into(), 11.0 + 111.0));
+        expected.push(("work_j".into(), 0.25));
+        expected.push(("velocity_mm_s".into(), -3.0));
+        let mut row = Vec::new();
+        layout.row(&sim, &s, &mut row);
+        let got: Vec<(String, f64)> = layout.columns("amplitude_a").into_iter().zip(row).collect();
+        assert_eq!(got, expected);
     }
 
     #[test]
