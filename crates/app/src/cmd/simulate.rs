@@ -12,7 +12,8 @@ use crate::prelude::*;
 use rayon::prelude::*;
 use smact::sim::thesis::{self, Family, ThermalReading};
 use smact::sim::{
-    CurrentInput, Recorder, RunSummary, Sample, Scenario, ScenarioDoc, Simulator, Sink,
+    ActuatorSample, CurrentInput, Recorder, RunSummary, Sample, Scenario, ScenarioDoc, Simulator,
+    Sink,
 };
 use smact_plot::{Figure, Panel, Series};
 
@@ -128,6 +129,8 @@ struct Done {
     value: Option<f64>,
     scenario: Scenario,
     sim: Simulator,
+    /// The columns of the run's time series (the sweep value first in a sweep).
+    layout: SeriesLayout,
     samples: Vec<Sample>,
     summary: RunSummary,
     /// For a streamed series: the run's rows and its columns' largest magnitudes.
@@ -394,6 +397,18 @@ fn progress_bar(quiet: bool, total: u64, len: u64, what: &str) -> Option<indicat
     Some(b)
 }
 
+/// The progress callback of a run that advances `bar` (if any) by the steps
+/// done since its last call.
+fn advance(bar: Option<&indicatif::ProgressBar>) -> impl FnMut(u64, u64) + '_ {
+    let mut last = 0u64;
+    move |done: u64, _total: u64| {
+        if let Some(b) = bar {
+            b.inc(done - last);
+        }
+        last = done;
+    }
+}
+
 /// The work of a run's steps, for the progress bar's threshold.
 fn work(sim: &Simulator) -> u64 {
     sim.steps() * sim.substeps() as u64 * sim.actuator_count() as u64
@@ -413,23 +428,19 @@ fn execute(prepared: Vec<Prepared>, quiet: bool, keep: Keep, sweep: bool) -> Res
     let results: Vec<Result<Done>> = prepared
         .into_par_iter()
         .map(|p| {
-            let mut last = 0u64;
-            let mut progress = |done: u64, _total: u64| {
-                if let Some(b) = &bar {
-                    b.inc(done - last);
-                }
-                last = done;
-            };
+            let mut progress = advance(bar.as_ref());
             let context = || format!("simulation{}", sweep_label(&p.scenario, p.value));
+            let layout = SeriesLayout::new(
+                &p.sim,
+                &p.scenario,
+                sweep.then(|| p.value.unwrap_or(f64::NAN)),
+            );
             let (samples, summary, scan) = match keep {
                 Keep::Summary | Keep::Rows => {
                     let every = if keep == Keep::Rows {
-                        p.scenario.output.every
+                        p.sim.every()
                     } else {
-                        p.scenario
-                            .output
-                            .every
-                            .max(p.sim.steps().div_ceil(PLOT_POINTS))
+                        p.sim.every().max(p.sim.steps().div_ceil(PLOT_POINTS))
                     };
                     let mut rec = Recorder::new(every, p.sim.steps());
                     let summary = p
@@ -439,15 +450,14 @@ fn execute(prepared: Vec<Prepared>, quiet: bool, keep: Keep, sweep: bool) -> Res
                     (rec.samples, summary, None)
                 }
                 Keep::Stream => {
-                    let layout = SeriesLayout::new(
-                        &p.sim,
-                        &p.scenario,
-                        sweep.then(|| p.value.unwrap_or(f64::NAN)),
-                    );
-                    let mut scan = Scan::new(&p.sim, layout, p.scenario.output.every);
+                    let mut scan = Scan::new(&p.sim);
+                    let mut sink = SeriesSink::new(&p.sim, &layout, |s: &Sample, row: &[f64]| {
+                        scan.take(s, row);
+                        true
+                    });
                     let summary = p
                         .sim
-                        .run_with_progress(&mut scan, &mut progress)
+                        .run_with_progress(&mut sink, &mut progress)
                         .with_context(context)?;
                     let (rows, scale, samples) = scan.finish();
                     (samples, summary, Some((rows, scale)))
@@ -457,6 +467,7 @@ fn execute(prepared: Vec<Prepared>, quiet: bool, keep: Keep, sweep: bool) -> Res
                 value: p.value,
                 scenario: p.scenario,
                 sim: p.sim,
+                layout,
                 samples,
                 summary,
                 scan,
@@ -469,92 +480,153 @@ fn execute(prepared: Vec<Prepared>, quiet: bool, keep: Keep, sweep: bool) -> Res
     results.into_iter().collect()
 }
 
+/// A column of a run's time series: how its value is read off a sample.
+#[derive(Clone, Copy, Debug)]
+enum Column {
+    /// The run's sweep value.
+    Value,
+    /// The controller's set point at the sample's time.
+    Target,
+    /// A figure of the whole sample.
+    Sample(fn(&Sample) -> f64),
+    /// A figure of actuator `i` (0 the driven one, 1 the bias actuator).
+    Actuator(usize, fn(&ActuatorSample) -> f64),
+}
+
+/// A column's name and how its value is read: one table, so that a name
+/// and its value cannot drift apart.
+type Accessor<T> = (&'static str, fn(&T) -> f64);
+
+/// The driven actuator's currents, after the time and set point.
+const CURRENT_COLUMNS: [Accessor<ActuatorSample>; 2] = [
+    ("supply_current_a", |a| a.supply_current_a),
+    ("fiber_current_a", |a| a.fiber_current_a),
+];
+
+/// Each actuator's state (the bias actuator's names prefixed `bias_`).
+const ACTUATOR_COLUMNS: [Accessor<ActuatorSample>; 9] = [
+    ("temperature_c", |a| a.temperature_c),
+    ("rm", |a| a.rm),
+    ("stress_mpa", |a| a.stress_mpa),
+    ("strain", |a| a.strain),
+    ("force_n", |a| a.force_n),
+    ("stroke_mm", |a| a.stroke_mm),
+    ("length_mm", |a| a.length_mm),
+    ("contraction_mm", |a| a.contraction_mm),
+    ("resistance_ohm", |a| a.resistance_ohm),
+];
+
+/// The whole sample's figures after the actuators'.
+const TOTAL_COLUMNS: [Accessor<Sample>; 2] = [
+    ("energy_j", |s| {
+        s.actuators().iter().map(|a| a.energy_j).sum()
+    }),
+    ("work_j", |s| s.work_j),
+];
+
 /// The columns of a run's time series and how a sample becomes a row: the
 /// one definition of the series, for the kept table and the streamed one.
 #[derive(Clone, Debug)]
 struct SeriesLayout {
     /// The sweep value of the run, as the first column of a sweep's series.
     value: Option<f64>,
-    actuators: usize,
-    dynamic: bool,
-    controlled: bool,
+    /// Each column's name (the sweep value's named by [`Self::columns`]'s
+    /// key) and value, in order.
+    columns: Vec<(String, Column)>,
 }
 
 impl SeriesLayout {
     fn new(sim: &Simulator, scenario: &Scenario, value: Option<f64>) -> Self {
-        SeriesLayout {
-            value,
-            actuators: sim.actuator_count(),
-            dynamic: scenario.dynamics.is_some(),
-            controlled: sim.target_mm_at(0.0).is_some(),
+        let mut columns: Vec<(String, Column)> = Vec::new();
+        if value.is_some() {
+            columns.push((String::new(), Column::Value));
         }
+        columns.push(("time_s".into(), Column::Sample(|s| s.time_s)));
+        if sim.target_mm_at(0.0).is_some() {
+            columns.push(("target_mm".into(), Column::Target));
+        }
+        for (i, prefix) in ["", "bias_"].iter().enumerate().take(sim.actuator_count()) {
+            if i == 0 {
+                columns.extend(
+                    CURRENT_COLUMNS
+                        .iter()
+                        .map(|&(name, f)| (name.to_string(), Column::Actuator(i, f))),
+                );
+            }
+            columns.extend(
+                ACTUATOR_COLUMNS
+                    .iter()
+                    .map(|&(name, f)| (format!("{prefix}{name}"), Column::Actuator(i, f))),
+            );
+        }
+        columns.extend(
+            TOTAL_COLUMNS
+                .iter()
+                .map(|&(name, f)| (name.to_string(), Column::Sample(f))),
+        );
+        if scenario.dynamics.is_some() {
+            columns.push(("velocity_mm_s".into(), Column::Sample(|s| s.velocity_mm_s)));
+        }
+        SeriesLayout { value, columns }
     }
 
     /// The column names; `key` names the sweep value's column.
     fn columns(&self, key: &str) -> Vec<String> {
-        let mut cols: Vec<String> = Vec::new();
-        if self.value.is_some() {
-            cols.push(key.to_string());
-        }
-        cols.push("time_s".into());
-        if self.controlled {
-            cols.push("target_mm".into());
-        }
-        for (i, prefix) in ["", "bias_"].iter().enumerate().take(self.actuators) {
-            if i == 0 {
-                cols.extend(["supply_current_a", "fiber_current_a"].map(String::from));
-            }
-            for c in [
-                "temperature_c",
-                "rm",
-                "stress_mpa",
-                "strain",
-                "force_n",
-                "stroke_mm",
-                "length_mm",
-                "contraction_mm",
-                "resistance_ohm",
-            ] {
-                cols.push(format!("{prefix}{c}"));
-            }
-        }
-        cols.extend(["energy_j", "work_j"].map(String::from));
-        if self.dynamic {
-            cols.push("velocity_mm_s".into());
-        }
-        cols
+        self.columns
+            .iter()
+            .map(|(name, c)| match c {
+                Column::Value => key.to_string(),
+                _ => name.clone(),
+            })
+            .collect()
     }
 
     /// The row of sample `s` into `row` (cleared first).
     fn row(&self, sim: &Simulator, s: &Sample, row: &mut Vec<f64>) {
         row.clear();
-        if let Some(v) = self.value {
-            row.push(v);
+        row.extend(self.columns.iter().map(|(_, c)| match *c {
+            Column::Value => self.value.unwrap_or(f64::NAN),
+            Column::Target => sim.target_mm_at(s.time_s).unwrap_or(f64::NAN),
+            Column::Sample(f) => f(s),
+            Column::Actuator(i, f) => f(&s.actuators[i]),
+        }));
+    }
+}
+
+/// The sink of both passes of a streamed series: keeps the steps the series
+/// keeps (every `output.every`-th, [`Recorder::keeps`]), makes each one's row
+/// by the run's layout and hands it, with its sample, to `take`; once `take`
+/// returns false, no more.
+struct SeriesSink<'a, F> {
+    sim: &'a Simulator,
+    layout: &'a SeriesLayout,
+    every: u64,
+    row: Vec<f64>,
+    take: F,
+    stopped: bool,
+}
+
+impl<'a, F: FnMut(&Sample, &[f64]) -> bool> SeriesSink<'a, F> {
+    fn new(sim: &'a Simulator, layout: &'a SeriesLayout, take: F) -> Self {
+        SeriesSink {
+            sim,
+            layout,
+            every: sim.every(),
+            row: Vec::new(),
+            take,
+            stopped: false,
         }
-        row.push(s.time_s);
-        if let Some(target) = sim.target_mm_at(s.time_s) {
-            row.push(target);
-        }
-        for (i, a) in s.actuators().iter().enumerate() {
-            if i == 0 {
-                row.extend([a.supply_current_a, a.fiber_current_a]);
-            }
-            row.extend([
-                a.temperature_c,
-                a.rm,
-                a.stress_mpa,
-                a.strain,
-                a.force_n,
-                a.stroke_mm,
-                a.length_mm,
-                a.contraction_mm,
-                a.resistance_ohm,
-            ]);
-        }
-        row.extend([s.actuators().iter().map(|a| a.energy_j).sum(), s.work_j]);
-        if self.dynamic {
-            row.push(s.velocity_mm_s);
-        }
+    }
+}
+
+impl<F: FnMut(&Sample, &[f64]) -> bool> Sink for SeriesSink<'_, F> {
+    #[inline]
+    fn wants(&self, step: u64, total: u64) -> bool {
+        !self.stopped && Recorder::keeps(step, total, self.every)
+    }
+    fn record(&mut self, sample: &Sample) {
+        self.layout.row(self.sim, sample, &mut self.row);
+        self.stopped = !(self.take)(sample, &self.row);
     }
 }
 
@@ -562,53 +634,38 @@ impl SeriesLayout {
 /// magnitude of each column (the renderers' noise rule needs it before the
 /// first row is written) and the samples of the figure, in memory
 /// independent of the run's length.
-struct Scan<'a> {
-    sim: &'a Simulator,
-    layout: SeriesLayout,
-    every: u64,
-    row: Vec<f64>,
+struct Scan {
     rows: u64,
     scale: Vec<f64>,
     figure: FigurePoints,
 }
 
-impl<'a> Scan<'a> {
-    fn new(sim: &'a Simulator, layout: SeriesLayout, every: u64) -> Self {
-        let every = every.max(1);
-        let expected = sim.steps() / every + 2;
+impl Scan {
+    fn new(sim: &Simulator) -> Self {
+        let expected = sim.steps() / sim.every() + 2;
         Scan {
-            sim,
-            layout,
-            every,
-            row: Vec::new(),
             rows: 0,
             scale: Vec::new(),
             figure: FigurePoints::new(sim.duration_s(), expected <= PLOT_POINTS),
         }
     }
 
-    fn finish(self) -> (u64, Vec<f64>, Vec<Sample>) {
-        (self.rows, self.scale, self.figure.finish())
-    }
-}
-
-impl Sink for Scan<'_> {
-    #[inline]
-    fn wants(&self, step: u64, total: u64) -> bool {
-        Recorder::keeps(step, total, self.every)
-    }
-    fn record(&mut self, sample: &Sample) {
-        self.layout.row(self.sim, sample, &mut self.row);
-        if self.scale.len() < self.row.len() {
-            self.scale.resize(self.row.len(), 0.0);
+    /// One row of the series and the sample it was made from.
+    fn take(&mut self, sample: &Sample, row: &[f64]) {
+        if self.scale.len() < row.len() {
+            self.scale.resize(row.len(), 0.0);
         }
-        for (m, v) in self.scale.iter_mut().zip(&self.row) {
+        for (m, v) in self.scale.iter_mut().zip(row) {
             if v.is_finite() {
                 *m = m.max(v.abs());
             }
         }
         self.rows += 1;
         self.figure.push(sample);
+    }
+
+    fn finish(self) -> (u64, Vec<f64>, Vec<Sample>) {
+        (self.rows, self.scale, self.figure.finish())
     }
 }
 
@@ -703,58 +760,29 @@ impl FigurePoints {
 /// deterministic, so the replay gives the first pass's states bit for bit)
 /// and hands each row to the renderer as it is made.
 struct SeriesRows {
-    runs: Vec<(Simulator, SeriesLayout, u64)>,
+    runs: Vec<(Simulator, SeriesLayout)>,
     quiet: bool,
-}
-
-/// The sink of the replay: each row to `out`; after `out`'s first error,
-/// no more rows (the error is kept and returned).
-struct RowSink<'a, 'b> {
-    sim: &'a Simulator,
-    layout: &'a SeriesLayout,
-    every: u64,
-    row: Vec<f64>,
-    out: &'b mut dyn FnMut(&[f64]) -> std::io::Result<()>,
-    error: Option<std::io::Error>,
-}
-
-impl Sink for RowSink<'_, '_> {
-    #[inline]
-    fn wants(&self, step: u64, total: u64) -> bool {
-        self.error.is_none() && Recorder::keeps(step, total, self.every)
-    }
-    fn record(&mut self, sample: &Sample) {
-        self.layout.row(self.sim, sample, &mut self.row);
-        if let Err(e) = (self.out)(&self.row) {
-            self.error = Some(e);
-        }
-    }
 }
 
 impl RowSource for SeriesRows {
     fn each_row(&self, row: &mut dyn FnMut(&[f64]) -> std::io::Result<()>) -> std::io::Result<()> {
-        let total: u64 = self.runs.iter().map(|(sim, _, _)| work(sim)).sum();
-        let len = self.runs.iter().map(|(sim, _, _)| sim.steps()).sum();
+        let total: u64 = self.runs.iter().map(|(sim, _)| work(sim)).sum();
+        let len = self.runs.iter().map(|(sim, _)| sim.steps()).sum();
         let bar = progress_bar(self.quiet, total, len, "steps written");
         let mut result = Ok(());
-        for (sim, layout, every) in &self.runs {
-            let mut sink = RowSink {
-                sim,
-                layout,
-                every: (*every).max(1),
-                row: Vec::new(),
-                out: &mut *row,
-                error: None,
-            };
-            let mut last = 0u64;
-            let mut progress = |done: u64, _total: u64| {
-                if let Some(b) = &bar {
-                    b.inc(done - last);
+        for (sim, layout) in &self.runs {
+            // Each row to `row`; after its first error, no more rows (the
+            // error is kept and returned).
+            let mut error = None;
+            let mut sink = SeriesSink::new(sim, layout, |_: &Sample, r: &[f64]| match row(r) {
+                Ok(()) => true,
+                Err(e) => {
+                    error = Some(e);
+                    false
                 }
-                last = done;
-            };
-            let run = sim.run_with_progress(&mut sink, &mut progress);
-            if let Some(e) = sink.error {
+            });
+            let run = sim.run_with_progress(&mut sink, &mut advance(bar.as_ref()));
+            if let Some(e) = error {
                 result = Err(e);
                 break;
             }
@@ -830,14 +858,14 @@ fn all_pairs(s: &RunSummary) -> Vec<(&'static str, Value)> {
     v
 }
 
-fn series_table(d: &Done, with_value: Option<(&str, f64)>) -> Table {
-    let layout = SeriesLayout::new(&d.sim, &d.scenario, with_value.map(|(_, v)| v));
-    let cols = layout.columns(with_value.map_or("", |(k, _)| k));
+/// The kept time series of a run; `key` names the sweep value's column.
+fn series_table(d: &Done, key: &str) -> Table {
+    let cols = d.layout.columns(key);
     let col_refs: Vec<&str> = cols.iter().map(String::as_str).collect();
     let mut t = Table::new("time_series", &col_refs);
     let mut row = Vec::with_capacity(cols.len());
     for s in &d.samples {
-        layout.row(&d.sim, s, &mut row);
+        d.layout.row(&d.sim, s, &mut row);
         t.push_nums(&row);
     }
     t
@@ -846,16 +874,9 @@ fn series_table(d: &Done, with_value: Option<(&str, f64)>) -> Table {
 /// The streamed time series of the runs (in order, as the kept table's rows
 /// would be), from the first pass's sizes and scales.
 fn series_stream(done: &[Done], key: Option<&str>, quiet: bool) -> StreamedTable {
-    let runs: Vec<(Simulator, SeriesLayout, u64)> = done
+    let runs: Vec<(Simulator, SeriesLayout)> = done
         .iter()
-        .map(|d| {
-            let value = key.map(|_| d.value.unwrap_or(f64::NAN));
-            (
-                d.sim.clone(),
-                SeriesLayout::new(&d.sim, &d.scenario, value),
-                d.scenario.output.every,
-            )
-        })
+        .map(|d| (d.sim.clone(), d.layout.clone()))
         .collect();
     let columns = runs[0].1.columns(key.unwrap_or(""));
     let mut scale = vec![0.0_f64; columns.len()];
@@ -920,7 +941,7 @@ fn build_report(
             }
             match keep {
                 Keep::Summary => {}
-                Keep::Rows => r.tables.push(series_table(first, None)),
+                Keep::Rows => r.tables.push(series_table(first, "")),
                 Keep::Stream => r.stream = Some(series_stream(done, None, quiet)),
             }
         }
@@ -942,7 +963,7 @@ fn build_report(
             } else if keep == Keep::Rows {
                 let mut all: Option<Table> = None;
                 for d in done {
-                    let part = series_table(d, Some((&leaf, d.value.unwrap_or(f64::NAN))));
+                    let part = series_table(d, &leaf);
                     match &mut all {
                         None => all = Some(part),
                         Some(t) => t.rows.extend(part.rows),
@@ -1286,6 +1307,94 @@ mod tests {
         s.actuators[0].contraction_mm = c;
         s.actuators[0].temperature_c = 25.0 + c;
         s
+    }
+
+    #[test]
+    fn each_series_column_holds_the_figure_it_is_named_for() {
+        // A pair with a mass (bias_* and velocity columns) in a sweep: every
+        // figure of the sample a distinct number, each column's value looked
+        // up by its name here, independently of the layout's table.
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples");
+        let text = std::fs::read_to_string(dir.join("prototype-pair-mass.toml")).unwrap();
+        let (scenario, sim) = scenario_from_text(&text, "scenario", &dir, &[]).unwrap();
+        assert_eq!(sim.actuator_count(), 2);
+        let layout = SeriesLayout::new(&sim, &scenario, Some(7.0));
+        let mut s = Sample {
+            time_s: 0.5,
+            count: 2,
+            work_j: 0.25,
+            velocity_mm_s: -3.0,
+            ..Sample::default()
+        };
+        for (i, a) in s.actuators.iter_mut().enumerate() {
+            let b = 100.0 * i as f64;
+            *a = ActuatorSample {
+                supply_current_a: b + 1.0,
+                fiber_current_a: b + 2.0,
+                temperature_c: b + 3.0,
+                rm: b + 4.0,
+                stress_mpa: b + 5.0,
+                strain: b + 6.0,
+                force_n: b + 7.0,
+                stroke_mm: b + 8.0,
+                length_mm: b + 9.0,
+                contraction_mm: b + 10.0,
+                energy_j: b + 11.0,
+                resistance_ohm: b + 12.0,
+            };
+        }
+        let per_actuator = [
+            "temperature_c",
+            "rm",
+            "stress_mpa",
+            "strain",
+            "force_n",
+            "stroke_mm",
+            "length_mm",
+            "contraction_mm",
+            "resistance_ohm",
+        ];
+        let mut expected: Vec<(String, f64)> = vec![
+            ("amplitude_a".into(), 7.0),
+            ("time_s".into(), 0.5),
+            ("supply_current_a".into(), 1.0),
+            ("fiber_current_a".into(), 2.0),
+        ];
+        for (prefix, b) in [("", 0.0), ("bias_", 100.0)] {
+            for (name, v) in per_actuator
+                .iter()
+                .zip([3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 12.0])
+            {
+                expected.push((format!("{prefix}{name}"), b + v));
+            }
+        }
+        expected.push(("energy_j".into(), 11.0 + 111.0));
+        expected.push(("work_j".into(), 0.25));
+        expected.push(("velocity_mm_s".into(), -3.0));
+        let mut row = Vec::new();
+        layout.row(&sim, &s, &mut row);
+        let got: Vec<(String, f64)> = layout.columns("amplitude_a").into_iter().zip(row).collect();
+        assert_eq!(got, expected);
+    }
+
+    #[test]
+    fn the_replay_writes_no_row_after_the_first_write_error() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples");
+        let text = std::fs::read_to_string(dir.join("constant-force-step.toml")).unwrap();
+        let (scenario, sim) = scenario_from_text(&text, "scenario", &dir, &[]).unwrap();
+        assert!(sim.steps() / sim.every() > 10, "a series of many rows");
+        let layout = SeriesLayout::new(&sim, &scenario, None);
+        let rows = SeriesRows {
+            runs: vec![(sim.clone(), layout.clone()), (sim, layout)],
+            quiet: true,
+        };
+        let mut calls = 0;
+        let r = rows.each_row(&mut |_| {
+            calls += 1;
+            Err(std::io::Error::other("disk full"))
+        });
+        assert_eq!(r.unwrap_err().to_string(), "disk full");
+        assert_eq!(calls, 1, "rows were written after the first error");
     }
 
     #[test]
