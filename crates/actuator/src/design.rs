@@ -425,20 +425,16 @@ impl DesignProblem {
     /// where it can), the model not copied.
     fn evaluate_at(&self, params: DesignParams, g: Geometry, var: DesignVariable) -> Candidate {
         let x = self.requirement.stroke_mm;
-        // The drive was validated in `new`; resolving again only redoes the
-        // current split, which depends on Nn: the one drive that reads the
-        // geometry is a supply current.
-        let drive = &self.requirement.drive;
-        let phase = match drive {
-            Drive::SupplyCurrent(_) => self.model.with_geometry(g).phase(drive),
-            _ => self.model.phase(drive),
-        }
-        .unwrap_or(crate::Phase::Fraction(1.0));
+        // The drive was validated in `new`; resolving it at the trial
+        // geometry redoes the current split of a supply current.
+        let phase = self
+            .model
+            .phase_at_geometry(&g, &self.requirement.drive)
+            .unwrap_or(crate::Phase::Fraction(1.0));
         let p = self.model.point_at_geometry(&g, x, &phase);
         let c = &self.constraints;
         let max_strain = c.max_fiber_strain.unwrap_or(self.model.max_fiber_strain);
-        // `ActuatorModel::overall_length_mm` of the trial geometry.
-        let overall = g.length_mm + x + self.model.disk_thickness_mm;
+        let overall = self.model.overall_length_at_geometry(&g, x);
         let fiber_d = self.model.alloy.diameter_mm;
         Candidate {
             value: params.get(var),
@@ -464,11 +460,11 @@ impl DesignProblem {
     /// lean function the root finder scans (no constraint checks).
     #[inline]
     pub fn force_n(&self, var: DesignVariable, v: f64) -> f64 {
-        let m = self
-            .model
-            .with_geometry(self.params.with(var, v).geometry());
-        match m.phase(&self.requirement.drive) {
-            Ok(phase) => m.force_at(self.requirement.stroke_mm, &phase),
+        let g = self.params.with(var, v).geometry();
+        match self.model.phase_at_geometry(&g, &self.requirement.drive) {
+            Ok(phase) => self
+                .model
+                .force_at_geometry(&g, self.requirement.stroke_mm, &phase),
             Err(_) => f64::NAN,
         }
     }
@@ -585,8 +581,7 @@ impl DesignProblem {
             let base = self.params.geometry();
             let phase = self
                 .model
-                .with_geometry(base)
-                .phase(&self.requirement.drive)
+                .phase_at_geometry(&base, &self.requirement.drive)
                 .unwrap_or(crate::Phase::Fraction(1.0));
             let force = |v: f64| {
                 let g = match var {
@@ -640,13 +635,14 @@ impl DesignProblem {
         .then(|| {
             // Eq. 4.10: Nn = (F + springs) / (2 sin(alpha) sigma s), from the
             // fiber pull of one notch (two fibers) at the stroke.
-            let m1 = self
+            let g1 = self.params.with(var, 1.0).geometry();
+            let phase = self
                 .model
-                .with_geometry(self.params.with(var, 1.0).geometry());
-            let phase = m1
-                .phase(&self.requirement.drive)
+                .phase_at_geometry(&g1, &self.requirement.drive)
                 .unwrap_or(crate::Phase::Fraction(1.0));
-            let p = m1.point(self.requirement.stroke_mm, &phase);
+            let p = self
+                .model
+                .point_at_geometry(&g1, self.requirement.stroke_mm, &phase);
             (f_req + p.spring_force_n) / p.fiber_force_n
         });
         Ok(DesignSolution {

@@ -285,8 +285,16 @@ impl ActuatorModel {
     /// Current in one fiber for a supply current, A.
     #[inline]
     pub fn fiber_current_a(&self, supply_a: f64) -> f64 {
+        self.fiber_current_at_geometry(&self.geometry, supply_a)
+    }
+
+    /// [`ActuatorModel::fiber_current_a`] of this actuator with `geometry`
+    /// in place of its own: a parallel supply current divides among that
+    /// geometry's `2*Nn` fibers. The one current-split rule.
+    #[inline]
+    pub fn fiber_current_at_geometry(&self, geometry: &Geometry, supply_a: f64) -> f64 {
         match self.wiring {
-            Wiring::Parallel => supply_a / self.geometry.fibers() as f64,
+            Wiring::Parallel => supply_a / geometry.fibers() as f64,
             Wiring::Series => supply_a,
         }
     }
@@ -311,9 +319,16 @@ impl ActuatorModel {
     /// The steady fiber temperature for a supply current, degC.
     #[inline]
     pub fn steady_temperature_c(&self, supply_a: f64) -> f64 {
+        self.steady_temperature_at_geometry(&self.geometry, supply_a)
+    }
+
+    /// [`ActuatorModel::steady_temperature_c`] of this actuator with
+    /// `geometry` in place of its own (the current split reads its `Nn`).
+    #[inline]
+    pub fn steady_temperature_at_geometry(&self, geometry: &Geometry, supply_a: f64) -> f64 {
         self.fiber
             .thermal
-            .steady_state_c(self.fiber_current_a(supply_a))
+            .steady_state_c(self.fiber_current_at_geometry(geometry, supply_a))
     }
 
     /// The rated steady temperature `Af + margin_c`, degC.
@@ -332,6 +347,20 @@ impl ActuatorModel {
     /// fraction and a temperature by the ranges of a user's drive
     /// ([`crate::FRACTION_RANGE`], [`crate::TEMPERATURE_RANGE_C`]).
     pub fn phase(&self, drive: &Drive) -> Result<Phase, ActuatorError> {
+        self.phase_at_geometry(&self.geometry, drive)
+    }
+
+    /// [`ActuatorModel::phase`] of this actuator with `geometry` in place of
+    /// its own: the value of `self.with_geometry(*geometry).phase(..)` (the
+    /// same code, so the same bits) without copying the model. Only a
+    /// [`Drive::SupplyCurrent`] reads the geometry (its split among the
+    /// fibers, [`ActuatorModel::fiber_current_at_geometry`]); the design
+    /// solvers resolve drives at trial geometries with it.
+    pub fn phase_at_geometry(
+        &self,
+        geometry: &Geometry,
+        drive: &Drive,
+    ) -> Result<Phase, ActuatorError> {
         match *drive {
             // The ranges of a user's drive (Drive::fraction, Drive::temperature).
             Drive::Fraction(rm) => {
@@ -348,7 +377,7 @@ impl ActuatorModel {
             Drive::SupplyCurrent(a) => {
                 if a.is_finite() && a >= 0.0 {
                     Ok(Phase::Heated {
-                        temperature_c: self.steady_temperature_c(a),
+                        temperature_c: self.steady_temperature_at_geometry(geometry, a),
                         branch: Branch::Heating,
                     })
                 } else {
@@ -819,7 +848,14 @@ impl ActuatorModel {
 
     /// Overall length at stroke `x`, disks included (half a disk each end), mm.
     pub fn overall_length_mm(&self, stroke_mm: f64) -> f64 {
-        self.geometry.length_mm + stroke_mm + self.disk_thickness_mm
+        self.overall_length_at_geometry(&self.geometry, stroke_mm)
+    }
+
+    /// [`ActuatorModel::overall_length_mm`] of this actuator with `geometry`
+    /// in place of its own, mm.
+    #[inline]
+    pub fn overall_length_at_geometry(&self, geometry: &Geometry, stroke_mm: f64) -> f64 {
+        geometry.length_mm + stroke_mm + self.disk_thickness_mm
     }
 
     /// Heating times at a constant supply current while the fibers carry

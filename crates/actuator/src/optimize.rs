@@ -572,8 +572,7 @@ impl Optimizer {
     fn phase_for(&self, case: &FiberCase, nn: u32) -> Phase {
         let g = Geometry::from_parts(nn, 2, 1.0, 1.0, 90.0);
         case.model
-            .with_geometry(g)
-            .phase(&self.problem.drive)
+            .phase_at_geometry(&g, &self.problem.drive)
             .expect("drive validated in Optimizer::new")
     }
 

@@ -295,6 +295,66 @@ fn every_force_of_a_trial_geometry_pushes_with_its_own_gap() {
 }
 
 #[test]
+fn a_supply_current_resolves_at_a_trial_geometry_by_its_own_fibers() {
+    // The prototype has Nn = 6 (12 fibers in parallel); a trial geometry
+    // with Nn = 3 has 6. A 3 A supply current is 0.25 A per fiber on the
+    // model's own geometry and 3/6 = 0.5 A on the trial one, so the phase
+    // at the trial geometry is the steady temperature at 0.5 A.
+    let m = model("thesis-prototype");
+    let trial = Geometry::new(&ActuatorSpec {
+        notches: 3,
+        ..ActuatorSpec::preset("thesis-prototype").unwrap()
+    })
+    .unwrap();
+    let drive = Drive::SupplyCurrent(3.0);
+    let heated = |t: f64| Phase::Heated {
+        temperature_c: t,
+        branch: Branch::Heating,
+    };
+    assert_eq!(m.fiber_current_at_geometry(&trial, 3.0), 0.5);
+    assert_eq!(m.fiber_current_a(3.0), 0.25);
+    assert_eq!(
+        m.phase_at_geometry(&trial, &drive).unwrap(),
+        heated(m.fiber.thermal.steady_state_c(0.5))
+    );
+    assert_eq!(
+        m.phase(&drive).unwrap(),
+        heated(m.fiber.thermal.steady_state_c(0.25))
+    );
+    // The other drives do not read the geometry.
+    for d in [Drive::AUSTENITE, Drive::Rated { margin_c: 10.0 }] {
+        assert_eq!(
+            m.phase_at_geometry(&trial, &d).unwrap(),
+            m.phase(&d).unwrap()
+        );
+    }
+    // A bad current is refused at any geometry.
+    assert!(
+        m.phase_at_geometry(&trial, &Drive::SupplyCurrent(-1.0))
+            .is_err()
+    );
+}
+
+#[test]
+fn the_overall_length_of_a_trial_geometry_is_its_own_length() {
+    // La + x + one disk thickness (half a disk each end): a 17.5 mm trial
+    // stack with 1 mm disks at 2.5 mm stroke is 17.5 + 2.5 + 1 = 21 mm; the
+    // model's own 14 mm gives 17.5 mm.
+    let base = ActuatorSpec {
+        disk_thickness_mm: 1.0,
+        ..ActuatorSpec::preset("thesis-prototype").unwrap()
+    };
+    let m = ActuatorModel::new(&base).unwrap();
+    let trial = Geometry::new(&ActuatorSpec {
+        length_mm: 17.5,
+        ..base.clone()
+    })
+    .unwrap();
+    assert_eq!(m.overall_length_at_geometry(&trial, 2.5), 21.0);
+    assert_eq!(m.overall_length_mm(2.5), 17.5);
+}
+
+#[test]
 fn strain_recover_in_austenite_without_load_recovers_everything() {
     // Pure Austenite at zero stress has zero strain (Eq. 3.10), so the
     // stroke after heating with no load is 0 whatever the pre-stretch.
