@@ -534,40 +534,37 @@ struct Columns {
 
 #[derive(Default)]
 struct PerActuator {
-    cols: [Vec<f64>; ACTUATOR_KEYS.len()],
+    cols: [Vec<f64>; ACTUATOR_COLUMNS.len()],
 }
 
-/// The per-actuator quantities of a sample, with their keys.
-const ACTUATOR_KEYS: [&str; 12] = [
-    "supply_current_a",
-    "fiber_current_a",
-    "temperature_c",
-    "rm",
-    "stress_mpa",
-    "strain",
-    "force_n",
-    "stroke_mm",
-    "length_mm",
-    "contraction_mm",
-    "energy_j",
-    "resistance_ohm",
+/// One per-actuator column: its key and the field of a sample it reads.
+type ActuatorColumn = (&'static str, fn(&smact::sim::ActuatorSample) -> f64);
+
+/// The per-actuator quantities of a sample: each column's key beside the
+/// field it reads, in the order of the outputs.
+const ACTUATOR_COLUMNS: [ActuatorColumn; 12] = [
+    ("supply_current_a", |a| a.supply_current_a),
+    ("fiber_current_a", |a| a.fiber_current_a),
+    ("temperature_c", |a| a.temperature_c),
+    ("rm", |a| a.rm),
+    ("stress_mpa", |a| a.stress_mpa),
+    ("strain", |a| a.strain),
+    ("force_n", |a| a.force_n),
+    ("stroke_mm", |a| a.stroke_mm),
+    ("length_mm", |a| a.length_mm),
+    ("contraction_mm", |a| a.contraction_mm),
+    ("energy_j", |a| a.energy_j),
+    ("resistance_ohm", |a| a.resistance_ohm),
 ];
 
-fn actuator_values(a: &smact::sim::ActuatorSample) -> [f64; ACTUATOR_KEYS.len()] {
-    [
-        a.supply_current_a,
-        a.fiber_current_a,
-        a.temperature_c,
-        a.rm,
-        a.stress_mpa,
-        a.strain,
-        a.force_n,
-        a.stroke_mm,
-        a.length_mm,
-        a.contraction_mm,
-        a.energy_j,
-        a.resistance_ohm,
-    ]
+/// The keys of [`ACTUATOR_COLUMNS`].
+fn actuator_keys() -> impl Iterator<Item = &'static str> {
+    ACTUATOR_COLUMNS.iter().map(|(k, _)| *k)
+}
+
+/// The values of [`ACTUATOR_COLUMNS`] of one actuator's sample, in order.
+fn actuator_values(a: &smact::sim::ActuatorSample) -> impl Iterator<Item = f64> + '_ {
+    ACTUATOR_COLUMNS.iter().map(move |(_, get)| get(a))
 }
 
 impl Sink for Columns {
@@ -661,7 +658,7 @@ fn sample_names(actuators: usize) -> Vec<String> {
         "work_j".to_string(),
     ];
     for role in ROLE.iter().take(actuators) {
-        names.extend(ACTUATOR_KEYS.iter().map(|k| format!("{role}{k}")));
+        names.extend(actuator_keys().map(|k| format!("{role}{k}")));
     }
     names
 }
@@ -782,7 +779,7 @@ impl Simulator {
         d.set_item("work_j", std::mem::take(&mut cols.work_j).into_pyarray(py))?;
         let count = cols.count;
         for (role, per) in ROLE.iter().zip(cols.per.iter_mut()).take(count) {
-            for (k, col) in ACTUATOR_KEYS.iter().zip(per.cols.iter_mut()) {
+            for (k, col) in actuator_keys().zip(per.cols.iter_mut()) {
                 d.set_item(format!("{role}{k}"), std::mem::take(col).into_pyarray(py))?;
             }
         }
@@ -1049,6 +1046,27 @@ impl Batch {
         })
     }
 
+    /// `Batch.step` and `Batch.advance`: sets every lane's inputs of the
+    /// call, runs `go` on the batch with them (the GIL released), and
+    /// returns every lane's sample.
+    fn drive<'py>(
+        &mut self,
+        py: Python<'py>,
+        current_a: PyArrayLikeDyn<'py, f64, AllowTypeChange>,
+        bias_current_a: Option<PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
+        external_force_n: Option<PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
+        go: impl FnOnce(&mut smact::sim::Batch, &[Inputs]) -> Result<(), smact::sim::SimError> + Send,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        self.set_inputs(
+            &current_a,
+            bias_current_a.as_ref(),
+            external_force_n.as_ref(),
+        )?;
+        let (inner, inputs) = (&mut self.inner, &self.inputs);
+        py.detach(|| go(inner, inputs)).map_err(err)?;
+        self.samples(py)
+    }
+
     /// Every lane's sample as a dict of numpy arrays (one value per lane).
     fn samples<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let n = self.inner.lanes();
@@ -1131,14 +1149,9 @@ impl Batch {
         bias_current_a: Option<PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
         external_force_n: Option<PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        self.set_inputs(
-            &current_a,
-            bias_current_a.as_ref(),
-            external_force_n.as_ref(),
-        )?;
-        let (inner, inputs) = (&mut self.inner, &self.inputs);
-        py.detach(|| inner.step(inputs)).map_err(err)?;
-        self.samples(py)
+        self.drive(py, current_a, bias_current_a, external_force_n, |b, i| {
+            b.step(i)
+        })
     }
 
     /// Advances every lane `h_s` seconds with its inputs held (as
@@ -1152,14 +1165,9 @@ impl Batch {
         bias_current_a: Option<PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
         external_force_n: Option<PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        self.set_inputs(
-            &current_a,
-            bias_current_a.as_ref(),
-            external_force_n.as_ref(),
-        )?;
-        let (inner, inputs) = (&mut self.inner, &self.inputs);
-        py.detach(|| inner.advance(inputs, h_s)).map_err(err)?;
-        self.samples(py)
+        self.drive(py, current_a, bias_current_a, external_force_n, |b, i| {
+            b.advance(i, h_s)
+        })
     }
 
     /// `steps` steps of every lane with its scenario's own input (schedule

@@ -267,6 +267,29 @@ def test_run_matches_the_cli_summary():
     assert np.all(np.isfinite(ours["contraction_mm"]))
 
 
+@pytest.mark.parametrize("example", ["constant-force-step.toml", "prototype-pair-mass.toml"])
+def test_every_run_column_is_the_cli_series_column_of_its_name(example):
+    # The CLI writes its series from its own list of columns, so a column
+    # whose key sat beside another quantity's values would differ here.
+    # A pair's CLI `energy_j` is both actuators' sum; the others are one
+    # quantity each. The CLI prints what is within 1e-9 of its column's
+    # largest magnitude as 0 (its noise rule), hence the absolute part.
+    path = EXAMPLES / example
+    ours = smact.Simulator.from_toml(path).run()
+    rows = cli("simulate", path, "--series")["tables"]["time_series"]
+
+    def same(k, mine, theirs):
+        noise = 1e-9 * np.max(np.abs(mine))
+        np.testing.assert_allclose(theirs, mine, rtol=1e-12, atol=noise, err_msg=k)
+
+    shared = [k for k in rows[0] if k in ours and k != "energy_j"]
+    assert len(shared) >= 9, shared
+    for k in shared:
+        same(k, ours[k], [r[k] for r in rows])
+    energy = ours["energy_j"] + ours.get("bias_energy_j", 0.0)
+    same("energy_j", energy, [r["energy_j"] for r in rows])
+
+
 def test_step_with_the_schedules_own_current_is_bit_identical_to_run():
     sim = smact.Simulator.from_toml(EXAMPLES / "constant-force-step.toml", {"output.every": 1})
     whole = sim.run()
