@@ -393,6 +393,30 @@ macro_rules! no_variable {
 }
 pub(crate) use no_variable;
 
+/// Exports `$name(instance, $args)`: a function of FMI 2.0 or 3.0 this FMU
+/// does not support. It returns fmiError (fmi2Error, fmi3Error: the same
+/// [`ERROR`]) with the reason `$why` logged, through [`with_component`] as
+/// every entry point (so a bad instance is refused as elsewhere).
+macro_rules! unsupported {
+    ($name:ident ( $($arg:ident : $ty:ty),* ), $why:expr) => {
+        #[doc = concat!("`", stringify!($name), "`: not supported (fmiError, with the reason logged).")]
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name(
+            instance: *mut ::std::ffi::c_void,
+            $($arg: $ty),*
+        ) -> ::std::ffi::c_int {
+            $(let _ = $arg;)*
+            // SAFETY: FMI's contract on the instance and the arrays (module docs).
+            unsafe {
+                $crate::ffi::with_component(instance, stringify!($name), |_| {
+                    Err($why.to_string())
+                })
+            }
+        }
+    };
+}
+pub(crate) use unsupported;
+
 /// Saves the state into `*fmu_state` (a new one if null), as `function`.
 ///
 /// # Safety

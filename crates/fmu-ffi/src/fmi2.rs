@@ -19,7 +19,7 @@ use std::ffi::{c_char, c_int, c_uint, c_void};
 
 use crate::ffi::{
     self, Log2, Logger, free_state, get_state, no_variable, set_state, slice, slice_mut, str_arg,
-    with_component,
+    unsupported, with_component,
 };
 
 /// `fmi2CallbackFunctions` (the importer's callbacks; only the logger is used).
@@ -251,18 +251,6 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: *mut c_void, state: *mut c_void) -> 
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: *mut c_void, state: *mut *mut c_void) -> c_int {
     // SAFETY: FMI's contract on the instance and the arrays (module docs).
     unsafe { free_state(c, state, "fmi2FreeFMUstate") }
-}
-
-macro_rules! unsupported {
-    ($name:ident ( $($arg:ident : $ty:ty),* ), $why:expr) => {
-        #[doc = concat!("`", stringify!($name), "`: not supported (fmi2Error, with the reason logged).")]
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $name(c: *mut c_void, $($arg: $ty),*) -> c_int {
-            $(let _ = $arg;)*
-            // SAFETY: FMI's contract on the instance and the arrays (module docs).
-            unsafe { with_component(c, stringify!($name), |_| Err($why.to_string())) }
-        }
-    };
 }
 
 const NO_SERIAL: &str = "FMU states cannot be serialised (canSerializeFMUstate = false); \

@@ -20,7 +20,7 @@ use std::ffi::{c_char, c_int, c_void};
 
 use crate::ffi::{
     self, ERROR, Log3, Logger, free_state, get_state, no_variable, set_state, slice, slice_mut,
-    str_arg, with_component,
+    str_arg, unsupported, with_component,
 };
 
 /// `fmi3GetVersion`: "3.0".
@@ -287,18 +287,6 @@ pub unsafe extern "C" fn fmi3FreeFMUState(
 ) -> c_int {
     // SAFETY: FMI's contract on the instance and the arrays (module docs).
     unsafe { free_state(instance, fmu_state, "fmi3FreeFMUState") }
-}
-
-macro_rules! unsupported {
-    ($name:ident ( $($arg:ident : $ty:ty),* ), $why:expr) => {
-        #[doc = concat!("`", stringify!($name), "`: not supported (fmi3Error, with the reason logged).")]
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $name(instance: *mut c_void, $($arg: $ty),*) -> c_int {
-            $(let _ = $arg;)*
-            // SAFETY: FMI's contract on the instance and the arrays (module docs).
-            unsafe { with_component(instance, stringify!($name), |_| Err($why.to_string())) }
-        }
-    };
 }
 
 const NO_SERIAL: &str = "FMU states cannot be serialised (canSerializeFMUState = false); \
