@@ -506,6 +506,13 @@ impl FmuModel {
     /// start value and no initial external force, the simulator built when
     /// the model was read (the same scenario, so the same simulator).
     pub fn build(&self, values: &[f64], external0_n: f64) -> Result<Simulator, String> {
+        self.build_from(values, external0_n).map(|(sim, _)| sim)
+    }
+
+    /// [`FmuModel::build`], and where its simulator came from (what the
+    /// tests check: a simulator built anew from the same scenario is the
+    /// same, so its value alone cannot tell).
+    fn build_from(&self, values: &[f64], external0_n: f64) -> Result<(Simulator, Built), String> {
         let at_start =
             self.variables
                 .iter()
@@ -515,7 +522,7 @@ impl FmuModel {
                     _ => true,
                 });
         if at_start && external0_n == 0.0 {
-            return Ok(self.sim.clone());
+            return Ok((self.sim.clone(), Built::Cached));
         }
         let mut doc = self.doc.clone();
         if external0_n != 0.0 {
@@ -594,8 +601,19 @@ impl FmuModel {
         let scenario = doc
             .scenario()
             .map_err(|e| format!("the scenario{with} is invalid: {e}"))?;
-        Simulator::new(&scenario).map_err(|e| format!("the scenario{with} cannot run: {e}"))
+        Simulator::new(&scenario)
+            .map(|sim| (sim, Built::Anew))
+            .map_err(|e| format!("the scenario{with} cannot run: {e}"))
     }
+}
+
+/// Where a simulator of [`FmuModel::build`] came from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Built {
+    /// The one built when the model was read ([`FmuModel::from_scenario_text`]).
+    Cached,
+    /// Built anew from the edited scenario.
+    Anew,
 }
 
 #[cfg(test)]
@@ -720,25 +738,45 @@ mod tests {
     fn the_simulator_read_with_the_model_serves_only_the_start_values() {
         let m = model(SINGLE);
         let start = m.start_values();
-        // At the start values: the scenario's own simulator, as one built
-        // anew from the scenario text (the same initial state, bit for bit).
+        // At the start values: the simulator read with the model, which is
+        // the scenario's own (the same initial state, bit for bit, as one
+        // built anew from the scenario text).
         let (_, sc) = parse(&m.scenario_text).unwrap();
         let fresh = Simulator::new(&sc).unwrap().initial_state().unwrap();
-        let at_start = m.build(&start, 0.0).unwrap().initial_state().unwrap();
-        assert_eq!(at_start, fresh);
+        let (sim, built) = m.build_from(&start, 0.0).unwrap();
+        assert_eq!(built, Built::Cached);
+        assert_eq!(sim.initial_state().unwrap(), fresh);
         // A changed parameter is built into a new simulator: another load
         // force stretches the actuator to another initial state.
         let f = m.value_reference("load_force_n").unwrap() as usize;
         let mut v = start.clone();
         v[f] = start[f] + 1.0;
-        let moved = m.build(&v, 0.0).unwrap().initial_state().unwrap();
+        let (sim, built) = m.build_from(&v, 0.0).unwrap();
+        assert_eq!(built, Built::Anew);
+        let moved = sim.initial_state().unwrap();
         assert_ne!(moved, fresh);
         // As does an initial external force with every parameter at start.
-        let pulled = m.build(&start, 1.0).unwrap().initial_state().unwrap();
+        let (sim, built) = m.build_from(&start, 1.0).unwrap();
+        assert_eq!(built, Built::Anew);
+        let pulled = sim.initial_state().unwrap();
         assert_ne!(pulled, fresh);
         // And the same load as an initial external force is the same state
         // as the changed parameter (both give the load force start + 1 N).
         assert_eq!(pulled, moved);
+        // A parameter set back to its start value (bit for bit) is at start
+        // again; one that differs only in sign of zero is not.
+        let mass = m.value_reference("mass_g").unwrap() as usize;
+        assert_eq!(start[mass], 0.0);
+        let mut v = start.clone();
+        v[mass] = -0.0;
+        assert_eq!(m.build_from(&v, 0.0).unwrap().1, Built::Anew);
+        v[mass] = 0.0;
+        assert_eq!(m.build_from(&v, 0.0).unwrap().1, Built::Cached);
+        // `build` gives the same simulator as its source.
+        assert_eq!(
+            m.build(&start, 0.0).unwrap().initial_state().unwrap(),
+            fresh
+        );
     }
 
     #[test]
