@@ -32,27 +32,9 @@ pub const PROTOTYPE_DISK_MASS_G: f64 = 0.63;
 /// Notch-circle diameter of the prototype preset, mm (see [`ActuatorSpec::preset`]).
 const PROTOTYPE_D_MM: f64 = 16.0;
 
-/// Which material the fibers are made of: a preset name or an inline table.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(untagged)]
-pub enum MaterialChoice {
-    /// A built-in material preset (`"thesis-niti"`).
-    Preset(String),
-    /// A full material given inline.
-    Inline(Box<Material>),
-}
-
-impl<'de> serde::Deserialize<'de> for MaterialChoice {
-    /// A preset name or an inline material whose errors keep their key
-    /// (`material.ep_mpa`), through `smact_fiber::toml_path::name_or_inline`.
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        use smact_fiber::toml_path::{NameOr, name_or_inline};
-        Ok(match name_or_inline::<D, Material>(d)? {
-            NameOr::Name(n) => MaterialChoice::Preset(n),
-            NameOr::Inline(m) => MaterialChoice::Inline(Box::new(m)),
-        })
-    }
-}
+/// Which material the fibers are made of: a preset name or an inline table
+/// (the fiber crate's one reading of it, re-exported).
+pub use smact_fiber::MaterialChoice;
 
 /// How the fibers are connected electrically.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -246,10 +228,7 @@ impl ActuatorSpec {
     /// Drawn to another diameter by [`Material::with_diameter`] (same
     /// resistivity; fitted thermal constants carried by the trend of Eq. 3.3).
     pub fn fiber_material(&self) -> Result<Material, ActuatorError> {
-        let m = match &self.material {
-            MaterialChoice::Preset(n) => Material::preset(n)?,
-            MaterialChoice::Inline(m) => (**m).clone(),
-        };
+        let m = self.material.material()?;
         m.validate()?;
         if (m.diameter_mm - self.fiber_diameter_mm).abs() <= 1e-12 {
             return Ok(m);

@@ -74,8 +74,8 @@ pub use error::FiberError;
 pub use fatigue::FatigueTable;
 pub use fiber::{FiberModel, FiberState, StressSolution};
 pub use material::{
-    Cooling, CoolingModel, FLEXINOL_DIAMETERS_UM, MATERIAL_RANGES, Material, PRESET_NAMES,
-    StrainLaw, flexinol_diameter_mm,
+    Cooling, CoolingModel, FLEXINOL_DIAMETERS_UM, MATERIAL_RANGES, Material, MaterialChoice,
+    PRESET_NAMES, StrainLaw, flexinol_diameter_mm,
 };
 pub use phase::{Branch, PhaseModel, PhaseState};
 pub use range::Range;

@@ -237,6 +237,52 @@ pub struct Material {
     pub fatigue: Option<FatigueTable>,
 }
 
+/// Which material a fiber is made of, as a TOML file names it: a preset
+/// name (`material = "thesis-niti"`, see [`PRESET_NAMES`]) or a whole
+/// material inline (`[material]` with the keys of a material TOML file).
+/// Read through [`crate::toml_path::name_or_inline`], so an error in an
+/// inline table keeps its key (`material.ep_mpa`).
+///
+/// ```
+/// use smact_fiber::MaterialChoice;
+/// #[derive(serde::Deserialize)]
+/// struct Doc { material: MaterialChoice }
+/// let d: Doc = toml::from_str("material = \"thesis-niti-fitted\"").unwrap();
+/// assert_eq!(d.material, MaterialChoice::Preset("thesis-niti-fitted".into()));
+/// assert_eq!(d.material.material().unwrap().name, "thesis-niti-fitted");
+/// ```
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum MaterialChoice {
+    /// A built-in material preset (`"thesis-niti"`).
+    Preset(String),
+    /// A full material given inline.
+    Inline(Box<Material>),
+}
+
+impl<'de> Deserialize<'de> for MaterialChoice {
+    /// A preset name or an inline material whose errors keep their key
+    /// (`material.ep_mpa`), through [`crate::toml_path::name_or_inline`].
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        use crate::toml_path::{NameOr, name_or_inline};
+        Ok(match name_or_inline::<D, Material>(d)? {
+            NameOr::Name(n) => MaterialChoice::Preset(n),
+            NameOr::Inline(m) => MaterialChoice::Inline(Box::new(m)),
+        })
+    }
+}
+
+impl MaterialChoice {
+    /// The material chosen: the preset ([`Material::preset`], validated) or
+    /// a copy of the inline one (not validated here).
+    pub fn material(&self) -> Result<Material, FiberError> {
+        match self {
+            MaterialChoice::Preset(name) => Material::preset(name),
+            MaterialChoice::Inline(m) => Ok((**m).clone()),
+        }
+    }
+}
+
 impl Material {
     /// The thesis's NiTi fiber (Appendix A, corrected per docs/MODEL.md (errata)):
     /// 100 um diameter, thermal constants computed from the physical data.
