@@ -158,46 +158,24 @@ fn within(field: &str, value: f64, range: Range) -> Result<f64> {
 /// The fibers' alloy (`material` key of the `[fibers]` table): a built-in
 /// material preset by name (`material = "thesis-niti-fitted"`, see
 /// `smact_fiber::PRESET_NAMES`) or a whole material inline
-/// (`[fibers.material]` with the keys of a material TOML file).
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-#[serde(untagged)]
-pub enum FiberMaterial {
-    /// A built-in material preset.
-    Preset(String),
-    /// A full material given inline.
-    Inline(Box<Material>),
-}
+/// (`[fibers.material]` with the keys of a material TOML file): the fiber
+/// crate's [`smact_fiber::MaterialChoice`], the same TOML as an actuator's
+/// `material`.
+pub type FiberMaterial = smact_fiber::MaterialChoice;
 
-impl<'de> serde::Deserialize<'de> for FiberMaterial {
-    /// A preset name or an inline material whose errors keep their key
-    /// (`material.ep_mpa`), through `smact_fiber::toml_path::name_or_inline`.
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
-        use smact_fiber::toml_path::{NameOr, name_or_inline};
-        Ok(match name_or_inline::<D, Material>(d)? {
-            NameOr::Name(n) => FiberMaterial::Preset(n),
-            NameOr::Inline(m) => FiberMaterial::Inline(Box::new(m)),
-        })
-    }
-}
-
-impl FiberMaterial {
-    /// The material, validated; errors name `fibers.material`.
-    ///
-    /// ```
-    /// use smact_bend::statics::FiberMaterial;
-    /// let m = FiberMaterial::Preset("thesis-niti-fitted".into()).resolve().unwrap();
-    /// assert_eq!(m.name, "thesis-niti-fitted");
-    /// let err = FiberMaterial::Preset("unobtainium".into()).resolve().unwrap_err();
-    /// assert!(err.to_string().contains("fibers.material"), "{err}");
-    /// ```
-    pub fn resolve(&self) -> Result<Material> {
-        let m = match self {
-            FiberMaterial::Preset(name) => Material::preset(name).map_err(material_error)?,
-            FiberMaterial::Inline(m) => (**m).clone(),
-        };
-        m.validate().map_err(material_error)?;
-        Ok(m)
-    }
+/// The fibers' material, validated; errors name `fibers.material`.
+///
+/// ```
+/// use smact_bend::statics::{FiberMaterial, resolve_material};
+/// let m = resolve_material(&FiberMaterial::Preset("thesis-niti-fitted".into())).unwrap();
+/// assert_eq!(m.name, "thesis-niti-fitted");
+/// let err = resolve_material(&FiberMaterial::Preset("unobtainium".into())).unwrap_err();
+/// assert!(err.to_string().contains("fibers.material"), "{err}");
+/// ```
+pub fn resolve_material(choice: &FiberMaterial) -> Result<Material> {
+    let m = choice.material().map_err(material_error)?;
+    m.validate().map_err(material_error)?;
+    Ok(m)
 }
 
 /// A material that does not resolve or validate, as a config error naming
@@ -324,7 +302,7 @@ impl StaticsModel {
                 m.validate().map_err(material_error)?;
                 m.clone()
             }
-            (None, Some(choice)) => choice.resolve()?,
+            (None, Some(choice)) => resolve_material(choice)?,
             (None, None) => Material::thesis_niti(),
         };
         let material = alloy.with_diameter(d);

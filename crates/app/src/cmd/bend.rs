@@ -359,7 +359,7 @@ fn fiber_material(args: &Args, cfg: &BendConfig) -> Result<smact::fiber::Materia
     }
     Ok(
         match cfg.fibers.as_ref().and_then(|f| f.material.as_ref()) {
-            Some(m) => m.resolve()?,
+            Some(m) => smact::bend::statics::resolve_material(m)?,
             None => smact::fiber::Material::thesis_niti(),
         },
     )
