@@ -765,7 +765,7 @@ impl Simulator {
     /// change the stepping state.
     fn run<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let mut cols = Columns {
-            every: self.scenario.output.every.max(1),
+            every: self.sim.every(),
             ..Default::default()
         };
         let sim = &self.sim;
