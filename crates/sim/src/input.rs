@@ -182,7 +182,19 @@ pub struct ThermalStep {
     pub i2_dt: f64,
 }
 
-pub(crate) fn check_current(field: &str, v: f64) -> Result<(), SimError> {
+/// The one rule of every current (a scenario's input fields, a caller's
+/// inputs, the command-line flags): finite and in `0..=MAX_CURRENT_A`, A; the
+/// refusal names `field` and the value.
+///
+/// ```
+/// assert!(smact_sim::check_current("supply_current_a", 12.0).is_ok());
+/// let e = smact_sim::check_current("--current-a", 2000.0).unwrap_err();
+/// assert_eq!(
+///     e.to_string(),
+///     "--current-a = 2000 is invalid: must be a current between 0 and 1000 A"
+/// );
+/// ```
+pub fn check_current(field: &str, v: f64) -> Result<(), SimError> {
     if v.is_finite() && (0.0..=MAX_CURRENT_A).contains(&v) {
         Ok(())
     } else {

@@ -73,6 +73,7 @@ pub use engine::{ActuatorState, FORCE_TOL, Inputs, PAIR_TOL, PAIR_X_TOL, SimStat
 pub use error::SimError;
 pub use input::{
     CurrentInput, GRID_SNAP, MAX_CURRENT_A, MAX_SEGMENTS, Schedule, Segment, ThermalStep,
+    check_current,
 };
 pub use record::{ActuatorSample, ControlSummary, NullSink, Recorder, RunSummary, Sample, Sink};
 pub use scenario::{

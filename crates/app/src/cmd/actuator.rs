@@ -112,7 +112,8 @@ pub fn stroke(flag: &str, x: f64, m: &ActuatorModel) -> Result<f64> {
     let most = max_stroke_mm(m);
     if x > most {
         bail!(
-            "{flag} ({x} mm) must be at most {} mm: that stroke already stretches the fibers by {} %",
+            "{flag} = {} is invalid: must be at most {} mm: that stroke already stretches the fibers by {} %",
+            crate::format::number(x),
             crate::format::number(most),
             100.0 * MAX_STROKE_STRAIN
         );

@@ -230,7 +230,7 @@ pub fn study(args: &Args) -> Result<Study> {
         check_extension("--view", p, "html")?;
         if !(1..=MAX_FRAMES).contains(&args.frames) {
             bail!(
-                "--frames ({}) must be between 1 and {MAX_FRAMES}",
+                "--frames = {} is invalid: must be between 1 and {MAX_FRAMES}",
                 args.frames
             );
         }
@@ -517,7 +517,10 @@ fn heated_fibers(act: &Actuator, spec: &str) -> Result<Vec<Option<f64>>> {
             )
         })?;
         if !(t.is_finite() && (-100.0..=500.0).contains(&t)) {
-            bail!("--heat {name} ({t} C) must be a temperature in [-100, 500] degC");
+            bail!(
+                "--heat {name} = {} is invalid: must be a temperature between -100 and 500 degC",
+                super::common::quote(t)
+            );
         }
         temps[f] = Some(t);
     }
@@ -766,7 +769,7 @@ fn sweep(
 ) -> Result<(Study, Option<Figure>)> {
     if args.sweep_steps < 2 || args.sweep_steps > 100_000 {
         bail!(
-            "--sweep-steps ({}) must be between 2 and 100000",
+            "--sweep-steps = {} is invalid: must be between 2 and 100000",
             args.sweep_steps
         );
     }
@@ -875,12 +878,15 @@ fn reach(
         ("--max-stretch", args.max_stretch),
     ] {
         if !(v.is_finite() && v > 0.0 && v <= 1.0) {
-            bail!("{flag} ({v}) must be a strain above 0 and at most 1 (e.g. 0.04 for 4 %)");
+            bail!(
+                "{flag} = {} is invalid: must be a strain above 0 and at most 1 (e.g. 0.04 for 4 %)",
+                super::common::quote(v)
+            );
         }
     }
     if args.directions == 0 || args.directions > 100_000 {
         bail!(
-            "--directions ({}) must be between 1 and 100000",
+            "--directions = {} is invalid: must be between 1 and 100000",
             args.directions
         );
     }
@@ -909,7 +915,7 @@ fn reach(
             AngleKind::PerSegment => 180.0,
         };
         bail!(
-            "--reach-cap-deg ({}) must be at most {most} deg ({} angle, {} segments, at most 180 deg each)",
+            "--reach-cap-deg = {} is invalid: must be at most {most} deg ({} angle, {} segments, at most 180 deg each)",
             super::common::quote(cap_deg),
             kind_name(args.angle_kind),
             act.segment_count()

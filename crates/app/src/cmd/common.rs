@@ -142,12 +142,19 @@ impl MaterialArgs {
 
 pub use crate::format::quote;
 
+/// The refusal of a flag's value, worded as every library range check words
+/// it (`--stroke-mm = -1 is invalid: must be zero or a positive number`):
+/// the flag, the value as [`quote`] shows it, and what is allowed.
+fn refused<T>(flag: &str, value: f64, allowed: &str) -> Result<T> {
+    bail!("{flag} = {} is invalid: {allowed}", quote(value))
+}
+
 /// `value` must be finite and strictly positive.
 pub fn positive(flag: &str, value: f64) -> Result<f64> {
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {
-        bail!("{flag} ({}) must be a positive number", quote(value))
+        refused(flag, value, "must be a positive number")
     }
 }
 
@@ -156,10 +163,7 @@ pub fn non_negative(flag: &str, value: f64) -> Result<f64> {
     if value.is_finite() && value >= 0.0 {
         Ok(value)
     } else {
-        bail!(
-            "{flag} ({}) must be zero or a positive number",
-            quote(value)
-        )
+        refused(flag, value, "must be zero or a positive number")
     }
 }
 
@@ -168,7 +172,7 @@ pub fn within(flag: &str, value: f64, lo: f64, hi: f64) -> Result<f64> {
     if value.is_finite() && value >= lo && value <= hi {
         Ok(value)
     } else {
-        bail!("{flag} ({}) must be between {lo} and {hi}", quote(value))
+        refused(flag, value, &format!("must be between {lo} and {hi}"))
     }
 }
 
@@ -177,7 +181,7 @@ pub fn finite(flag: &str, value: f64) -> Result<f64> {
     if value.is_finite() {
         Ok(value)
     } else {
-        bail!("{flag} ({}) must be a finite number", quote(value))
+        refused(flag, value, "must be a finite number")
     }
 }
 
@@ -191,10 +195,6 @@ pub fn set_count(
 ) -> std::result::Result<(), smact::sim::SimError> {
     doc.set(key, toml::Value::Integer(n.min(i64::MAX as u64) as i64))
 }
-
-/// Largest current any flag accepts, A: the one limit of every current,
-/// `smact_sim::MAX_CURRENT_A` (flags, scenario fields, a caller's inputs).
-pub const MAX_CURRENT_A: f64 = smact::sim::MAX_CURRENT_A;
 
 /// Dead-load stresses any flag or argument accepts, MPa: 0 to 3000 (NiTi
 /// breaks near 1500 MPa); the one range of `--stress-mpa` (but `fiber
@@ -227,16 +227,12 @@ pub fn fraction(flag: &str, value: f64) -> Result<f64> {
     )?)
 }
 
-/// A current flag: finite, `0 <= value <= MAX_CURRENT_A`.
+/// A current flag: the simulator's rule for every current
+/// ([`smact::sim::check_current`]: finite, `0 <= value <= MAX_CURRENT_A`);
+/// the refusal names `flag`, the value and the range.
 pub fn current(flag: &str, value: f64) -> Result<f64> {
-    if value.is_finite() && (0.0..=MAX_CURRENT_A).contains(&value) {
-        Ok(value)
-    } else {
-        bail!(
-            "{flag} ({}) must be a current between 0 and {MAX_CURRENT_A} A",
-            quote(value)
-        )
-    }
+    smact::sim::check_current(flag, value)?;
+    Ok(value)
 }
 
 /// A temperature flag: the library's range,
@@ -256,7 +252,7 @@ pub fn points(flag: &str, n: usize) -> Result<usize> {
     if (2..=10_000_000).contains(&n) {
         Ok(n)
     } else {
-        bail!("{flag} ({n}) must be between 2 and 10000000")
+        bail!("{flag} = {n} is invalid: must be between 2 and 10000000")
     }
 }
 
@@ -283,10 +279,7 @@ impl CyclesArg {
     pub fn get(&self) -> Result<Option<f64>> {
         match self.cycles {
             Some(n) if !(n.is_finite() && n >= 1.0) => {
-                bail!(
-                    "--cycles ({}) must be a number of cycles of at least 1",
-                    quote(n)
-                )
+                refused("--cycles", n, "must be a number of cycles of at least 1")
             }
             n => Ok(n),
         }

@@ -450,7 +450,10 @@ fn design_map(
         );
     }
     if !(2..=400).contains(&a.map_points) {
-        bail!("--map-points ({}) must be between 2 and 400", a.map_points);
+        bail!(
+            "--map-points = {} is invalid: must be between 2 and 400",
+            a.map_points
+        );
     }
     let force = match a.force_n {
         Some(f) => Some(positive("--force-n", f)?),

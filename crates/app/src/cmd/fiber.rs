@@ -1015,7 +1015,7 @@ pub fn isobaric(a: &IsobaricArgs) -> Result<(Study, Figure)> {
         }),
     )?;
     if to <= from {
-        bail!("--to-c ({to} C) must be above --from-c ({from} C)");
+        bail!("--to-c = {to} is invalid: must be above --from-c ({from} degC)");
     }
     let pts = isobaric_loop(&f, stress, from, to, n);
     let mut table = Table::new("loop", &["temperature_c", "strain", "branch"]);

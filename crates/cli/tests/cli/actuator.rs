@@ -262,7 +262,7 @@ fn info_takes_negative_numbers_to_the_validator() {
     // Without allow_negative_numbers clap said "unexpected argument '-1'".
     fails_with(
         &["actuator", "info", "--stroke-mm", "-1"],
-        "--stroke-mm (-1) must be zero or a positive number",
+        "--stroke-mm = -1 is invalid: must be zero or a positive number",
     );
 }
 
@@ -278,7 +278,7 @@ fn strokes_beyond_20_percent_fiber_strain_are_refused() {
         .success();
     fails_with(
         &["actuator", "info", "--stroke-mm", "52.6"],
-        "--stroke-mm (52.6 mm) must be at most 52.4963 mm",
+        "--stroke-mm = 52.6 is invalid: must be at most 52.4963 mm",
     );
     fails_with(
         &["actuator", "force-stroke", "--max-stroke-mm", "1e6"],
@@ -286,7 +286,7 @@ fn strokes_beyond_20_percent_fiber_strain_are_refused() {
     );
     fails_with(
         &["actuator", "recover", "--prestretch-mm", "1e6"],
-        "--prestretch-mm (1000000 mm) must be at most",
+        "--prestretch-mm = 1e6 is invalid: must be at most",
     );
 }
 
@@ -310,7 +310,7 @@ fn drive_temperatures_currents_and_margins_are_bounded() {
     );
     fails_with(
         &["actuator", "info", "--rated-margin-c", "1e9"],
-        "--rated-margin-c (1e9) must be between 0 and 500",
+        "--rated-margin-c = 1e9 is invalid: must be between 0 and 500",
     );
 }
 

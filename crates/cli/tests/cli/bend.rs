@@ -199,7 +199,7 @@ fn bad_input_fails_cleanly_and_writes_nothing() {
         (vec!["--preset", "one-pair"], "--angle-deg is required"),
         (
             vec!["--preset", "one-pair", "--angle-deg", "nan"],
-            "--angle-deg (NaN)",
+            "--angle-deg = NaN is invalid",
         ),
         (
             vec!["--preset", "one-pair", "--angle-deg", "5000"],
@@ -237,7 +237,7 @@ fn bad_input_fails_cleanly_and_writes_nothing() {
                 "--max-contraction",
                 "-0.1",
             ],
-            "--max-contraction (-0.1)",
+            "--max-contraction = -0.1 is invalid",
         ),
         (
             vec![
@@ -250,7 +250,7 @@ fn bad_input_fails_cleanly_and_writes_nothing() {
                 "--sweep-steps",
                 "1",
             ],
-            "--sweep-steps (1)",
+            "--sweep-steps = 1 is invalid",
         ),
     ] {
         smact()
@@ -327,7 +327,7 @@ fn frames_beyond_the_limit_are_refused() {
             "--frames",
             "100000000",
         ],
-        "--frames (100000000) must be between 1 and 1000",
+        "--frames = 100000000 is invalid: must be between 1 and 1000",
     );
 }
 
@@ -343,7 +343,7 @@ fn reach_cap_beyond_180_deg_per_segment_names_the_flag() {
             "--reach-cap-deg",
             "1e9",
         ],
-        "--reach-cap-deg (1e9) must be at most 1800 deg",
+        "--reach-cap-deg = 1e9 is invalid: must be at most 1800 deg",
     );
 }
 

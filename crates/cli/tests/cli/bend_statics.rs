@@ -109,12 +109,12 @@ fn bad_statics_input_fails_cleanly_and_writes_nothing() {
         ),
         (vec!["--heat", "A1"], "expected FIBER=DEGC"),
         (vec!["--heat", "A1=hot"], "not a temperature"),
-        (vec!["--heat", "A1=900"], "--heat A1 (900 C)"),
+        (vec!["--heat", "A1=900"], "--heat A1 = 900 is invalid"),
         (vec!["--heat", "A1=120,A1=130"], "given twice"),
         (vec!["--heat", ","], "names no fiber"),
         (
             vec!["--heat", "A1=120", "--tube-modulus-mpa", "-2"],
-            "--tube-modulus-mpa (-2)",
+            "--tube-modulus-mpa = -2 is invalid",
         ),
         (
             vec!["--heat", "A1=120", "--tube-id-mm", "5"],
@@ -126,7 +126,7 @@ fn bad_statics_input_fails_cleanly_and_writes_nothing() {
         ),
         (
             vec!["--heat", "A1=120", "--fiber-diameter-mm", "0"],
-            "--fiber-diameter-mm (0)",
+            "--fiber-diameter-mm = 0 is invalid",
         ),
         (vec!["--heat", "A1=120", "--angle-deg", "5"], "--angle-deg"),
         (vec!["--tube-od-mm", "3", "--angle-deg", "5"], "--heat"),

@@ -18,11 +18,11 @@ fn design_range_and_sweep_errors_name_the_flag() {
     );
     fails_with(
         &with(&["--sweep", "la", "--from", "nan", "--to", "10"]),
-        "--from (NaN) must be a finite number",
+        "--from = NaN is invalid: must be a finite number",
     );
     fails_with(
         &with(&["--solve", "nn", "--max-strain", "5"]),
-        "--max-strain (5) must be between 0 and 1",
+        "--max-strain = 5 is invalid: must be between 0 and 1",
     );
 }
 
@@ -70,7 +70,7 @@ fn design_takes_the_material_flags() {
         &with(&["--material", "unobtainium"]),
         "--material unobtainium",
     );
-    fails_with(&with(&["--diameter-mm", "0"]), "--diameter-mm (0)");
+    fails_with(&with(&["--diameter-mm", "0"]), "--diameter-mm = 0 is invalid");
 }
 
 #[test]

@@ -144,7 +144,7 @@ fn optimize_errors_name_the_flag() {
     );
     fails_with(
         &with(&["--fiber-diameter-mm", "-1"]),
-        "--fiber-diameter-mm (-1)",
+        "--fiber-diameter-mm = -1 is invalid",
     );
     fails_with(&with(&["--notches-min", "0"]), "--notches-min");
     fails_with(&with(&["--length-points", "0"]), "--length-points");
@@ -158,9 +158,9 @@ fn optimize_errors_name_the_flag() {
     );
     fails_with(
         &with(&["--max-strain", "2"]),
-        "--max-strain (2) must be between 0 and 1",
+        "--max-strain = 2 is invalid: must be between 0 and 1",
     );
-    fails_with(&with(&["--top", "0"]), "--top (0)");
+    fails_with(&with(&["--top", "0"]), "--top = 0 is invalid");
     let mut long = SMALL.to_vec();
     long[8] = "13";
     fails_with(&long, "--stroke-mm");
