@@ -70,7 +70,10 @@ fn design_takes_the_material_flags() {
         &with(&["--material", "unobtainium"]),
         "--material unobtainium",
     );
-    fails_with(&with(&["--diameter-mm", "0"]), "--diameter-mm = 0 is invalid");
+    fails_with(
+        &with(&["--diameter-mm", "0"]),
+        "--diameter-mm = 0 is invalid",
+    );
 }
 
 #[test]
