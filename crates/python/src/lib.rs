@@ -537,25 +537,9 @@ struct PerActuator {
     cols: [Vec<f64>; ACTUATOR_COLUMNS.len()],
 }
 
-/// One per-actuator column: its key and the field of a sample it reads.
-type ActuatorColumn = (&'static str, fn(&smact::sim::ActuatorSample) -> f64);
-
-/// The per-actuator quantities of a sample: each column's key beside the
-/// field it reads, in the order of the outputs.
-const ACTUATOR_COLUMNS: [ActuatorColumn; 12] = [
-    ("supply_current_a", |a| a.supply_current_a),
-    ("fiber_current_a", |a| a.fiber_current_a),
-    ("temperature_c", |a| a.temperature_c),
-    ("rm", |a| a.rm),
-    ("stress_mpa", |a| a.stress_mpa),
-    ("strain", |a| a.strain),
-    ("force_n", |a| a.force_n),
-    ("stroke_mm", |a| a.stroke_mm),
-    ("length_mm", |a| a.length_mm),
-    ("contraction_mm", |a| a.contraction_mm),
-    ("energy_j", |a| a.energy_j),
-    ("resistance_ohm", |a| a.resistance_ohm),
-];
+/// The per-actuator quantities of a sample, in the order of the outputs:
+/// the simulator's one list of each key beside the field it reads.
+const ACTUATOR_COLUMNS: [smact::sim::ActuatorField; 12] = smact::sim::ActuatorSample::FIELDS;
 
 /// The keys of [`ACTUATOR_COLUMNS`].
 fn actuator_keys() -> impl Iterator<Item = &'static str> {

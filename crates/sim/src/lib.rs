@@ -75,7 +75,9 @@ pub use input::{
     CurrentInput, GRID_SNAP, MAX_CURRENT_A, MAX_SEGMENTS, Schedule, Segment, ThermalStep,
     check_current,
 };
-pub use record::{ActuatorSample, ControlSummary, NullSink, Recorder, RunSummary, Sample, Sink};
+pub use record::{
+    ActuatorField, ActuatorSample, ControlSummary, NullSink, Recorder, RunSummary, Sample, Sink,
+};
 pub use scenario::{
     ActuatorConfig, DynamicsConfig, LoadConfig, MAX_STEPS, OutputConfig, ResolvedActuator,
     Scenario, ScenarioDoc, SweepConfig, TimeConfig,

@@ -58,6 +58,38 @@ pub struct ActuatorSample {
     pub resistance_ohm: f64,
 }
 
+/// A figure of an [`ActuatorSample`]: its key (the field's name, unit
+/// included) and how it is read.
+pub type ActuatorField = (&'static str, fn(&ActuatorSample) -> f64);
+
+impl ActuatorSample {
+    /// Every figure of an actuator's sample, in the struct's order: the one
+    /// list of names beside their values that the front ends' columns are
+    /// drawn from (the CLI's time series, Python's arrays), so a name cannot
+    /// drift from its value.
+    ///
+    /// ```
+    /// use smact_sim::ActuatorSample;
+    /// let s = ActuatorSample { rm: 0.25, ..Default::default() };
+    /// let (name, get) = ActuatorSample::FIELDS[3];
+    /// assert_eq!((name, get(&s)), ("rm", 0.25));
+    /// ```
+    pub const FIELDS: [ActuatorField; 12] = [
+        ("supply_current_a", |a| a.supply_current_a),
+        ("fiber_current_a", |a| a.fiber_current_a),
+        ("temperature_c", |a| a.temperature_c),
+        ("rm", |a| a.rm),
+        ("stress_mpa", |a| a.stress_mpa),
+        ("strain", |a| a.strain),
+        ("force_n", |a| a.force_n),
+        ("stroke_mm", |a| a.stroke_mm),
+        ("length_mm", |a| a.length_mm),
+        ("contraction_mm", |a| a.contraction_mm),
+        ("energy_j", |a| a.energy_j),
+        ("resistance_ohm", |a| a.resistance_ohm),
+    ];
+}
+
 /// The observables of the whole system at one time.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Sample {
@@ -634,5 +666,48 @@ mod tests {
         assert!((0..=10).all(|k| Recorder::keeps(k, 10, 1)));
         let kept: Vec<u64> = (0..=9).filter(|&k| Recorder::keeps(k, 9, 3)).collect();
         assert_eq!(kept, [0, 3, 6, 9]);
+    }
+}
+
+#[cfg(test)]
+mod field_tests {
+    use super::ActuatorSample;
+
+    /// Every name of `FIELDS` reads the field of that name: a sample whose
+    /// fields are 1..=12 in declaration order, written out by name here, so
+    /// the expected value of each name is independent of the table.
+    #[test]
+    fn each_field_name_reads_its_own_field() {
+        let s = ActuatorSample {
+            supply_current_a: 1.0,
+            fiber_current_a: 2.0,
+            temperature_c: 3.0,
+            rm: 4.0,
+            stress_mpa: 5.0,
+            strain: 6.0,
+            force_n: 7.0,
+            stroke_mm: 8.0,
+            length_mm: 9.0,
+            contraction_mm: 10.0,
+            energy_j: 11.0,
+            resistance_ohm: 12.0,
+        };
+        let expected = [
+            ("supply_current_a", 1.0),
+            ("fiber_current_a", 2.0),
+            ("temperature_c", 3.0),
+            ("rm", 4.0),
+            ("stress_mpa", 5.0),
+            ("strain", 6.0),
+            ("force_n", 7.0),
+            ("stroke_mm", 8.0),
+            ("length_mm", 9.0),
+            ("contraction_mm", 10.0),
+            ("energy_j", 11.0),
+            ("resistance_ohm", 12.0),
+        ];
+        for ((name, get), (want_name, want)) in ActuatorSample::FIELDS.iter().zip(expected) {
+            assert_eq!((*name, get(&s)), (want_name, want));
+        }
     }
 }

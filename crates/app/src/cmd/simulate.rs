@@ -497,23 +497,25 @@ enum Column {
 /// and its value cannot drift apart.
 type Accessor<T> = (&'static str, fn(&T) -> f64);
 
-/// The driven actuator's currents, after the time and set point.
-const CURRENT_COLUMNS: [Accessor<ActuatorSample>; 2] = [
-    ("supply_current_a", |a| a.supply_current_a),
-    ("fiber_current_a", |a| a.fiber_current_a),
-];
+/// The driven actuator's currents, after the time and set point: the
+/// simulator's fields 0 and 1 (`supply_current_a`, `fiber_current_a`).
+const CURRENT_COLUMNS: [Accessor<ActuatorSample>; 2] =
+    [ActuatorSample::FIELDS[0], ActuatorSample::FIELDS[1]];
 
-/// Each actuator's state (the bias actuator's names prefixed `bias_`).
+/// Each actuator's state (the bias actuator's names prefixed `bias_`): the
+/// simulator's fields from `temperature_c` to `contraction_mm` and
+/// `resistance_ohm`, in its order (its `energy_j` is summed in
+/// [`TOTAL_COLUMNS`] instead).
 const ACTUATOR_COLUMNS: [Accessor<ActuatorSample>; 9] = [
-    ("temperature_c", |a| a.temperature_c),
-    ("rm", |a| a.rm),
-    ("stress_mpa", |a| a.stress_mpa),
-    ("strain", |a| a.strain),
-    ("force_n", |a| a.force_n),
-    ("stroke_mm", |a| a.stroke_mm),
-    ("length_mm", |a| a.length_mm),
-    ("contraction_mm", |a| a.contraction_mm),
-    ("resistance_ohm", |a| a.resistance_ohm),
+    ActuatorSample::FIELDS[2],
+    ActuatorSample::FIELDS[3],
+    ActuatorSample::FIELDS[4],
+    ActuatorSample::FIELDS[5],
+    ActuatorSample::FIELDS[6],
+    ActuatorSample::FIELDS[7],
+    ActuatorSample::FIELDS[8],
+    ActuatorSample::FIELDS[9],
+    ActuatorSample::FIELDS[11],
 ];
 
 /// The whole sample's figures after the actuators'.
