@@ -27,6 +27,14 @@ use serde::Deserialize;
 use crate::error::FiberError;
 use crate::fiber::FiberModel;
 use crate::material::Material;
+use crate::range::Range;
+
+/// The stresses a datasheet row is regenerated at, MPa: 0 to 1000 (Dynalloy
+/// rates its wire at 172 MPa; well beyond, the wire yields and the rated
+/// times mean nothing). The one rule of `regenerate` and of the CLI's
+/// `fiber datasheet --stress-mpa`.
+pub const STRESS_RANGE_MPA: Range =
+    Range::new(0.0, 1000.0, "MPa", "Dynalloy rates its wire at 172 MPa");
 
 /// The datasheet file, embedded.
 pub const FLEXINOL_TOML: &str = include_str!("../data/flexinol.toml");
@@ -133,13 +141,7 @@ fn time_to_fraction(
 /// assert!(row.current_1s_a > 0.1 && row.current_1s_a < 0.3);
 /// ```
 pub fn regenerate(material: &Material, stress_mpa: f64) -> Result<ModelRow, FiberError> {
-    if !(stress_mpa.is_finite() && (0.0..=1000.0).contains(&stress_mpa)) {
-        return Err(FiberError::invalid(
-            "stress_mpa",
-            stress_mpa,
-            "must be between 0 and 1000 MPa",
-        ));
-    }
+    STRESS_RANGE_MPA.check("stress_mpa", stress_mpa, FiberError::invalid)?;
     let f = FiberModel::new(material)?;
     let mut rest = f.rest_state();
     f.settle_stress(&mut rest, stress_mpa);

@@ -458,7 +458,11 @@ impl FiberModel {
         // fraction leaves the phase at that fraction, `h` is zero there to
         // the bit and that stress is the root. The usual case away from a
         // transformation: one phase evaluation (no exponential where the
-        // phase is held or saturated) instead of Newton's two or three.
+        // phase is held in its dead band) instead of Newton's two or three.
+        // The test uses `advance`, the iteration `advance_with_slope`, which
+        // agree to rounding: near the edge between the two cases a solve as
+        // a function of the temperature may step by an ulp, far below the
+        // iteration's tolerance.
         let rm0 = s.phase.rm;
         let held = if thesis {
             crate::stress_strain::mix(a, b, rm0)

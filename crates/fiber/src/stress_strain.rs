@@ -41,6 +41,11 @@
 use crate::material::{Material, StrainLaw};
 
 /// Moduli and strains of the stress-strain model, from a [`Material`]. MPa.
+///
+/// Made by [`StressStrain::from_material`], which also derives the stresses
+/// at the thesis law's knots from these fields; the fields are public for
+/// reading: to change one, change the material and make a new model (a
+/// debug build checks the knots against the fields).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StressStrain {
     /// Austenite modulus Ep, MPa.
@@ -132,13 +137,18 @@ impl StressStrain {
             sigma_t: m.transformation_stress_mpa.unwrap_or(1.0),
             knots: Knots::default(),
         };
-        ss.knots = Knots {
-            austenite_y: ss.ep * ss.eps_y,
-            martensite_y: ss.martensite(ss.eps_y),
-            austenite_d: ss.ep * ss.eps_d,
-            martensite_d: ss.martensite(ss.eps_d),
-        };
+        ss.knots = ss.knots_from_fields();
         ss
+    }
+
+    /// The knots' pure-phase stresses from the public fields.
+    fn knots_from_fields(&self) -> Knots {
+        Knots {
+            austenite_y: self.ep * self.eps_y,
+            martensite_y: self.martensite(self.eps_y),
+            austenite_d: self.ep * self.eps_d,
+            martensite_d: self.martensite(self.eps_d),
+        }
     }
 
     /// Transformation strain of Martensite formed (or reoriented) at
@@ -387,6 +397,11 @@ impl StressStrain {
         // The loading curve's stresses at the knots: `stress(eps_y, rm)` and
         // `stress(eps_d, rm)`, from the stored pure-phase stresses.
         let k = &self.knots;
+        debug_assert_eq!(
+            *k,
+            self.knots_from_fields(),
+            "a field changed after from_material"
+        );
         if sigma < mix(k.austenite_y, k.martensite_y, rm) {
             sigma / mix(self.ep, self.em, rm)
         } else if sigma < mix(k.austenite_d, k.martensite_d, rm) {
@@ -563,24 +578,26 @@ mod knot_tests {
     use super::StressStrain;
     use crate::material::{Material, PRESET_NAMES, StrainLaw};
 
-    /// The stored knot stresses are the loading curve's own, to the bit (the
-    /// strain's piece tests read them instead of evaluating the curve), and
-    /// the strain is continuous across each knot: at the knot's stress both
-    /// neighbouring pieces give the knot's strain.
+    /// The stored knot stresses are the public loading curve's own, to the
+    /// bit (the strain's piece tests read them instead of evaluating the
+    /// curve): `stress(eps, 0)` is pure Austenite's and `stress(eps, 1)` pure
+    /// Martensite's, since `mix(a, b, 0) = a` and `mix(a, b, 1) = b` exactly;
+    /// and the strain is continuous across each knot: at the knot's stress
+    /// both neighbouring pieces give the knot's strain.
     #[test]
     fn knot_stresses_are_the_curve_and_the_strain_is_continuous_there() {
         let mut materials = vec![Material::thesis_niti()];
         materials.extend(PRESET_NAMES.iter().map(|n| Material::preset(n).unwrap()));
         for m in materials {
             let ss = StressStrain::from_material(&m);
-            let k = ss.knots;
-            assert_eq!(k.austenite_y.to_bits(), (ss.ep * ss.eps_y).to_bits());
-            assert_eq!(k.martensite_y.to_bits(), ss.martensite(ss.eps_y).to_bits());
-            assert_eq!(k.austenite_d.to_bits(), (ss.ep * ss.eps_d).to_bits());
-            assert_eq!(k.martensite_d.to_bits(), ss.martensite(ss.eps_d).to_bits());
             if ss.law != StrainLaw::ThesisMixture {
                 continue;
             }
+            let k = ss.knots;
+            assert_eq!(k.austenite_y.to_bits(), ss.stress(ss.eps_y, 0.0).to_bits());
+            assert_eq!(k.martensite_y.to_bits(), ss.stress(ss.eps_y, 1.0).to_bits());
+            assert_eq!(k.austenite_d.to_bits(), ss.stress(ss.eps_d, 0.0).to_bits());
+            assert_eq!(k.martensite_d.to_bits(), ss.stress(ss.eps_d, 1.0).to_bits());
             for rm in [0.0, 0.3, 0.7, 1.0] {
                 for knot in [ss.eps_y, ss.eps_d] {
                     let sigma = ss.stress(knot, rm);

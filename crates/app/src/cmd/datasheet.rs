@@ -28,9 +28,14 @@ pub struct DatasheetArgs {
 
 /// The report and figure of `smact fiber datasheet`.
 pub fn datasheet(a: &DatasheetArgs) -> Result<(Study, Figure)> {
-    let stress = a.stress_mpa;
+    // The library's range of a datasheet's stress (`datasheet::regenerate`'s),
+    // checked first and under the flag's name.
+    let stress = smact::fiber::datasheet::STRESS_RANGE_MPA.check(
+        "--stress-mpa",
+        a.stress_mpa,
+        smact::fiber::FiberError::invalid,
+    )?;
     let m = load_material(&a.material)?;
-    // The library's range of a datasheet's stress (`datasheet::regenerate`).
     let rows = compare(&m, stress)
         .with_context(|| format!("the datasheet at --stress-mpa {}", quote(stress)))?;
     let mut t = Table::new(

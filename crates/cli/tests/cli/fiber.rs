@@ -389,15 +389,24 @@ fn regression_the_isobaric_stress_help_states_the_range_the_flag_is_held_to() {
 #[test]
 fn regression_datasheet_stress_is_refused_by_the_library_rule_naming_the_flag() {
     // `fiber datasheet` held --stress-mpa to 0-1000 MPa by a check of its
-    // own, a copy of the library's (`datasheet::regenerate`); now the
-    // library's rule alone refuses it, with the flag as context.
+    // own, a copy of the library's (`datasheet::regenerate`); then the
+    // library's rule refused it under the library's field name, and only
+    // after the material had loaded. Now the one range
+    // (`datasheet::STRESS_RANGE_MPA`) is checked first, under the flag.
     let (code, err) = refusal(&["fiber", "datasheet", "--stress-mpa", "2000"]);
     assert_eq!(code, Some(2), "{err}");
     assert!(
-        err.contains(
-            "the datasheet at --stress-mpa 2000: stress_mpa = 2000 is invalid: \
-             must be between 0 and 1000 MPa"
-        ),
+        err.contains("--stress-mpa = 2000 is invalid: must be between 0 and 1000 MPa"),
         "{err}"
     );
+    // A bad stress is named even beside a bad material.
+    let (code, err) = refusal(&[
+        "fiber",
+        "datasheet",
+        "--material",
+        "unobtainium",
+        "--stress-mpa=-1",
+    ]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("--stress-mpa = -1 is invalid"), "{err}");
 }
