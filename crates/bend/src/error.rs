@@ -7,7 +7,7 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum BendError {
     /// A scalar input outside its allowed range (or not finite).
-    #[error("{field} ({}) must be {allowed}", smact_fiber::range::show(*.value))]
+    #[error("{field} = {} is invalid: must be {allowed}", smact_fiber::range::show(*.value))]
     OutOfRange {
         /// Dotted path of the input, e.g. `disks.spacing_mm`.
         field: String,
@@ -17,7 +17,7 @@ pub enum BendError {
         allowed: String,
     },
     /// A count (of disks, notches, pairs, ...) outside its allowed range.
-    #[error("{field} ({value}) must be {allowed}")]
+    #[error("{field} = {value} is invalid: must be {allowed}")]
     CountOutOfRange {
         /// Dotted path of the input.
         field: String,

@@ -689,6 +689,17 @@ fn local_minimum_candidates(grid: &[(f64, bool, f64)]) -> Vec<usize> {
         .collect()
 }
 
+/// The temperatures a heated fiber of the statics may have, degC: -100 to
+/// 500, the span over which the phase model and its stress solve are used
+/// here (the transformation lies between); the one rule of
+/// [`solve_equilibrium`] and of the CLI's `bend --heat`.
+pub const FIBER_TEMPERATURE_RANGE_C: smact_fiber::Range = smact_fiber::Range::new(
+    -100.0,
+    500.0,
+    "degC",
+    "the span of the statics' phase model",
+);
+
 /// Solve the quasi-static equilibrium of `actuator` with fiber `i` at
 /// `temperatures_c[i]` degC (weave order; use the model's ambient for an
 /// unheated fiber).
@@ -724,13 +735,14 @@ pub fn solve_equilibrium(
             actuator.weave().fibers()[f].name
         );
         finite(&field, t)?;
-        if !(-100.0..=500.0).contains(&t) {
-            return Err(BendError::OutOfRange {
-                field,
-                value: t,
-                allowed: "in [-100, 500] degC".into(),
-            });
-        }
+        FIBER_TEMPERATURE_RANGE_C.check(&field, t, |field, value, allowed| {
+            BendError::OutOfRange {
+                field: field.into(),
+                value,
+                // `allowed` reads "must be ..."; the message adds "must be".
+                allowed: allowed.trim_start_matches("must be ").into(),
+            }
+        })?;
     }
     let mut w = Work::new(actuator, model, temperatures_c);
     let step = std::f64::consts::TAU / PSI_GRID as f64;

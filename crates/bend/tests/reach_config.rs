@@ -151,7 +151,11 @@ fn reach_rejects_bad_limits() {
         ..StrainLimits::default()
     };
     let err = reachable_angle(&act, 0.0, &bad, BendAngle::Total(1.0)).unwrap_err();
-    assert!(err.to_string().contains("max_contraction (-0.01)"), "{err}");
+    assert!(
+        err.to_string()
+            .contains("max_contraction = -0.01 is invalid"),
+        "{err}"
+    );
     let err = reachable_angle(
         &act,
         0.0,
@@ -181,33 +185,33 @@ fn regular_config_builds_and_errors_name_the_field() {
         (
             "count = 5",
             "count = 1",
-            "disks.count (1) must be between 2 and 10000",
+            "disks.count = 1 is invalid: must be between 2 and 10000",
         ),
         (
             "spacing_mm = 3.0",
             "spacing_mm = 0.0",
-            "disks.spacing_mm (0)",
+            "disks.spacing_mm = 0 is invalid",
         ),
         (
             "spacing_mm = 3.0",
             "spacing_mm = nan",
-            "disks.spacing_mm (NaN)",
+            "disks.spacing_mm = NaN is invalid",
         ),
         (
             "diameter_mm = 10.0",
             "diameter_mm = -1",
-            "disks.diameter_mm (-1)",
+            "disks.diameter_mm = -1 is invalid",
         ),
         (
             "notch_count = 12",
             "notch_count = 0",
-            "disks.notch_count (0)",
+            "disks.notch_count = 0 is invalid",
         ),
-        ("pairs = 2", "pairs = 0", "weave.pairs (0)"),
+        ("pairs = 2", "pairs = 0", "weave.pairs = 0 is invalid"),
         (
             "beta_deg = 30.0",
             "beta_deg = 200.0",
-            "weave.beta_deg (200)",
+            "weave.beta_deg = 200 is invalid",
         ),
     ] {
         let err = build_err(&REGULAR.replace(from, to));
@@ -282,7 +286,7 @@ notches = [2, 1, 1]
         (
             "notch_radius_mm = 4.0",
             "notch_radius_mm = 0.0",
-            "disks.disk[1].notch_radius_mm (0)",
+            "disks.disk[1].notch_radius_mm = 0 is invalid",
         ),
         (
             "[\"left\", \"right\"]",
@@ -297,7 +301,7 @@ notches = [2, 1, 1]
         (
             "height_mm = 0.0",
             "height_mm = 1.0",
-            "disk[0].height_mm (1)",
+            "disk[0].height_mm = 1 is invalid",
         ),
     ];
     for (from, to, msg) in cases {

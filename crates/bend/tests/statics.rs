@@ -279,26 +279,32 @@ fn bad_backbone_and_fiber_parameters_are_refused_by_name() {
     for (table, needle) in [
         (
             "[backbone]\nyoungs_modulus_mpa = -1.0",
-            "backbone.youngs_modulus_mpa (-1)",
+            "backbone.youngs_modulus_mpa = -1 is invalid",
         ),
         (
             "[backbone]\nouter_diameter_mm = 0.0",
-            "backbone.outer_diameter_mm (0)",
+            "backbone.outer_diameter_mm = 0 is invalid",
         ),
         (
             "[backbone]\nouter_diameter_mm = 3.0\ninner_diameter_mm = 3.0",
-            "backbone.inner_diameter_mm (3)",
+            "backbone.inner_diameter_mm = 3 is invalid",
         ),
         (
             "[backbone]\ninner_diameter_mm = -0.5",
-            "backbone.inner_diameter_mm (-0.5)",
+            "backbone.inner_diameter_mm = -0.5 is invalid",
         ),
         (
             "[backbone]\nbending_stiffness_n_mm2 = 0.0",
-            "backbone.bending_stiffness_n_mm2 (0)",
+            "backbone.bending_stiffness_n_mm2 = 0 is invalid",
         ),
-        ("[fibers]\nprestrain = 2.0", "fibers.prestrain (2)"),
-        ("[fibers]\ndiameter_mm = -0.1", "fibers.diameter_mm (-0.1)"),
+        (
+            "[fibers]\nprestrain = 2.0",
+            "fibers.prestrain = 2 is invalid",
+        ),
+        (
+            "[fibers]\ndiameter_mm = -0.1",
+            "fibers.diameter_mm = -0.1 is invalid",
+        ),
     ] {
         let cfg = BendConfig::from_toml_str(&format!("{base}\n{table}\n")).unwrap();
         let err = cfg.statics_model().unwrap_err().to_string();

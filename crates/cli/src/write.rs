@@ -47,10 +47,11 @@ fn parse_size(s: &str) -> std::result::Result<(u32, u32), String> {
 /// `--deny-warnings` meets a warning).
 pub fn run(command: &Command, global: &GlobalArgs) -> Result<u8> {
     if !(0.25..=8.0).contains(&global.scale) {
-        return Err(usage!(
-            "--scale ({}) must be between 0.25 and 8",
-            smact_app::format::quote(global.scale)
-        ));
+        return smact_app::cmd::common::refused(
+            "--scale",
+            global.scale,
+            "must be between 0.25 and 8",
+        );
     }
     let out = command.output();
     if let Some(o) = &out {

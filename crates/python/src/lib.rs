@@ -160,9 +160,12 @@ fn branch_arg(branch: &str) -> PyResult<Branch> {
     match branch {
         "heating" => Ok(Branch::Heating),
         "cooling" => Ok(Branch::Cooling),
-        other => Err(PyValueError::new_err(format!(
-            "branch ('{other}') must be 'heating' or 'cooling'"
-        ))),
+        other => common::refused_as(
+            "branch",
+            format!("'{other}'"),
+            "must be 'heating' or 'cooling'",
+        )
+        .map_err(err),
     }
 }
 
@@ -206,10 +209,15 @@ impl Fiber {
         let t0 = common::temperature("start_c", start_c.unwrap_or(self.material.ambient_c))
             .map_err(err)?;
         if !(1..=smact_app::cmd::fiber::MAX_SAMPLES).contains(&steps) {
-            return Err(PyValueError::new_err(format!(
-                "steps ({steps}) must be between 1 and {}",
-                smact_app::cmd::fiber::MAX_SAMPLES
-            )));
+            return common::refused_as(
+                "steps",
+                steps,
+                &format!(
+                    "must be between 1 and {}",
+                    smact_app::cmd::fiber::MAX_SAMPLES
+                ),
+            )
+            .map_err(err);
         }
         let thermal = self.model.thermal;
         let (time, temp) = py.detach(|| {
@@ -285,10 +293,12 @@ impl Fiber {
         let rm = common::fraction("rm", rm).map_err(err)?;
         let e = strain.as_array();
         if let Some(&bad) = e.iter().find(|x| !x.is_finite() || x.abs() > 1.0) {
-            return Err(PyValueError::new_err(format!(
-                "strain ({}) must be a finite strain between -1 and 1 (a fraction, not %)",
-                common::quote(bad)
-            )));
+            return common::refused(
+                "strain",
+                bad,
+                "must be a finite strain between -1 and 1 (a fraction, not %)",
+            )
+            .map_err(err);
         }
         let mech = self.model.mech;
         let out = e.map(|&x| mech.stress(x, rm));

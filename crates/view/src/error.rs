@@ -9,7 +9,7 @@ pub enum ViewError {
     #[error(transparent)]
     Bend(#[from] smact_bend::BendError),
     /// An option out of range.
-    #[error("{field} ({value}) must be {allowed}")]
+    #[error("{field} = {value} is invalid: must be {allowed}")]
     Option {
         /// The option's name.
         field: &'static str,

@@ -305,7 +305,7 @@ fn heated_fibers_are_carried_by_name_and_checked() {
             ..ViewOptions::default()
         };
         let err = build_scene(&act, &bend, &opts).unwrap_err().to_string();
-        assert!(err.starts_with("heated (") && err.contains(part), "{err}");
+        assert!(err.starts_with("heated = ") && err.contains(part), "{err}");
         let bent = act.bend(&bend).unwrap();
         assert!(picture_with_options(&act, &bent, &opts, PictureFormat::Svg).is_err());
     }

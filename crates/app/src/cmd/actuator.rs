@@ -111,11 +111,14 @@ pub fn stroke(flag: &str, x: f64, m: &ActuatorModel) -> Result<f64> {
     let x = non_negative(flag, x)?;
     let most = max_stroke_mm(m);
     if x > most {
-        bail!(
-            "{flag} = {} is invalid: must be at most {} mm: that stroke already stretches the fibers by {} %",
-            crate::format::number(x),
-            crate::format::number(most),
-            100.0 * MAX_STROKE_STRAIN
+        return super::common::refused(
+            flag,
+            x,
+            &format!(
+                "must be at most {} mm: that stroke already stretches the fibers by {} %",
+                crate::format::number(most),
+                100.0 * MAX_STROKE_STRAIN
+            ),
         );
     }
     Ok(x)

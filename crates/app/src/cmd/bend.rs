@@ -229,9 +229,10 @@ pub fn study(args: &Args) -> Result<Study> {
     if let Some(p) = &args.view {
         check_extension("--view", p, "html")?;
         if !(1..=MAX_FRAMES).contains(&args.frames) {
-            bail!(
-                "--frames = {} is invalid: must be between 1 and {MAX_FRAMES}",
-                args.frames
+            return super::common::refused_as(
+                "--frames",
+                args.frames,
+                &format!("must be between 1 and {MAX_FRAMES}"),
             );
         }
     }
@@ -516,12 +517,12 @@ fn heated_fibers(act: &Actuator, spec: &str) -> Result<Vec<Option<f64>>> {
                 value.trim()
             )
         })?;
-        if !(t.is_finite() && (-100.0..=500.0).contains(&t)) {
-            bail!(
-                "--heat {name} = {} is invalid: must be a temperature between -100 and 500 degC",
-                super::common::quote(t)
-            );
-        }
+        // The statics' own range (`solve_equilibrium`'s), under the flag.
+        smact::bend::statics::FIBER_TEMPERATURE_RANGE_C.check(
+            &format!("--heat {name}"),
+            t,
+            smact::fiber::FiberError::invalid,
+        )?;
         temps[f] = Some(t);
     }
     if !seen.iter().any(|&s| s) {
@@ -768,9 +769,10 @@ fn sweep(
     over: SweepOver,
 ) -> Result<(Study, Option<Figure>)> {
     if args.sweep_steps < 2 || args.sweep_steps > 100_000 {
-        bail!(
-            "--sweep-steps = {} is invalid: must be between 2 and 100000",
-            args.sweep_steps
+        return super::common::refused_as(
+            "--sweep-steps",
+            args.sweep_steps,
+            "must be between 2 and 100000",
         );
     }
     let from = finite("--sweep-from-deg", args.sweep_from_deg.unwrap_or(0.0))?;
@@ -878,16 +880,18 @@ fn reach(
         ("--max-stretch", args.max_stretch),
     ] {
         if !(v.is_finite() && v > 0.0 && v <= 1.0) {
-            bail!(
-                "{flag} = {} is invalid: must be a strain above 0 and at most 1 (e.g. 0.04 for 4 %)",
-                super::common::quote(v)
+            return super::common::refused(
+                flag,
+                v,
+                "must be a strain above 0 and at most 1 (e.g. 0.04 for 4 %)",
             );
         }
     }
     if args.directions == 0 || args.directions > 100_000 {
-        bail!(
-            "--directions = {} is invalid: must be between 1 and 100000",
-            args.directions
+        return super::common::refused_as(
+            "--directions",
+            args.directions,
+            "must be between 1 and 100000",
         );
     }
     let (max_contraction, max_stretch, life) = strain_limits(args, cfg)?;
@@ -914,11 +918,14 @@ fn reach(
             AngleKind::Total => 180.0 * act.segment_count() as f64,
             AngleKind::PerSegment => 180.0,
         };
-        bail!(
-            "--reach-cap-deg = {} is invalid: must be at most {most} deg ({} angle, {} segments, at most 180 deg each)",
-            super::common::quote(cap_deg),
-            kind_name(args.angle_kind),
-            act.segment_count()
+        return super::common::refused(
+            "--reach-cap-deg",
+            cap_deg,
+            &format!(
+                "must be at most {most} deg ({} angle, {} segments, at most 180 deg each)",
+                kind_name(args.angle_kind),
+                act.segment_count()
+            ),
         );
     }
     let cap = angle(args.angle_kind, cap_deg);

@@ -145,8 +145,13 @@ pub use crate::format::quote;
 /// The refusal of a flag's value, worded as every library range check words
 /// it (`--stroke-mm = -1 is invalid: must be zero or a positive number`):
 /// the flag, the value as [`quote`] shows it, and what is allowed.
-fn refused<T>(flag: &str, value: f64, allowed: &str) -> Result<T> {
-    bail!("{flag} = {} is invalid: {allowed}", quote(value))
+pub fn refused<T>(flag: &str, value: f64, allowed: &str) -> Result<T> {
+    refused_as(flag, quote(value), allowed)
+}
+
+/// [`refused`] for a value shown as it is (a count, a name).
+pub fn refused_as<T>(flag: &str, value: impl std::fmt::Display, allowed: &str) -> Result<T> {
+    bail!("{flag} = {value} is invalid: {allowed}")
 }
 
 /// `value` must be finite and strictly positive.
@@ -252,7 +257,7 @@ pub fn points(flag: &str, n: usize) -> Result<usize> {
     if (2..=10_000_000).contains(&n) {
         Ok(n)
     } else {
-        bail!("{flag} = {n} is invalid: must be between 2 and 10000000")
+        refused_as(flag, n, "must be between 2 and 10000000")
     }
 }
 

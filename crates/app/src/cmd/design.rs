@@ -450,9 +450,10 @@ fn design_map(
         );
     }
     if !(2..=400).contains(&a.map_points) {
-        bail!(
-            "--map-points = {} is invalid: must be between 2 and 400",
-            a.map_points
+        return super::common::refused_as(
+            "--map-points",
+            a.map_points,
+            "must be between 2 and 400",
         );
     }
     let force = match a.force_n {

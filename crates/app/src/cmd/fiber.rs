@@ -1015,7 +1015,14 @@ pub fn isobaric(a: &IsobaricArgs) -> Result<(Study, Figure)> {
         }),
     )?;
     if to <= from {
-        bail!("--to-c = {to} is invalid: must be above --from-c ({from} degC)");
+        return super::common::refused(
+            "--to-c",
+            to,
+            &format!(
+                "must be above --from-c ({} degC)",
+                super::common::quote(from)
+            ),
+        );
     }
     let pts = isobaric_loop(&f, stress, from, to, n);
     let mut table = Table::new("loop", &["temperature_c", "strain", "branch"]);

@@ -429,7 +429,7 @@ fn prepare(a: &Args) -> Result<Prepared> {
         bail!("--beta-points applies to --beta free only");
     }
     if !(1..=100_000).contains(&a.top) {
-        bail!("--top = {} is invalid: must be between 1 and 100000", a.top);
+        return super::common::refused_as("--top", a.top, "must be between 1 and 100000");
     }
     let mut p = OptimizeProblem::new(base.clone(), envelope, stroke, drive);
     p.strain_model = a.actuator.strain.into();

@@ -286,7 +286,7 @@ fn strokes_beyond_20_percent_fiber_strain_are_refused() {
     );
     fails_with(
         &["actuator", "recover", "--prestretch-mm", "1e6"],
-        "--prestretch-mm = 1e6 is invalid: must be at most",
+        "--prestretch-mm = 1000000 is invalid: must be at most",
     );
 }
 

@@ -283,7 +283,7 @@ fn bad_input_fails_cleanly_and_writes_nothing() {
         .args(["bend", cfg.to_str().unwrap(), "--angle-deg", "5"])
         .assert()
         .failure()
-        .stderr(predicate::str::contains("disks.spacing_mm (-2)"));
+        .stderr(predicate::str::contains("disks.spacing_mm = -2 is invalid"));
 }
 
 #[test]

@@ -118,11 +118,11 @@ fn bad_statics_input_fails_cleanly_and_writes_nothing() {
         ),
         (
             vec!["--heat", "A1=120", "--tube-id-mm", "5"],
-            "backbone.inner_diameter_mm (5)",
+            "backbone.inner_diameter_mm = 5 is invalid",
         ),
         (
             vec!["--heat", "A1=120", "--prestrain", "2"],
-            "fibers.prestrain (2)",
+            "fibers.prestrain = 2 is invalid",
         ),
         (
             vec!["--heat", "A1=120", "--fiber-diameter-mm", "0"],
