@@ -161,7 +161,7 @@ impl BendConfig {
     ///     step_notches = 1
     /// "#).unwrap();
     /// let err = cfg.build().unwrap_err().to_string();
-    /// assert!(err.contains("disks.spacing_mm (-3)"), "{err}");
+    /// assert!(err.contains("disks.spacing_mm = -3 is invalid"), "{err}");
     /// ```
     pub fn build(&self) -> Result<Actuator> {
         let disks = self.disks.build()?;

@@ -107,7 +107,7 @@ impl BackboneConfig {
     /// assert!((tube.bending_stiffness_n_mm2().unwrap() - 58.905).abs() < 1e-3);
     /// let bad = BackboneConfig { inner_diameter_mm: 5.0, ..tube };
     /// assert!(bad.bending_stiffness_n_mm2().unwrap_err().to_string()
-    ///     .contains("backbone.inner_diameter_mm (5)"));
+    ///     .contains("backbone.inner_diameter_mm = 5 is invalid"));
     /// ```
     pub fn bending_stiffness_n_mm2(&self) -> Result<f64> {
         // Ranges (docs/RELIABILITY.md): from soft silicone (1 MPa) to steel
