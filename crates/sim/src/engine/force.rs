@@ -56,20 +56,26 @@ impl Simulator {
             0.0
         };
         // The first trial settles in place: on the quiet steps that keep the
-        // equilibrium nothing else is written (no copies of the state).
+        // equilibrium nothing else is written (the one copy is the base the
+        // other trials start from).
         let base = a.fiber;
         fm.settle_stress_adiabatic(&mut a.fiber, sigma0);
         if may_hold && a.fiber.strain == base.strain {
             // Same stress, same strain: the stroke and the load are unchanged.
             return Ok(());
         }
-        let s0 = a.fiber;
-        a.fiber = base;
-        let (s, x, p) = self.force_solve(&base, s0, sigma0, slope, time_s, load)?;
-        a.fiber = s;
-        a.stroke_mm = x;
-        a.force_n = p;
-        Ok(())
+        match self.force_solve(&base, a.fiber, sigma0, slope, time_s, load) {
+            Ok((s, x, p)) => {
+                a.fiber = s;
+                a.stroke_mm = x;
+                a.force_n = p;
+                Ok(())
+            }
+            Err(e) => {
+                a.fiber = base;
+                Err(e)
+            }
+        }
     }
 
     /// The equilibrium's solve once the first trial `s0` (the settle of
