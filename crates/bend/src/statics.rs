@@ -150,7 +150,7 @@ fn within(field: &str, value: f64, range: Range) -> Result<f64> {
         Err(BendError::OutOfRange {
             field: field.into(),
             value,
-            allowed: range.allowed().trim_start_matches("must be ").to_string(),
+            allowed: range.bounds(),
         })
     }
 }
@@ -735,14 +735,7 @@ pub fn solve_equilibrium(
             actuator.weave().fibers()[f].name
         );
         finite(&field, t)?;
-        FIBER_TEMPERATURE_RANGE_C.check(&field, t, |field, value, allowed| {
-            BendError::OutOfRange {
-                field: field.into(),
-                value,
-                // `allowed` reads "must be ..."; the message adds "must be".
-                allowed: allowed.trim_start_matches("must be ").into(),
-            }
-        })?;
+        within(&field, t, FIBER_TEMPERATURE_RANGE_C)?;
     }
     let mut w = Work::new(actuator, model, temperatures_c);
     let step = std::f64::consts::TAU / PSI_GRID as f64;
@@ -871,12 +864,9 @@ mod tests {
     use super::*;
     use crate::config::Preset;
 
-    /// The straight moment from its two axes equals the direct one: both
-    /// are sums of a few terms `t dl/dtheta` of ~3 N * 5 mm each, every one
-    /// rounded to ~2e-15 N mm, through a few dozen operations: they agree
-    /// to under 1e-13 N mm (1e-12 allowed, against moments of order 1).
-    #[test]
-    fn straight_moment_from_two_axes() {
+    /// Runs `check` on the statics work of each preset with one fiber heated
+    /// to 150 degC (the default backbone and mounting).
+    fn for_each_heated(mut check: impl FnMut(Preset, &str, &mut Work)) {
         for (preset, heated) in [
             (Preset::OnePair, "A1"),
             (Preset::TwoPair, "A1"),
@@ -888,7 +878,17 @@ mod tests {
                 .unwrap();
             let mut temps = vec![model.ambient_c(); act.weave().fibers().len()];
             temps[act.weave().fiber_index(heated).unwrap()] = 150.0;
-            let mut w = Work::new(&act, &model, &temps);
+            check(preset, heated, &mut Work::new(&act, &model, &temps));
+        }
+    }
+
+    /// The straight moment from its two axes equals the direct one: both
+    /// are sums of a few terms `t dl/dtheta` of ~3 N * 5 mm each, every one
+    /// rounded to ~2e-15 N mm, through a few dozen operations: they agree
+    /// to under 1e-13 N mm (1e-12 allowed, against moments of order 1).
+    #[test]
+    fn straight_moment_from_two_axes() {
+        for_each_heated(|preset, heated, w| {
             let mut largest: f64 = 0.0;
             for k in 0..PSI_GRID {
                 let psi = std::f64::consts::TAU * k as f64 / PSI_GRID as f64 + 0.01;
@@ -901,7 +901,7 @@ mod tests {
                 );
             }
             assert!(largest > 1e-3, "{preset:?} {heated}: a real moment");
-        }
+        });
     }
 
     /// The theta root of every bent grid direction is one of the kept
@@ -909,18 +909,7 @@ mod tests {
     /// again; and it is the same bits as `dU/dpsi` from a pose made anew.
     #[test]
     fn axis_force_at_a_root_reuses_its_moment() {
-        for (preset, heated) in [
-            (Preset::OnePair, "A1"),
-            (Preset::TwoPair, "A1"),
-            (Preset::TwoPair, "B2"),
-            (Preset::ThreePair, "B3"),
-        ] {
-            let act = preset.actuator();
-            let model = StaticsModel::new(&BackboneConfig::default(), &FiberMountConfig::default())
-                .unwrap();
-            let mut temps = vec![model.ambient_c(); act.weave().fibers().len()];
-            temps[act.weave().fiber_index(heated).unwrap()] = 150.0;
-            let mut w = Work::new(&act, &model, &temps);
+        for_each_heated(|preset, heated, w| {
             let mut bent = 0;
             for k in 0..PSI_GRID {
                 let psi = std::f64::consts::TAU * k as f64 / PSI_GRID as f64;
@@ -946,7 +935,7 @@ mod tests {
                 );
             }
             assert!(bent > 0, "{preset:?} {heated}: some directions bend");
-        }
+        });
     }
 
     /// A preset, its heated fibers (name, degC) and a tube stiffness

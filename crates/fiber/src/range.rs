@@ -65,6 +65,12 @@ impl Range {
 
     /// What is allowed, in words: `must be between 1 and 2 mm (why)`.
     pub fn allowed(&self) -> String {
+        format!("must be {}", self.bounds())
+    }
+
+    /// The bounds in words, for messages that say "must be" themselves:
+    /// `between 1 and 2 mm (why)`.
+    pub fn bounds(&self) -> String {
         let unit = if self.unit.is_empty() {
             String::new()
         } else {
@@ -75,7 +81,7 @@ impl Range {
         } else {
             format!(" ({})", self.why)
         };
-        format!("must be between {} and {}{unit}{why}", self.lo, self.hi)
+        format!("between {} and {}{unit}{why}", self.lo, self.hi)
     }
 }
 
