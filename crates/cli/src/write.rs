@@ -46,13 +46,7 @@ fn parse_size(s: &str) -> std::result::Result<(u32, u32), String> {
 /// Runs a command end to end; the exit status on success (0, or 2 when
 /// `--deny-warnings` meets a warning).
 pub fn run(command: &Command, global: &GlobalArgs) -> Result<u8> {
-    if !(0.25..=8.0).contains(&global.scale) {
-        return smact_app::cmd::common::refused(
-            "--scale",
-            global.scale,
-            "must be between 0.25 and 8",
-        );
-    }
+    smact_app::cmd::common::within("--scale", global.scale, 0.25, 8.0)?;
     let out = command.output();
     if let Some(o) = &out {
         check_outputs(o)?;

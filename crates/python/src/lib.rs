@@ -208,17 +208,7 @@ impl Fiber {
         let dt = common::positive("dt_s", dt_s).map_err(err)?;
         let t0 = common::temperature("start_c", start_c.unwrap_or(self.material.ambient_c))
             .map_err(err)?;
-        if !(1..=smact_app::cmd::fiber::MAX_SAMPLES).contains(&steps) {
-            return common::refused_as(
-                "steps",
-                steps,
-                &format!(
-                    "must be between 1 and {}",
-                    smact_app::cmd::fiber::MAX_SAMPLES
-                ),
-            )
-            .map_err(err);
-        }
+        common::count("steps", steps, 1, smact_app::cmd::fiber::MAX_SAMPLES).map_err(err)?;
         let thermal = self.model.thermal;
         let (time, temp) = py.detach(|| {
             let mut time = Vec::with_capacity(steps + 1);

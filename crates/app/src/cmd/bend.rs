@@ -228,13 +228,7 @@ pub fn study(args: &Args) -> Result<Study> {
     }
     if let Some(p) = &args.view {
         check_extension("--view", p, "html")?;
-        if !(1..=MAX_FRAMES).contains(&args.frames) {
-            return super::common::refused_as(
-                "--frames",
-                args.frames,
-                &format!("must be between 1 and {MAX_FRAMES}"),
-            );
-        }
+        super::common::count("--frames", args.frames, 1, MAX_FRAMES)?;
     }
     if let Some(p) = &args.gltf {
         check_extension("--gltf", p, "gltf")?;
@@ -768,13 +762,7 @@ fn sweep(
     name: &str,
     over: SweepOver,
 ) -> Result<(Study, Option<Figure>)> {
-    if args.sweep_steps < 2 || args.sweep_steps > 100_000 {
-        return super::common::refused_as(
-            "--sweep-steps",
-            args.sweep_steps,
-            "must be between 2 and 100000",
-        );
-    }
+    super::common::count("--sweep-steps", args.sweep_steps, 2, 100_000)?;
     let from = finite("--sweep-from-deg", args.sweep_from_deg.unwrap_or(0.0))?;
     let to = match (over, args.sweep_to_deg, args.angle_deg) {
         (_, Some(t), _) => finite("--sweep-to-deg", t)?,
@@ -887,13 +875,7 @@ fn reach(
             );
         }
     }
-    if args.directions == 0 || args.directions > 100_000 {
-        return super::common::refused_as(
-            "--directions",
-            args.directions,
-            "must be between 1 and 100000",
-        );
-    }
+    super::common::count("--directions", args.directions, 1, 100_000)?;
     let (max_contraction, max_stretch, life) = strain_limits(args, cfg)?;
     let limits = StrainLimits {
         max_contraction,

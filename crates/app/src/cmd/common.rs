@@ -252,13 +252,19 @@ pub fn temperature(flag: &str, value: f64) -> Result<f64> {
     )?)
 }
 
-/// A count of points for a curve: at least 2, at most 10 million.
-pub fn points(flag: &str, n: usize) -> Result<usize> {
-    if (2..=10_000_000).contains(&n) {
+/// A count flag: within `lo..=hi`; the refusal names `flag`, the count and
+/// the bounds.
+pub fn count(flag: &str, n: usize, lo: usize, hi: usize) -> Result<usize> {
+    if (lo..=hi).contains(&n) {
         Ok(n)
     } else {
-        refused_as(flag, n, "must be between 2 and 10000000")
+        refused_as(flag, n, &format!("must be between {lo} and {hi}"))
     }
+}
+
+/// A count of points for a curve: at least 2, at most 10 million.
+pub fn points(flag: &str, n: usize) -> Result<usize> {
+    count(flag, n, 2, 10_000_000)
 }
 
 /// `n` evenly spaced values from `a` to `b` inclusive.

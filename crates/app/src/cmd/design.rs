@@ -449,13 +449,7 @@ fn design_map(
             vars[1]
         );
     }
-    if !(2..=400).contains(&a.map_points) {
-        return super::common::refused_as(
-            "--map-points",
-            a.map_points,
-            "must be between 2 and 400",
-        );
-    }
+    super::common::count("--map-points", a.map_points, 2, 400)?;
     let force = match a.force_n {
         Some(f) => Some(positive("--force-n", f)?),
         None => None,

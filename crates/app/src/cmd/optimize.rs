@@ -428,9 +428,7 @@ fn prepare(a: &Args) -> Result<Prepared> {
     if a.beta_points != 36 && a.beta != BetaArg::Free {
         bail!("--beta-points applies to --beta free only");
     }
-    if !(1..=100_000).contains(&a.top) {
-        return super::common::refused_as("--top", a.top, "must be between 1 and 100000");
-    }
+    super::common::count("--top", a.top, 1, 100_000)?;
     let mut p = OptimizeProblem::new(base.clone(), envelope, stroke, drive);
     p.strain_model = a.actuator.strain.into();
     if !a.fiber_diameter_mm.is_empty() {
