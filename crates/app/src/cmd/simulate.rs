@@ -497,26 +497,16 @@ enum Column {
 /// and its value cannot drift apart.
 type Accessor<T> = (&'static str, fn(&T) -> f64);
 
-/// The driven actuator's currents, after the time and set point: the
-/// simulator's fields 0 and 1 (`supply_current_a`, `fiber_current_a`).
-const CURRENT_COLUMNS: [Accessor<ActuatorSample>; 2] =
-    [ActuatorSample::FIELDS[0], ActuatorSample::FIELDS[1]];
-
-/// Each actuator's state (the bias actuator's names prefixed `bias_`): the
-/// simulator's fields from `temperature_c` to `contraction_mm` and
-/// `resistance_ohm`, in its order (its `energy_j` is summed in
-/// [`TOTAL_COLUMNS`] instead).
-const ACTUATOR_COLUMNS: [Accessor<ActuatorSample>; 9] = [
-    ActuatorSample::FIELDS[2],
-    ActuatorSample::FIELDS[3],
-    ActuatorSample::FIELDS[4],
-    ActuatorSample::FIELDS[5],
-    ActuatorSample::FIELDS[6],
-    ActuatorSample::FIELDS[7],
-    ActuatorSample::FIELDS[8],
-    ActuatorSample::FIELDS[9],
-    ActuatorSample::FIELDS[11],
-];
+/// Whether the series has a column for the simulator's actuator figure
+/// `name` of actuator `i` (0 the driven one): the currents are the driven
+/// actuator's alone, and the energies are summed into [`TOTAL_COLUMNS`].
+fn is_actuator_column(name: &str, i: usize) -> bool {
+    match name {
+        "supply_current_a" | "fiber_current_a" => i == 0,
+        "energy_j" => false,
+        _ => true,
+    }
+}
 
 /// The whole sample's figures after the actuators'.
 const TOTAL_COLUMNS: [Accessor<Sample>; 2] = [
@@ -548,16 +538,11 @@ impl SeriesLayout {
             columns.push(("target_mm".into(), Column::Target));
         }
         for (i, prefix) in ["", "bias_"].iter().enumerate().take(sim.actuator_count()) {
-            if i == 0 {
-                columns.extend(
-                    CURRENT_COLUMNS
-                        .iter()
-                        .map(|&(name, f)| (name.to_string(), Column::Actuator(i, f))),
-                );
-            }
+            // In the simulator's order of its figures.
             columns.extend(
-                ACTUATOR_COLUMNS
+                ActuatorSample::FIELDS
                     .iter()
+                    .filter(|(name, _)| is_actuator_column(name, i))
                     .map(|&(name, f)| (format!("{prefix}{name}"), Column::Actuator(i, f))),
             );
         }
