@@ -35,6 +35,17 @@
 //!   rest stress, strain by the mixture rule), beside smact's own
 //!   `single_force/pulse_train`, in the same process: their ratio is
 //!   smact's speed as a fraction of the bare arithmetic (issue 13's goal: 0.6).
+//!   `fiber_floor` is the floor of an exact step of the full model: the
+//!   same pulse train and fixed stress, but smact's own thermal step and
+//!   fiber settle (`FiberModel::step_stress_prepared`: the phase with its
+//!   minor loops and the strain with its memory), with no equilibrium, no
+//!   schedule and no bookkeeping. A dead-weight step does at least this
+//!   (its stress moves with the stroke, so a moving step settles more than
+//!   once), so its ratio to the bare loop bounds smact's. `pair_floor` is
+//!   the same for the pair: both fibers' thermal steps and self-consistent
+//!   stress solves at fixed strains (the pulse train of `pair/pulse_train`
+//!   on the driven one), the least an exact pair step does (one trial
+//!   stroke), beside `smact_pair`, the pair's own steps.
 //! * `batch/*`: 1024 lanes of the dead weight (load 2.5-3.5 N, room 15-35 C,
 //!   heating constant +-10 % across lanes), 2000 steps of 1e-4 s on the
 //!   pulse train (the first 0.2 s: lag and transformation, the costly part),
@@ -188,13 +199,64 @@ fn bare_loop(sim: &Simulator, n: u64) -> f64 {
     black_box(eps + rm)
 }
 
+/// The fiber floor: `n` steps of the bare loop's pulse train at its fixed
+/// stress through smact's own thermal step and fiber settle. Returns the
+/// last strain and fraction (so nothing is optimised away).
+fn fiber_floor(sim: &Simulator, n: u64) -> f64 {
+    let a = &sim.actuators()[0];
+    let fm = &a.model.fiber;
+    let k = fm.thermal.prepare(sim.step_s());
+    let i_on = a.model.fiber_current_a(12.0);
+    let mut s = sim.initial_state().unwrap().actuators[0].fiber;
+    let sigma = s.stress_mpa;
+    for j in 0..n {
+        let i = if j % 5000 < 600 { i_on } else { 0.0 };
+        fm.step_stress_prepared(&mut s, i, &k, sigma);
+    }
+    black_box(s.strain + s.rm())
+}
+
+/// The pair's floor: `n` steps of both fibers of the pair at their initial
+/// strains, the driven one on the pair's pulse train (7.8 A for 50 ms of
+/// every 0.5 s), through smact's thermal step and self-consistent stress
+/// solve (`FiberModel::settle_strain_adiabatic`). Returns the last stresses.
+fn pair_floor(sim: &Simulator, n: u64) -> f64 {
+    let s0 = sim.initial_state().unwrap();
+    let (a, b) = (&sim.actuators()[0].model, &sim.actuators()[1].model);
+    let (ka, kb) = (
+        a.fiber.thermal.prepare(sim.step_s()),
+        b.fiber.thermal.prepare(sim.step_s()),
+    );
+    let i_on = a.fiber_current_a(7.8);
+    let (mut fa, mut fb) = (s0.actuators[0].fiber, s0.actuators[1].fiber);
+    let (ea, eb) = (fa.strain, fb.strain);
+    for j in 0..n {
+        let i = if j % 5000 < 500 { i_on } else { 0.0 };
+        fa.temperature_c = a
+            .fiber
+            .thermal
+            .step_prepared(fa.temperature_c, i, fa.phase.rm, &ka);
+        a.fiber.settle_strain_adiabatic(&mut fa, ea);
+        fb.temperature_c = b
+            .fiber
+            .thermal
+            .step_prepared(fb.temperature_c, 0.0, fb.phase.rm, &kb);
+        b.fiber.settle_strain_adiabatic(&mut fb, eb);
+    }
+    black_box(fa.stress_mpa + fb.stress_mpa)
+}
+
 fn bench_reference(c: &mut Criterion) {
     const N: u64 = 50_000;
     let mut g = c.benchmark_group("reference");
     g.throughput(Throughput::Elements(N));
     let single = sim(SINGLE, &[]);
     g.bench_function("bare_loop", |b| b.iter(|| bare_loop(&single, N)));
+    g.bench_function("fiber_floor", |b| b.iter(|| fiber_floor(&single, N)));
     g.bench_function("smact_single_force", |b| b.iter(|| steps(&single, N)));
+    let pair = sim(PAIR, &[]);
+    g.bench_function("pair_floor", |b| b.iter(|| pair_floor(&pair, N)));
+    g.bench_function("smact_pair", |b| b.iter(|| steps(&pair, N)));
     g.finish();
 }
 
