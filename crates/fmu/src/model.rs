@@ -468,13 +468,9 @@ impl FmuModel {
             return bad("must be a finite number");
         }
         match var.role {
-            Role::Input(InputKind::SupplyCurrent | InputKind::BiasCurrent)
-                if !(0.0..=MAX_CURRENT_A).contains(&value) =>
-            {
-                bad(&format!(
-                    "must be a current from 0 to {MAX_CURRENT_A} A (a supply current never flows \
-                     backwards)"
-                ))
+            // The simulator's one current rule, with its message.
+            Role::Input(InputKind::SupplyCurrent | InputKind::BiasCurrent) => {
+                smact_sim::check_current(&var.name, value).map_err(|e| e.to_string())
             }
             Role::Parameter(ParamKind::Mass) if value < 0.0 => {
                 bad("must be 0 (quasi-static) or a positive mass in g")

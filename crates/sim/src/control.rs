@@ -177,23 +177,8 @@ impl ControllerConfig {
                 }
             }
         }
-        let current = format!(
-            "must be a current between 0 and {} A",
-            crate::input::MAX_CURRENT_A
-        );
-        let current = current.as_str();
-        check(
-            f("high_a"),
-            self.high_a,
-            (0.0..=crate::input::MAX_CURRENT_A).contains(&self.high_a),
-            current,
-        )?;
-        check(
-            f("low_a"),
-            self.low_a,
-            (0.0..=crate::input::MAX_CURRENT_A).contains(&self.low_a),
-            current,
-        )?;
+        crate::input::check_current(&f("high_a"), self.high_a)?;
+        crate::input::check_current(&f("low_a"), self.low_a)?;
         if self.low_a > self.high_a {
             return Err(SimError::invalid(
                 f("low_a"),

@@ -136,6 +136,22 @@ fn bad_controller_settings_are_refused_by_name() {
     assert_eq!(e.field(), Some("input.sample_s"), "{e}");
     let e = refused(SWITCHING, &["input.low_a=9.0"]);
     assert_eq!(e.field(), Some("input.low_a"), "{e}");
+    // The controller's currents follow the one current rule of every
+    // current (smact_sim::check_current), message and all.
+    for (set, field, value) in [
+        ("input.high_a=1500.0", "input.high_a", 1500.0),
+        ("input.high_a=-1.0", "input.high_a", -1.0),
+        ("input.low_a=-0.5", "input.low_a", -0.5),
+    ] {
+        let e = refused(SWITCHING, &[set]);
+        assert_eq!(e.field(), Some(field), "{e}");
+        assert_eq!(
+            e.to_string(),
+            smact_sim::check_current(field, value)
+                .unwrap_err()
+                .to_string(),
+        );
+    }
     let e = refused(SWITCHING, &["input.target_mm=-0.5"]);
     assert_eq!(e.field(), Some("input.target_mm"), "{e}");
     // The pair starts at a driven stroke of ~4.15 mm, but the cold bias
