@@ -64,9 +64,8 @@ impl Simulator {
             // Same stress, same strain: the stroke and the load are unchanged.
             return Ok(());
         }
-        match self.force_solve(&base, a.fiber, sigma0, slope, time_s, load) {
-            Ok((s, x, p)) => {
-                a.fiber = s;
+        match self.force_solve(&base, &mut a.fiber, sigma0, slope, time_s, load) {
+            Ok((x, p)) => {
                 a.stroke_mm = x;
                 a.force_n = p;
                 Ok(())
@@ -78,38 +77,43 @@ impl Simulator {
         }
     }
 
-    /// The equilibrium's solve once the first trial `s0` (the settle of
-    /// `base` at `sigma0`) has moved the strain: returns the fiber state,
-    /// the stroke and the pulling force.
+    /// The equilibrium's solve once the first trial `s` (the settle of
+    /// `base` at `sigma0`) has moved the strain: leaves the solution's fiber
+    /// state in `s` and returns the stroke and the pulling force. Each trial
+    /// settles in `s` itself (from `base`), so the last one's state is
+    /// already in place when it is the solution.
     #[inline]
     fn force_solve(
         &self,
         base: &FiberState,
-        s0: FiberState,
+        s: &mut FiberState,
         sigma0: f64,
         slope: &mut f64,
         time_s: f64,
         load: Load,
-    ) -> Result<(FiberState, f64, f64), SimError> {
+    ) -> Result<(f64, f64), SimError> {
         let h = &self.hot[0];
         let fm = &h.model.fiber;
         let g = &h.model.geometry;
         let area = fm.area_mm2;
-        let trial = |sigma: f64| {
-            let mut s = *base;
-            fm.settle_stress_adiabatic(&mut s, sigma);
+        let trial = |s: &mut FiberState, sigma: f64| {
+            *s = *base;
+            fm.settle_stress_adiabatic(s, sigma);
             let (x, factor) = stroke_and_factor(g, s.strain);
             let pull = area * factor * sigma.max(0.0);
-            (pull - load.force(x), s, x, pull)
+            (pull - load.force(x), x, pull)
         };
-        let (x0, factor0) = stroke_and_factor(g, s0.strain);
+        let (x0, factor0) = stroke_and_factor(g, s.strain);
         let pull0 = area * factor0 * sigma0;
         let g0 = pull0 - load.force(x0);
-        // The last trial: stress, fiber state, stroke, pull.
-        let last = Cell::new((sigma0, s0, x0, pull0));
+        // The last trial (its fiber state is `s`): stress, stroke, pull; its
+        // stroke is shared with the bracketing rule.
+        let mut last = (sigma0, x0, pull0);
+        let last_x = Cell::new(x0);
         let eval = |sigma: f64| {
-            let (gv, s, x, p) = trial(sigma);
-            last.set((sigma, s, x, p));
+            let (gv, x, p) = trial(s, sigma);
+            last = (sigma, x, p);
+            last_x.set(x);
             gv
         };
         let rules = Rules {
@@ -120,7 +124,7 @@ impl Simulator {
             // dg/dsigma >= s*factor(x(sigma)), and factor(x) >= factor(0).
             next: |_: &Bracket, cur: Point| {
                 if cur.f < 0.0 {
-                    cur.x - cur.f / (area * g.factor(last.get().2))
+                    cur.x - cur.f / (area * g.factor(last_x.get()))
                 } else {
                     (cur.x - cur.f / (area * h.factor_min)).max(0.0)
                 }
@@ -132,36 +136,38 @@ impl Simulator {
             time_s,
         };
         let sigma = bracket_and_solve(eval, Point { x: sigma0, f: g0 }, slope, rules)?;
-        let (s, x, p) = match last.get() {
-            (ls, s, x, p) if ls == sigma => (s, x, p),
+        let (x, p) = match last {
+            (ls, x, p) if ls == sigma => (x, p),
             _ => {
-                let (_, s, x, p) = trial(sigma);
-                (s, x, p)
+                let (_, x, p) = trial(s, sigma);
+                (x, p)
             }
         };
-        self.check_force(s, x, p, time_s, load)
+        self.check_force(s.strain, x, time_s, load)?;
+        Ok((x, p))
     }
 
+    /// The error of an equilibrium whose fiber strain `strain` (at stroke
+    /// `x`) is beyond what the actuator holds.
     #[inline]
     pub(super) fn check_force(
         &self,
-        s: FiberState,
+        strain: f64,
         x: f64,
-        pull: f64,
         time_s: f64,
         load: Load,
-    ) -> Result<(FiberState, f64, f64), SimError> {
+    ) -> Result<(), SimError> {
         let h = &self.hot[0];
-        if !smact_actuator::holds_strain(s.strain, h.max_strain) {
+        if !smact_actuator::holds_strain(strain, h.max_strain) {
             return Err(SimError::LoadTooLarge {
                 field: self.load_field.to_string(),
                 time_s,
                 load_n: load.force(x),
-                strain: s.strain,
+                strain,
                 max_strain: h.max_strain,
                 actuator: "actuator".into(),
             });
         }
-        Ok((s, x, pull))
+        Ok(())
     }
 }
