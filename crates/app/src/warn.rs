@@ -8,7 +8,7 @@
 //! | `stress-beyond-limit` | a fiber stress beyond the material's limit |
 //! | `temperature-beyond-model` | a temperature above [`MODEL_MAX_C`] |
 //! | `on-search-bound` | an optimum on the bound of its search range |
-//! | `stays-martensite` | a current that never heats the fiber to As: no contraction |
+//! | `stays-martensite` | a current that never heats the fiber to As, or a simulated run that leaves it mostly Martensite: (almost) no contraction |
 //! | `beyond-reach` | a bend beyond the reachable angle in its direction |
 //! | `life-short` | a run whose expected life falls short of `--cycles` |
 
@@ -27,9 +27,15 @@ pub const MODEL_MAX_C: f64 = 400.0;
 /// 0.1 % of one is on it, not beyond it.
 const LIMIT_MARGIN: f64 = 1e-3;
 
+/// Whether `value` is beyond `limit` by more than [`LIMIT_MARGIN`] (false
+/// for a value that is not finite: that is an error elsewhere, not a warning).
+fn beyond(value: f64, limit: f64) -> bool {
+    value.is_finite() && value > limit * (1.0 + LIMIT_MARGIN)
+}
+
 /// A fiber strain (tension positive) beyond `limit` (dimensionless).
 pub fn strain(s: &mut Study, what: &str, strain: f64, limit: f64, why: &str) {
-    if strain.is_finite() && strain > limit * (1.0 + LIMIT_MARGIN) {
+    if beyond(strain, limit) {
         s.warn(
             "strain-beyond-limit",
             format!(
@@ -43,7 +49,7 @@ pub fn strain(s: &mut Study, what: &str, strain: f64, limit: f64, why: &str) {
 
 /// A fiber stress beyond `limit_mpa`.
 pub fn stress(s: &mut Study, what: &str, stress_mpa: f64, limit_mpa: f64, why: &str) {
-    if stress_mpa.is_finite() && stress_mpa > limit_mpa * (1.0 + LIMIT_MARGIN) {
+    if beyond(stress_mpa, limit_mpa) {
         s.warn(
             "stress-beyond-limit",
             format!(
@@ -144,17 +150,14 @@ pub fn beyond_reach(s: &mut Study, what: &str, angle_deg: f64, reach_deg: f64, l
 /// Flexinol's, and the warning says so; it gets no life column.
 pub fn life_and_stress(s: &mut Study, what: &str, own: Option<&smact::fiber::FatigueTable>) {
     let flexinol;
-    let (table, whose) = match own {
-        Some(t) => (t, "the one-cycle limit of the material's fatigue table"),
+    let table = match own {
+        Some(t) => t,
         None => {
             flexinol = smact::fiber::FatigueTable::flexinol();
-            (
-                &flexinol,
-                "the one-cycle limit of Flexinol's fatigue table; the material has none of its own, docs/MODEL-life.md",
-            )
+            &flexinol
         }
     };
-    let one_cycle = table.first().stress_mpa;
+    let (one_cycle, whose) = one_cycle_limit(own);
     let mut worst: Option<f64> = None;
     for t in &mut s.tables {
         let (Some(stress), Some(strain)) = (t.numbers("stress_mpa"), t.numbers("fiber_strain"))
@@ -178,6 +181,136 @@ pub fn life_and_stress(s: &mut Study, what: &str, own: Option<&smact::fiber::Fat
     }
     if let Some(w) = worst {
         stress(s, what, w, one_cycle, whose);
+    }
+}
+
+/// The stress at which the wire yields or breaks in its first cycles, MPa:
+/// the first point of the material's fatigue table, or of Flexinol's when it
+/// has none (and the reason, for the warning's sentence).
+pub fn one_cycle_limit(own: Option<&smact::fiber::FatigueTable>) -> (f64, &'static str) {
+    match own {
+        Some(t) => (
+            t.first().stress_mpa,
+            "the one-cycle limit of the material's fatigue table",
+        ),
+        None => (
+            smact::fiber::FatigueTable::flexinol().first().stress_mpa,
+            "the one-cycle limit of Flexinol's fatigue table; the material has none of its own, docs/MODEL-life.md",
+        ),
+    }
+}
+
+/// Martensite fraction above which a run's fibers count as still mostly
+/// Martensite (less than half of the wire's recoverable strain recovered).
+pub const MOSTLY_MARTENSITE: f64 = 0.5;
+
+/// One simulated run for [`simulated_runs`]: its name in a warning (`the
+/// run`, `sweep value 4.2`, `run 17`), its summary and its material's
+/// one-cycle stress limit ([`one_cycle_limit`]).
+pub struct SimulatedRun<'a> {
+    /// The run's name in a sentence.
+    pub label: String,
+    /// Its summary figures.
+    pub summary: &'a smact::sim::RunSummary,
+    /// Its material's one-cycle stress limit, MPa, and where it comes from.
+    pub one_cycle: (f64, &'static str),
+}
+
+/// The model-limit checks of simulated runs (a scenario's run, a sweep's
+/// runs, a Monte Carlo analysis's): a peak fiber temperature above
+/// [`MODEL_MAX_C`], a peak fiber stress beyond the one-cycle limit, and a
+/// current that never moves the actuator (no lag: the contraction never
+/// reaches the motion threshold) while the driven fibers stay mostly
+/// Martensite ([`MOSTLY_MARTENSITE`]; an actuator started warm, Austenite,
+/// that does not move is not warned of). One warning per check over all the runs, naming
+/// the runs it concerns (up to five) and the worst value among them. A fiber
+/// strain beyond the actuator's `max_fiber_strain` is not checked here: the
+/// simulator refuses it as an error.
+pub fn simulated_runs(s: &mut Study, runs: &[SimulatedRun<'_>]) {
+    let n = runs.len();
+    // "the run", "sweep value 4.2", or "3 of 11 runs (sweep values 4.2, 4.5, 4.8)".
+    let who = |hit: &[&SimulatedRun<'_>]| -> String {
+        if n == 1 {
+            return hit[0].label.clone();
+        }
+        let mut names: Vec<&str> = hit.iter().take(5).map(|r| r.label.as_str()).collect();
+        let more = hit.len().saturating_sub(5);
+        let tail = if more > 0 {
+            format!(" and {more} more")
+        } else {
+            String::new()
+        };
+        if hit.len() == 1 {
+            return names.remove(0).to_string();
+        }
+        format!("{} of {n} runs ({}{tail})", hit.len(), names.join(", "))
+    };
+    let hot: Vec<&SimulatedRun<'_>> = runs
+        .iter()
+        .filter(|r| {
+            r.summary.peak_temperature_c > MODEL_MAX_C || r.summary.peak_temperature_c.is_infinite()
+        })
+        .collect();
+    if !hot.is_empty() {
+        let worst = hot
+            .iter()
+            .map(|r| r.summary.peak_temperature_c)
+            .fold(f64::NEG_INFINITY, f64::max);
+        temperature(s, &format!("{}, peak fiber temperature", who(&hot)), worst);
+    }
+    let strained: Vec<&SimulatedRun<'_>> = runs
+        .iter()
+        .filter(|r| beyond(r.summary.peak_stress_mpa, r.one_cycle.0))
+        .collect();
+    if let Some(w) = strained.iter().max_by(|a, b| {
+        (a.summary.peak_stress_mpa / a.one_cycle.0)
+            .total_cmp(&(b.summary.peak_stress_mpa / b.one_cycle.0))
+    }) {
+        stress(
+            s,
+            &format!(
+                "{} at {} peak",
+                who(&strained),
+                if strained.len() == 1 { "its" } else { "their" }
+            ),
+            w.summary.peak_stress_mpa,
+            w.one_cycle.0,
+            w.one_cycle.1,
+        );
+    }
+    let cold: Vec<&SimulatedRun<'_>> = runs
+        .iter()
+        .filter(|r| {
+            let m = r.summary;
+            m.current_on_s.is_some() && m.lag_s.is_none() && m.min_rm > MOSTLY_MARTENSITE
+        })
+        .collect();
+    if !cold.is_empty() {
+        let rm = cold
+            .iter()
+            .map(|r| r.summary.min_rm)
+            .fold(f64::INFINITY, f64::min);
+        let peak = cold
+            .iter()
+            .map(|r| r.summary.peak_temperature_c)
+            .fold(f64::NEG_INFINITY, f64::max);
+        s.warn(
+            "stays-martensite",
+            format!(
+                "{}: the current heats the driven fibers to {} C at most, which leaves them mostly \
+                 Martensite (Martensite fraction {}), and the actuator never contracts by \
+                 the {} mm that counts as motion: a larger current, a longer pulse or a warmer \
+                 start heats them through As (raised by the load's stress)",
+                who(&cold),
+                number(peak),
+                if cold.len() == 1 {
+                    number(rm)
+                } else {
+                    format!("at least {}", number(rm))
+                },
+                number(cold[0].summary.motion_threshold_mm)
+            ),
+        );
     }
 }
 
@@ -236,6 +369,124 @@ mod tests {
             ("--notches-min", "--notches-max"),
         );
         assert!(s.warnings.is_empty());
+    }
+
+    /// A run of 1 s at 1e-4 s that the current heats from t = 0, moves
+    /// (lag 50 ms) and leaves Austenite, at 250 C and 190 MPa: within every
+    /// limit.
+    fn quiet_run() -> smact::sim::RunSummary {
+        smact::sim::RunSummary {
+            steps: 10_000,
+            step_s: 1e-4,
+            duration_s: 1.0,
+            current_on_s: Some(0.0),
+            lag_s: Some(0.05),
+            rise_time_s: Some(0.1),
+            peak_contraction_mm: 2.0,
+            peak_time_s: 0.5,
+            final_contraction_mm: 2.0,
+            settling_time_s: Some(0.3),
+            peak_temperature_c: 250.0,
+            peak_stress_mpa: 190.0,
+            peak_fiber_strain: 0.03,
+            min_rm: 0.0,
+            energy_j: 30.0,
+            work_j: 0.005,
+            efficiency: Some(0.005 / 30.0),
+            motion_threshold_mm: 0.01,
+            settling_band: 0.02,
+            control: None,
+        }
+    }
+
+    fn check(summaries: &[smact::sim::RunSummary]) -> Study {
+        let mut s = Study::new("t");
+        let runs: Vec<SimulatedRun<'_>> = summaries
+            .iter()
+            .enumerate()
+            .map(|(i, m)| SimulatedRun {
+                label: format!("run {i}"),
+                summary: m,
+                one_cycle: (600.0, "a 600 MPa limit"),
+            })
+            .collect();
+        simulated_runs(&mut s, &runs);
+        s
+    }
+
+    #[test]
+    fn simulated_runs_warn_at_their_limits_only() {
+        let ok = quiet_run();
+        assert!(check(std::slice::from_ref(&ok)).warnings.is_empty());
+        // On the limits: 400 C is the model's edge, 600 MPa * (1 + 1e-3)
+        // the stress margin.
+        let mut edge = ok.clone();
+        edge.peak_temperature_c = MODEL_MAX_C;
+        edge.peak_stress_mpa = 600.0 * (1.0 + 0.5e-3);
+        assert!(check(&[edge]).warnings.is_empty());
+        let mut hot = ok.clone();
+        hot.peak_temperature_c = 401.0;
+        hot.peak_stress_mpa = 700.0;
+        let w = check(&[hot]).warnings;
+        let codes: Vec<&str> = w.iter().map(|w| w.code.as_str()).collect();
+        assert_eq!(codes, ["temperature-beyond-model", "stress-beyond-limit"]);
+        assert!(w[1].message.contains("700 MPa") && w[1].message.contains("a 600 MPa limit"));
+        let mut runaway = ok.clone();
+        runaway.peak_temperature_c = f64::INFINITY;
+        assert!(
+            check(&[runaway]).warnings[0]
+                .message
+                .contains("without bound")
+        );
+    }
+
+    #[test]
+    fn only_runs_that_never_move_and_stay_martensite_are_cold() {
+        let ok = quiet_run();
+        // Heated, never moving, fraction 0.9: warned.
+        let mut cold = ok.clone();
+        cold.lag_s = None;
+        cold.min_rm = 0.9;
+        cold.peak_temperature_c = 70.0;
+        let w = check(std::slice::from_ref(&cold)).warnings;
+        assert_eq!(w.len(), 1);
+        assert_eq!(w[0].code, "stays-martensite");
+        assert!(w[0].message.contains("70 C") && w[0].message.contains("0.01 mm"));
+        // Moving, even if partly Martensite (a short pulse): not warned.
+        let mut partial = ok.clone();
+        partial.min_rm = 0.9;
+        assert!(check(&[partial]).warnings.is_empty());
+        // Not moving because it started Austenite (warm), or never heated:
+        // not warned.
+        let mut warm = ok.clone();
+        warm.lag_s = None;
+        warm.min_rm = 0.0;
+        let mut off = cold.clone();
+        off.current_on_s = None;
+        assert!(check(&[warm, off]).warnings.is_empty());
+    }
+
+    #[test]
+    fn one_warning_names_at_most_five_of_the_runs_it_concerns() {
+        let mut runs = vec![quiet_run(); 9];
+        for r in &mut runs[1..8] {
+            r.peak_temperature_c = 450.0;
+        }
+        runs[4].peak_temperature_c = 512.0;
+        let w = check(&runs).warnings;
+        assert_eq!(w.len(), 1);
+        assert!(
+            w[0].message
+                .starts_with("7 of 9 runs (run 1, run 2, run 3, run 4, run 5 and 2 more)"),
+            "{}",
+            w[0].message
+        );
+        // The worst of them is the value quoted.
+        assert!(w[0].message.contains("512 C"), "{}", w[0].message);
+        // One run of several is named alone.
+        let mut runs = vec![quiet_run(); 3];
+        runs[2].peak_temperature_c = 450.0;
+        assert!(check(&runs).warnings[0].message.starts_with("run 2, peak"));
     }
 
     #[test]

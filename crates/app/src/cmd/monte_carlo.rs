@@ -69,6 +69,8 @@ fn band_grid(steps: u64) -> Vec<u64> {
 struct McRun {
     values: Vec<f64>,
     summary: RunSummary,
+    /// The run's material's one-cycle stress limit ([`crate::warn::one_cycle_limit`]).
+    one_cycle: (f64, &'static str),
     contraction: Vec<f32>,
     temperature: Vec<f32>,
 }
@@ -112,11 +114,19 @@ pub fn study(
         let mut sc = rdoc.scenario().map_err(|e| e.to_string())?;
         prepare(&mut sc).map_err(|e| e.to_string())?;
         let sim = Simulator::new(&sc).map_err(|e| e.to_string())?;
+        let material = sc
+            .actuator
+            .spec("actuator")
+            .map_err(|e| e.to_string())?
+            .fiber_material()
+            .map_err(|e| e.to_string())?;
+        let one_cycle = crate::warn::one_cycle_limit(material.fatigue.as_ref());
         let mut sink = BandSink::new(&grid);
         let summary = sim.run(&mut sink).map_err(|e| e.to_string())?;
         Ok(McRun {
             values,
             summary,
+            one_cycle,
             contraction: sink.contraction,
             temperature: sink.temperature,
         })
@@ -185,6 +195,15 @@ pub fn study(
         t.push(distribution_row(fig, v));
     }
     r.tables.push(t);
+    let checked: Vec<crate::warn::SimulatedRun<'_>> = ok
+        .iter()
+        .map(|(i, m)| crate::warn::SimulatedRun {
+            label: format!("run {i}"),
+            summary: &m.summary,
+            one_cycle: m.one_cycle,
+        })
+        .collect();
+    crate::warn::simulated_runs(&mut r, &checked);
     // Bands over time.
     let times: Vec<f64> = grid.iter().map(|&k| nominal.time_at_step(k)).collect();
     let band = |pick: fn(&McRun) -> &Vec<f32>| -> Vec<[f64; 3]> {

@@ -256,6 +256,7 @@ pub fn study(args: &Args) -> Result<Study> {
     }
     let done = execute(prepared, args.quiet, keep, sweep_key.is_some())?;
     let (mut report, figure) = build_report(&done, path, sweep_key.as_deref(), keep, args.quiet);
+    limits_of_runs(&mut report, &done)?;
     life_of_runs(&mut report, &done, sweep_key.is_none(), args.cycles.get()?)?;
     if let Some((sh, start)) = first_run {
         report
@@ -264,6 +265,27 @@ pub fn study(args: &Args) -> Result<Study> {
     }
     report.chart("simulate", figure);
     Ok(report)
+}
+
+/// The model-limit warnings of the runs ([`crate::warn::simulated_runs`]):
+/// temperature beyond the model, stress beyond the one-cycle limit, fibers
+/// left mostly Martensite. Run by run, in the sweep's order, so that the
+/// shards of a sweep (`--shard K/N`) merge into the unsharded study's
+/// warnings (a count over the runs would differ from shard to shard).
+fn limits_of_runs(r: &mut Study, done: &[Done]) -> Result<()> {
+    for d in done {
+        let m = d.scenario.actuator.spec("actuator")?.fiber_material()?;
+        let run = crate::warn::SimulatedRun {
+            label: match d.value {
+                Some(v) => format!("sweep value {}", crate::format::number(v)),
+                None => "the run".to_string(),
+            },
+            summary: &d.summary,
+            one_cycle: crate::warn::one_cycle_limit(m.fatigue.as_ref()),
+        };
+        crate::warn::simulated_runs(r, std::slice::from_ref(&run));
+    }
+    Ok(())
 }
 
 /// The expected life of each run's driven fibers (peak stress and strain over

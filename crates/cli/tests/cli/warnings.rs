@@ -156,3 +156,104 @@ fn deny_warnings_fails_after_writing_and_exit_codes_tell_usage_from_failure() {
         String::from_utf8_lossy(&o.stderr)
     );
 }
+
+fn warnings_of(v: &serde_json::Value, code: &str) -> Vec<String> {
+    v["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|w| w["code"] == code)
+        .map(|w| w["message"].as_str().unwrap().to_string())
+        .collect()
+}
+
+#[test]
+fn regression_simulate_reported_a_22561_c_fiber_without_a_warning() {
+    // examples/constant-force-step.toml at 60 A: 5 A in each of the 12
+    // fibers, heated for 0.95 s from 25 C with the fitted C = 2120 and
+    // a = 2 (Eq. 3.2): 25 + 2120*25/2*(1 - e^-1.9) = 22561 C, which
+    // `simulate` printed as its peak with no warning.
+    let ex = examples().join("constant-force-step.toml");
+    let p = ex.to_str().unwrap();
+    let v = json(&[
+        "simulate",
+        p,
+        "--summary-only",
+        "--set",
+        "input.amplitude_a=60",
+    ]);
+    let peak = v["summary"]["peak_temperature_c"].as_f64().unwrap();
+    assert!((peak - 22561.0).abs() < 1.0, "{peak}");
+    let w = warnings_of(&v, "temperature-beyond-model");
+    assert_eq!(w.len(), 1, "{}", v["warnings"]);
+    assert!(
+        w[0].starts_with("the run, peak fiber temperature: 22561"),
+        "{}",
+        w[0]
+    );
+    // The example itself (6 A: 25 + 2120*0.25/2*0.8504 = 250 C) is within
+    // every limit.
+    let v = json(&["simulate", p, "--summary-only"]);
+    assert!(warning_codes(&v).is_empty(), "{}", v["warnings"]);
+}
+
+#[test]
+fn simulated_pulses_that_never_move_the_actuator_warn_as_the_thesis_reading_predicts() {
+    // docs/MODEL-sim.md, the pulse experiments: read literally, the 13
+    // pulses heat the fibers to 37.4-67.6 C, below As = 97.9 C under the
+    // pre-stretch: none moves. The warm start (80 C) moves 9 of 13, from
+    // 5.4 A up: 4.2, 4.5, 4.8 and 5.1 A do not.
+    // One warning per run (a sweep's shards merge into the whole sweep's
+    // warnings), in the sweep's order.
+    let sweep = |file: &str| {
+        let p = examples().join(file);
+        let v = json(&["simulate", p.to_str().unwrap(), "--summary-only"]);
+        warnings_of(&v, "stays-martensite")
+            .iter()
+            .map(|w| w.split(':').next().unwrap().to_string())
+            .collect::<Vec<_>>()
+    };
+    let literal = sweep("prototype-pulse-literal.toml");
+    assert_eq!(literal.len(), 13, "{literal:?}");
+    assert_eq!(literal[0], "sweep value 4.2");
+    assert_eq!(literal[12], "sweep value 7.8");
+    assert_eq!(
+        sweep("prototype-pulse-amplitude.toml"),
+        [
+            "sweep value 4.2",
+            "sweep value 4.5",
+            "sweep value 4.8",
+            "sweep value 5.1"
+        ]
+    );
+}
+
+#[test]
+fn a_monte_carlo_warning_counts_the_runs_its_table_shows_beyond_the_limit() {
+    // 7.74 A puts the nominal wire at the model's 400 C edge after 0.95 s of
+    // heating (25 + 2120/2*(7.74/12)^2*(1 - e^-1.9) = 400.0 C), so the
+    // tolerances put some runs on either side. The warning must count
+    // exactly the runs whose row in the runs table is above 400 C.
+    let ex = examples().join("prototype-monte-carlo.toml");
+    let v = json(&[
+        "simulate",
+        ex.to_str().unwrap(),
+        "--monte-carlo",
+        "8",
+        "--set",
+        "time.step_s=1e-3",
+        "--set",
+        "input.amplitude_a=7.74",
+        "--series",
+    ]);
+    let rows = v["tables"]["monte_carlo_runs"].as_array().unwrap();
+    let above = rows
+        .iter()
+        .filter(|r| r["peak_temperature_c"].as_f64().unwrap() > 400.0)
+        .count();
+    // The seed gives runs on both sides (not a test of nothing).
+    assert!(above > 0 && above < 8, "{above}");
+    let w = warnings_of(&v, "temperature-beyond-model");
+    assert_eq!(w.len(), 1, "{}", v["warnings"]);
+    assert!(w[0].starts_with(&format!("{above} of 8 runs")), "{}", w[0]);
+}
