@@ -257,6 +257,10 @@ pub struct Candidate {
     pub stress_mpa: f64,
     /// Martensite fraction at the stroke.
     pub rm: f64,
+    /// Fiber temperature of the drive at this design, degC (a supply
+    /// current's steady temperature depends on how many fibers share it);
+    /// `None` for a fixed Martensite fraction.
+    pub temperature_c: Option<f64>,
     /// Displacement gain `1/sin(alpha)` of the contracted actuator.
     pub gain: f64,
     /// Overall length at the stroke, mm.
@@ -444,6 +448,10 @@ impl DesignProblem {
             fiber_strain: p.fiber_strain,
             stress_mpa: p.stress_mpa,
             rm: p.rm,
+            temperature_c: match phase {
+                crate::Phase::Heated { temperature_c, .. } => Some(temperature_c),
+                crate::Phase::Fraction(_) => None,
+            },
             gain: g.gain(0.0),
             overall_length_mm: overall,
             strain_ok: p.fiber_strain <= max_strain,

@@ -6,7 +6,7 @@
 //! |---|---|
 //! | `strain-beyond-limit` | a fiber strain beyond what the material recovers (or the limit asked for) |
 //! | `stress-beyond-limit` | a fiber stress beyond the material's limit |
-//! | `temperature-beyond-model` | a temperature above [`MODEL_MAX_C`] |
+//! | `temperature-beyond-model` | a temperature above [`MODEL_MAX_C`]: a fiber heated (`bend --heat`, `--temperature-c`), a drive's steady temperature (a design's, an actuator's), a pulse's or a simulated run's peak |
 //! | `on-search-bound` | an optimum on the bound of its search range |
 //! | `stays-martensite` | a current that never heats the fiber to As, or a simulated run that leaves it mostly Martensite: (almost) no contraction |
 //! | `beyond-reach` | a bend beyond the reachable angle in its direction |
@@ -181,6 +181,23 @@ pub fn life_and_stress(s: &mut Study, what: &str, own: Option<&smact::fiber::Fat
     }
     if let Some(w) = worst {
         stress(s, what, w, one_cycle, whose);
+    }
+}
+
+/// A temperature check of every table in a study that has a
+/// `fiber_temperature_c` column (design candidates: a supply current's
+/// steady fiber temperature depends on the design): one warning, at the
+/// hottest row, when a row is above [`MODEL_MAX_C`].
+pub fn table_temperatures(s: &mut Study, what: &str) {
+    let hottest = s
+        .tables
+        .iter()
+        .filter_map(|t| t.numbers("fiber_temperature_c"))
+        .flatten()
+        .filter(|v| !v.is_nan())
+        .reduce(f64::max);
+    if let Some(t) = hottest {
+        temperature(s, &format!("{what}, hottest fiber"), t);
     }
 }
 

@@ -316,6 +316,9 @@ pub fn study(args: &Args) -> Result<Study> {
             .collect(),
         None => Vec::new(),
     };
+    for (fiber, t) in &heated {
+        crate::warn::temperature(&mut report, &format!("--heat {fiber}"), *t);
+    }
     let view_options = ViewOptions {
         title: name.clone(),
         frames: args.frames,

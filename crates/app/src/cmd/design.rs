@@ -99,7 +99,7 @@ pub struct Args {
     pub out: OutputArgs,
 }
 
-const CANDIDATE_COLUMNS: [&str; 15] = [
+const CANDIDATE_COLUMNS: [&str; 16] = [
     "notches",
     "disks",
     "length_mm",
@@ -110,6 +110,7 @@ const CANDIDATE_COLUMNS: [&str; 15] = [
     "fiber_strain",
     "stress_mpa",
     "rm",
+    "fiber_temperature_c",
     "gain",
     "overall_length_mm",
     "strain_ok",
@@ -130,6 +131,9 @@ fn candidate_row(c: &Candidate) -> Vec<Value> {
         c.fiber_strain.into(),
         c.stress_mpa.into(),
         c.rm.into(),
+        c.temperature_c
+            .map(Value::Num)
+            .unwrap_or(Value::Num(f64::NAN)),
         c.gain.into(),
         c.overall_length_mm.into(),
         c.strain_ok.into(),
@@ -176,6 +180,7 @@ pub fn report(a: &Args) -> Result<(Study, Option<Figure>)> {
         super::common::CyclesArg::report(cl, &mut r);
     }
     crate::warn::life_and_stress(&mut r, "design", fatigue.as_ref());
+    crate::warn::table_temperatures(&mut r, "design");
     Ok((r, fig))
 }
 

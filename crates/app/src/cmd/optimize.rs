@@ -617,6 +617,9 @@ fn finish_report(
         super::common::CyclesArg::report(cl, &mut r);
     }
     crate::warn::life_and_stress(&mut r, "optimum", base.fiber_material()?.fatigue.as_ref());
+    if let Drive::Temperature { celsius, .. } = *drive {
+        crate::warn::temperature(&mut r, "--temperature-c, fiber temperature", celsius);
+    }
     let fig = figure(opt, p, goal, res)?;
     Ok((r, fig))
 }

@@ -257,3 +257,95 @@ fn a_monte_carlo_warning_counts_the_runs_its_table_shows_beyond_the_limit() {
     assert_eq!(w.len(), 1, "{}", v["warnings"]);
     assert!(w[0].starts_with(&format!("{above} of 8 runs")), "{}", w[0]);
 }
+
+#[test]
+fn regression_a_steady_current_beyond_the_model_went_unwarned_in_actuator_and_design() {
+    // The prototype's fitted fiber (C = 2120 degC/(A^2 s), a = 2 1/s, 25 C
+    // ambient) under a steady supply current I shared by its 2 nn fibers
+    // settles at 25 + C (I / (2 nn))^2 / a (Eq. 3.2 at t -> infinity).
+    // 20 A on the 6-notch prototype: 25 + 2120*(20/12)^2/2 = 2969.4 C.
+    let v = json(&["actuator", "force-stroke", "--current-a", "20"]);
+    let w = warnings_of(&v, "temperature-beyond-model");
+    assert_eq!(w.len(), 1, "{}", v["warnings"]);
+    assert!(w[0].contains("2969.4"), "{}", w[0]);
+    // 5 A: 25 + 2120*(5/12)^2/2 = 209 C, within the model.
+    let v = json(&["actuator", "force-stroke", "--current-a", "5"]);
+    assert!(warnings_of(&v, "temperature-beyond-model").is_empty());
+    // A design's candidates each split the current among their own fibers:
+    // the new fiber_temperature_c column is the formula, and the warning
+    // quotes the hottest listed design.
+    let v = json(&[
+        "design",
+        "--force-n",
+        "5",
+        "--stroke-mm",
+        "3",
+        "--current-a",
+        "20",
+        "--solve",
+        "notches",
+        "--list",
+        "5",
+    ]);
+    let rows = v["tables"]["solutions"].as_array().unwrap();
+    assert_eq!(rows.len(), 5);
+    let mut hottest = f64::NEG_INFINITY;
+    for r in rows {
+        let nn = r["notches"].as_f64().unwrap();
+        let t = r["fiber_temperature_c"].as_f64().unwrap();
+        let expected = 25.0 + 2120.0 * (20.0 / (2.0 * nn)).powi(2) / 2.0;
+        // Rounding only: the same formula in another order.
+        assert!(
+            (t - expected).abs() < 1e-9 * expected,
+            "{nn}: {t} vs {expected}"
+        );
+        hottest = hottest.max(t);
+    }
+    let w = warnings_of(&v, "temperature-beyond-model");
+    assert_eq!(w.len(), 1, "{}", v["warnings"]);
+    // 7 notches: 25 + 2120*(20/14)^2/2 = 2188.27 C.
+    assert!((hottest - 2188.265).abs() < 0.01, "{hottest}");
+    assert!(w[0].contains("2188.27"), "{}", w[0]);
+}
+
+#[test]
+fn a_given_fiber_temperature_beyond_the_model_warns_in_bend_and_optimize() {
+    // 450 C is inside the statics' input range (-100-500 C) and the
+    // temperature flags' range, but above the model's 400 C.
+    let hot = |t: &str| {
+        let bend = json(&["bend", "--preset", "two-pair", "--heat", &format!("A1={t}")]);
+        let opt = json(&[
+            "optimize",
+            "--envelope-diameter-mm",
+            "20",
+            "--envelope-length-mm",
+            "60",
+            "--stroke-mm",
+            "5",
+            "--quiet",
+            "--diameter-points",
+            "4",
+            "--length-points",
+            "4",
+            "--beta-points",
+            "4",
+            "--no-refine",
+            "--drive",
+            "temperature",
+            "--temperature-c",
+            t,
+        ]);
+        (
+            warnings_of(&bend, "temperature-beyond-model"),
+            warnings_of(&opt, "temperature-beyond-model"),
+        )
+    };
+    let (bend, opt) = hot("450");
+    assert!(
+        bend.len() == 1 && bend[0].starts_with("--heat A1: 450 C"),
+        "{bend:?}"
+    );
+    assert!(opt.len() == 1 && opt[0].contains("450 C"), "{opt:?}");
+    let (bend, opt) = hot("150");
+    assert!(bend.is_empty() && opt.is_empty(), "{bend:?} {opt:?}");
+}
