@@ -331,6 +331,26 @@ pub fn simulated_runs(s: &mut Study, runs: &[SimulatedRun<'_>]) {
     }
 }
 
+/// The model-limit warnings of one simulated run of `scenario`
+/// ([`simulated_runs`] with its driven actuator's material's one-cycle
+/// limit), named `label` ("the run", "sweep value 4.2"): what `smact
+/// simulate` says of a run, and Python's `Simulator.run()`.
+pub fn of_simulated_run(
+    s: &mut Study,
+    scenario: &smact::sim::Scenario,
+    summary: &smact::sim::RunSummary,
+    label: String,
+) -> crate::Result<()> {
+    let m = scenario.actuator.spec("actuator")?.fiber_material()?;
+    let run = SimulatedRun {
+        label,
+        summary,
+        one_cycle: one_cycle_limit(m.fatigue.as_ref()),
+    };
+    simulated_runs(s, std::slice::from_ref(&run));
+    Ok(())
+}
+
 /// A life as a table value: the number of cycles, or why there is none.
 pub fn life_value(life: smact::fiber::fatigue::Life) -> crate::study::Value {
     use smact::fiber::fatigue::Life;

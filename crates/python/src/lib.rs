@@ -745,8 +745,11 @@ impl Simulator {
     /// kept. Returns a dict of numpy arrays (`time_s`, `contraction_mm`,
     /// `temperature_c`, `rm`, `force_n`, ...; a pair's bias actuator
     /// prefixed `bias_`) and `summary` (lag, rise, peak, energy..., the
-    /// figures of `smact simulate`, computed from every step). Does not
-    /// change the stepping state.
+    /// figures of `smact simulate`, computed from every step) and
+    /// `warnings` (a list of `{"code", "message"}`, the ones `smact
+    /// simulate` gives the run: a peak fiber temperature beyond the model, a
+    /// stress beyond the one-cycle limit, fibers that stay Martensite).
+    /// Does not change the stepping state.
     fn run<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let mut cols = Columns {
             every: self.sim.every(),
@@ -768,6 +771,18 @@ impl Simulator {
             }
         }
         d.set_item("summary", to_py(py, &summary)?)?;
+        // The warnings `smact simulate` gives this run (one home: smact_app::warn).
+        let mut w = smact_app::Study::new("run");
+        smact_app::warn::of_simulated_run(&mut w, &self.scenario, &summary, "the run".into())
+            .map_err(err)?;
+        let warnings = PyList::empty(py);
+        for x in &w.warnings {
+            let item = PyDict::new(py);
+            item.set_item("code", &x.code)?;
+            item.set_item("message", &x.message)?;
+            warnings.append(item)?;
+        }
+        d.set_item("warnings", warnings)?;
         Ok(d)
     }
 

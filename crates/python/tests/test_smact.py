@@ -267,6 +267,20 @@ def test_run_matches_the_cli_summary():
     assert np.all(np.isfinite(ours["contraction_mm"]))
 
 
+def test_run_warns_as_the_cli_does():
+    # A 60 A step on the prototype (5 A a fiber, fitted C = 2120, a = 2)
+    # peaks at 25 + 2120*25/2*(1 - e^-1.9) = 22561 C (Eq. 3.2): beyond the
+    # model's 400 C. The CLI's warnings of the same run, word for word.
+    path = EXAMPLES / "constant-force-step.toml"
+    hot = smact.Simulator.from_toml(path, {"input.amplitude_a": 60.0}).run()
+    theirs = cli("simulate", path, "--summary-only", "--set", "input.amplitude_a=60")
+    assert [w["code"] for w in hot["warnings"]] == ["temperature-beyond-model"]
+    assert hot["warnings"] == theirs["warnings"]
+    assert hot["summary"]["peak_temperature_c"] == pytest.approx(22561.0, abs=1.0)
+    # The example itself (6 A: 250 C) gives none.
+    assert smact.Simulator.from_toml(path).run()["warnings"] == []
+
+
 @pytest.mark.parametrize("example", ["constant-force-step.toml", "prototype-pair-mass.toml"])
 def test_every_run_column_is_the_cli_series_column_of_its_name(example):
     # The CLI writes its series from its own list of columns, so a column

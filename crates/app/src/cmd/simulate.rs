@@ -274,16 +274,11 @@ pub fn study(args: &Args) -> Result<Study> {
 /// warnings (a count over the runs would differ from shard to shard).
 fn limits_of_runs(r: &mut Study, done: &[Done]) -> Result<()> {
     for d in done {
-        let m = d.scenario.actuator.spec("actuator")?.fiber_material()?;
-        let run = crate::warn::SimulatedRun {
-            label: match d.value {
-                Some(v) => format!("sweep value {}", crate::format::number(v)),
-                None => "the run".to_string(),
-            },
-            summary: &d.summary,
-            one_cycle: crate::warn::one_cycle_limit(m.fatigue.as_ref()),
+        let label = match d.value {
+            Some(v) => format!("sweep value {}", crate::format::number(v)),
+            None => "the run".to_string(),
         };
-        crate::warn::simulated_runs(r, std::slice::from_ref(&run));
+        crate::warn::of_simulated_run(r, &d.scenario, &d.summary, label)?;
     }
     Ok(())
 }
