@@ -15,12 +15,10 @@
 use crate::format::number;
 use crate::study::Study;
 
-/// Highest temperature the fiber model describes, degC. NiTi wire is shape-set
-/// (annealed) at about 400-550 C; above 400 C its trained memory and its
-/// transformation temperatures change, and the thermal constants were
-/// identified far below (the thesis's fits and Dynalloy's data end near
-/// 150-200 C). A result above this is outside the model, whatever it prints.
-pub const MODEL_MAX_C: f64 = 400.0;
+/// Highest temperature the fiber model describes, degC: the one limit of
+/// every front end, [`smact::fiber::range::MODEL_MAX_C`] (NiTi is shape-set
+/// at 400-550 C).
+pub const MODEL_MAX_C: f64 = smact::fiber::range::MODEL_MAX_C;
 
 /// Relative margin before a limit is said to be exceeded: limits are
 /// engineering figures given to two or three digits, so a result within
@@ -67,9 +65,9 @@ pub fn temperature(s: &mut Study, what: &str, temperature_c: f64) {
         s.warn(
             "temperature-beyond-model",
             format!(
-                "{what}: {} C is above {MODEL_MAX_C} C, where NiTi loses its trained shape \
-                 (it is shape-set at 400-550 C); the model does not hold there",
-                number(temperature_c)
+                "{what}: {} C is above {MODEL_MAX_C} C, {}",
+                number(temperature_c),
+                smact::fiber::range::MODEL_MAX_WHY
             ),
         );
     } else if temperature_c.is_infinite() {

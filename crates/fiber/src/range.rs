@@ -101,6 +101,18 @@ pub fn lookup<'a>(table: &'a [(&str, Range)], field: &str) -> &'a Range {
         .expect("every checked field has a range")
 }
 
+/// Highest temperature the fiber model describes, degC. NiTi wire is
+/// shape-set (annealed) at about 400-550 C; above 400 C its trained memory
+/// and its transformation temperatures change, and the thermal constants were
+/// identified far below (the thesis's fits and Dynalloy's data end near
+/// 150-200 C). A result above this is outside the model, whatever it prints:
+/// every front end warns of it ([`MODEL_MAX_WHY`] says why).
+pub const MODEL_MAX_C: f64 = 400.0;
+
+/// Why a temperature above [`MODEL_MAX_C`] is outside the model, as the
+/// warnings of every front end say it.
+pub const MODEL_MAX_WHY: &str = "where NiTi loses its trained shape (it is shape-set at 400-550 C); the model does not hold there";
+
 /// Temperatures of measured records (thermal records, isobaric loops): above
 /// absolute zero and below 2000 C (NiTi melts near 1310 C), the range the
 /// command line accepts for temperature flags.

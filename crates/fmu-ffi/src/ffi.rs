@@ -16,6 +16,8 @@ use smact_fmu::instance::{Instance, Saved};
 
 /// FMI status codes (the same numbers in FMI 2.0 and 3.0).
 pub const OK: c_int = 0;
+/// fmiWarning.
+pub const WARNING: c_int = 1;
 /// fmiError.
 pub const ERROR: c_int = 3;
 /// fmiFatal.
@@ -110,6 +112,16 @@ impl Component {
     pub fn error(&self, function: &str, message: &str) -> c_int {
         self.log(ERROR, "logStatusError", &format!("{function}: {message}"));
         ERROR
+    }
+
+    /// Logs the instance's pending warning (a fiber beyond the model's
+    /// temperature range) with status fmiWarning, category
+    /// `logStatusWarning`; the call itself still returns fmiOK (the step
+    /// is done, and its numbers are the model's).
+    pub fn log_warning(&mut self) {
+        if let Some(w) = self.inner.take_warning() {
+            self.log(WARNING, "logStatusWarning", &w);
+        }
     }
 
     /// Logs a debug message if logging is on.
@@ -572,6 +584,7 @@ mod tests {
                 OK
             );
             assert!(!a && !b && !e && (t - 0.01).abs() < 1e-12, "{t}");
+            assert!(log.iter().all(|(s, _)| *s != WARNING), "6 A: {log:?}");
             let mut out = [0.0; 2];
             assert_eq!(
                 fmi3GetFloat64(c, [0u32, 5].as_ptr(), 2, out.as_mut_ptr(), 2),
@@ -626,6 +639,46 @@ mod tests {
         let none = instantiate3(Path::new("/nonexistent"), &token, &mut log);
         assert!(none.is_null());
         assert!(log[0].1.contains("scenario.toml"), "{log:?}");
+        std::fs::remove_dir_all(dir).unwrap();
+    }
+
+    /// A step that heats a fiber past the model's 400 C is done (fmi3OK)
+    /// and logged once as fmi3Warning; 60 A is 5 A a fiber, 550 C after
+    /// 10 ms (25 + 2120*25/2*(1 - e^-0.02)).
+    #[test]
+    fn a_fiber_beyond_the_model_is_logged_as_a_warning_once() {
+        let (dir, token) = resources("hot");
+        let mut log = Log::new();
+        let c = instantiate3(&dir, &token, &mut log);
+        assert!(!c.is_null(), "{log:?}");
+        // SAFETY: `c` is a live instance; arrays of the sizes given.
+        unsafe {
+            assert_eq!(
+                fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0),
+                OK
+            );
+            assert_eq!(fmi3ExitInitializationMode(c), OK);
+            assert_eq!(
+                fmi3SetFloat64(c, [1u32].as_ptr(), 1, [60.0].as_ptr(), 1),
+                OK
+            );
+            let (mut a, mut b, mut e, mut t) = (true, true, true, 0.0);
+            let n = log.len();
+            assert_eq!(
+                fmi3DoStep(c, 0.0, 0.01, true, &mut a, &mut b, &mut e, &mut t),
+                OK
+            );
+            let new: Vec<_> = log[n..].to_vec();
+            assert_eq!(new.len(), 1, "{new:?}");
+            assert_eq!(new[0].0, WARNING);
+            assert!(new[0].1.contains("above 400 C"), "{new:?}");
+            assert_eq!(
+                fmi3DoStep(c, 0.01, 0.01, true, &mut a, &mut b, &mut e, &mut t),
+                OK
+            );
+            assert_eq!(log.len(), n + 1, "once: {log:?}");
+            fmi3FreeInstance(c);
+        }
         std::fs::remove_dir_all(dir).unwrap();
     }
 

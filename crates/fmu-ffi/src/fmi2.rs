@@ -330,8 +330,11 @@ pub unsafe extern "C" fn fmi2DoStep(
     // SAFETY: FMI's contract on the instance and the arrays (module docs).
     unsafe {
         with_component(c, "fmi2DoStep", |comp| {
-            comp.inner
-                .do_step(current_communication_point, communication_step_size)
+            let r = comp
+                .inner
+                .do_step(current_communication_point, communication_step_size);
+            comp.log_warning();
+            r
         })
     }
 }

@@ -369,6 +369,7 @@ pub unsafe extern "C" fn fmi3DoStep(
             let r = c
                 .inner
                 .do_step(current_communication_point, communication_step_size);
+            c.log_warning();
             // SAFETY: FMI's contract: valid pointers to write the flags into
             // (null ones are skipped).
             for p in [event_handling_needed, terminate_simulation, early_return] {

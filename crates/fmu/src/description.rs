@@ -116,6 +116,7 @@ fn header(m: &FmuModel, version: FmiVersion) -> String {
 fn footer(m: &FmuModel) -> String {
     format!(
         "  <LogCategories>\n    <Category name=\"logStatusError\" description=\"errors\"/>\n    \
+         <Category name=\"logStatusWarning\" description=\"results outside the model (a fiber above 400 C)\"/>\n    \
          <Category name=\"logEvents\" description=\"what the FMU does\"/>\n  </LogCategories>\n  \
          <DefaultExperiment startTime=\"0\" stopTime=\"{}\" stepSize=\"{}\"/>\n",
         num(m.duration_s),

@@ -51,6 +51,11 @@ pub struct Instance {
     state: Option<SimState>,
     start_time_s: f64,
     mode: Mode,
+    /// Whether a fiber temperature above the model's range was warned of
+    /// (once per run: until a reset).
+    hot_warned: bool,
+    /// A warning for the importer's log, taken by [`Instance::take_warning`].
+    warning: Option<String>,
 }
 
 impl Instance {
@@ -79,6 +84,8 @@ impl Instance {
             state: None,
             start_time_s: 0.0,
             mode: Mode::Instantiated,
+            hot_warned: false,
+            warning: None,
         })
     }
 
@@ -345,7 +352,34 @@ impl Instance {
         sim.advance(&mut next, inputs, h_s)
             .map_err(|e| format!("doStep at t = {t_s} s: {e}"))?;
         *state = next;
+        // The model's temperature limit, at the communication points: the
+        // first crossing is warned of, once until a reset.
+        if !self.hot_warned {
+            let hottest = state
+                .actuators
+                .iter()
+                .take(sim.actuator_count())
+                .map(|a| a.fiber.temperature_c)
+                .fold(f64::NEG_INFINITY, f64::max);
+            if hottest > smact_fiber::range::MODEL_MAX_C {
+                self.hot_warned = true;
+                self.warning = Some(format!(
+                    "at t = {} s a fiber temperature of {hottest:.1} C is above {} C, {} \
+                     (warned once until a reset)",
+                    t_s + h_s,
+                    smact_fiber::range::MODEL_MAX_C,
+                    smact_fiber::range::MODEL_MAX_WHY
+                ));
+            }
+        }
         Ok(())
+    }
+
+    /// The warning the last step raised, if any, for the importer's log
+    /// (the FMI layer logs it with status Warning, category
+    /// `logStatusWarning`); taking it clears it.
+    pub fn take_warning(&mut self) -> Option<String> {
+        self.warning.take()
     }
 
     /// Terminate: no more steps until a reset.
@@ -364,6 +398,8 @@ impl Instance {
         self.state = None;
         self.start_time_s = 0.0;
         self.mode = Mode::Instantiated;
+        self.hot_warned = false;
+        self.warning = None;
     }
 
     /// The state to save (FMI get FMU state). Needs the simulator built.
@@ -441,6 +477,37 @@ mod tests {
             assert_eq!(*g, sim.sample(&s).actuators[0].contraction_mm, "step {k}");
         }
         assert!(got[39] > 0.1, "6 A contracts the actuator: {}", got[39]);
+    }
+
+    #[test]
+    fn a_fiber_beyond_the_models_temperature_is_warned_once_until_a_reset() {
+        // 60 A into the 12 fibers (5 A each, fitted C = 2120, a = 2) heats
+        // them by 2120*25/2*(1 - e^-(2*0.01)) = 524.7 C, to 549.7 C, in the first 10 ms
+        // step: beyond 400 C at once. 6 A (250 C at most) never is.
+        let mut i = instance();
+        run(&mut i, 6.0, 50, 0.02);
+        assert_eq!(i.take_warning(), None);
+        i.reset();
+        i.enter_initialization(0.0).unwrap();
+        i.exit_initialization().unwrap();
+        let s = vr(&i, "supply_current_a");
+        i.set(s, 60.0).unwrap();
+        i.do_step(0.0, 0.01).unwrap();
+        let w = i.take_warning().expect("warned at the first step");
+        assert!(
+            w.starts_with("at t = 0.01 s a fiber temperature of 549.7 C"),
+            "{w}"
+        );
+        assert!(w.contains("above 400 C"), "{w}");
+        assert_eq!(i.take_warning(), None, "taken");
+        i.do_step(0.01, 0.01).unwrap();
+        assert_eq!(i.take_warning(), None, "once per run");
+        i.reset();
+        i.enter_initialization(0.0).unwrap();
+        i.exit_initialization().unwrap();
+        i.set(s, 60.0).unwrap();
+        i.do_step(0.0, 0.01).unwrap();
+        assert!(i.take_warning().is_some(), "again after a reset");
     }
 
     #[test]
