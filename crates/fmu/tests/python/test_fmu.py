@@ -11,6 +11,7 @@ For a single actuator and an antagonistic pair, as FMI 3.0 and FMI 2.0:
   ``smact simulate --set`` of the same change);
 * two instances in one process are independent; reset and re-run is
   identical; a saved FMU state restores bit for bit;
+* a fiber above the model's 400 C is logged once as fmiWarning;
 * a bad parameter, a negative or NaN current return an FMI error with a
   logged message naming the variable, and the instance stays usable.
 
@@ -443,3 +444,28 @@ def test_bad_values_are_fmi_errors_with_a_logged_message(fmus, version):
     rows = run(s, outputs("single"))
     s.free()
     compare(rows, native("single"), outputs("single"), "after the errors")
+
+
+@pytest.mark.parametrize("version", ["3", "2"])
+def test_a_fiber_beyond_the_model_reaches_fmpys_logger_as_a_warning(fmus, version):
+    # 60 A is 5 A in each of the 12 fibers: from 80 C they gain
+    # 2120*25/2*(1 - e^(-2 t)) C (Eq. 3.2), past 400 C after about 6 ms.
+    # The FMU logs fmiWarning (1) once, at the first communication point
+    # whose temperature FMPy reads above 400 C, and every step is fmiOK.
+    s = Slave(fmus[("single", version)])
+    s.init()
+    temps = []
+    for k in range(20):
+        s.set("supply_current_a", 60.0)
+        s.step(k * H, H)  # raises on anything but fmiOK or fmiWarning
+        temps.append(s.get(["temperature_c"])[0])
+    s.free()
+    warnings = [m for st, m in s.messages if st == 1]
+    assert len(warnings) == 1, s.messages
+    first_hot = next(k for k, t in enumerate(temps) if t > 400.0)
+    # The hand estimate: 80 + 26500 (1 - e^(-2 t)) = 400 C at t = 6.08 ms, so
+    # the step ending at 7 ms (index 6); the loose bounds only guard the
+    # premise: what is checked is that the message names that step's time.
+    assert 3 <= first_hot <= 8, temps
+    assert f"at t = {(first_hot + 1) * H:g} s" in warnings[0], (warnings[0], temps)
+    assert "above 400 C" in warnings[0]
