@@ -555,22 +555,32 @@ mod tests {
         }
     }
 
-    /// The C ABI end to end, from Rust: errors are statuses with a logged
-    /// message, a panic is fmi3Fatal, a bad token or missing resources give
-    /// no instance and say why.
-    #[test]
-    fn the_abi_returns_statuses_and_logs_why() {
-        let (dir, token) = resources("abi");
-        let mut log = Log::new();
-        let c = instantiate3(&dir, &token, &mut log);
+    /// An instance of `resources(tag)` in step mode (initialised), with its
+    /// resources folder and token.
+    fn initialised(tag: &str, log: &mut Log) -> (PathBuf, CString, *mut c_void) {
+        let (dir, token) = resources(tag);
+        let c = instantiate3(&dir, &token, log);
         assert!(!c.is_null(), "{log:?}");
-        // SAFETY: `c` is a live instance; arrays of the sizes given.
+        // SAFETY: `c` is a live instance.
         unsafe {
             assert_eq!(
                 fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0),
                 OK
             );
             assert_eq!(fmi3ExitInitializationMode(c), OK);
+        }
+        (dir, token, c)
+    }
+
+    /// The C ABI end to end, from Rust: errors are statuses with a logged
+    /// message, a panic is fmi3Fatal, a bad token or missing resources give
+    /// no instance and say why.
+    #[test]
+    fn the_abi_returns_statuses_and_logs_why() {
+        let mut log = Log::new();
+        let (dir, token, c) = initialised("abi", &mut log);
+        // SAFETY: `c` is a live instance; arrays of the sizes given.
+        unsafe {
             let vr = [1u32];
             assert_eq!(fmi3SetFloat64(c, vr.as_ptr(), 1, [-2.0].as_ptr(), 1), ERROR);
             assert!(
@@ -647,17 +657,10 @@ mod tests {
     /// 10 ms (25 + 2120*25/2*(1 - e^-0.02)).
     #[test]
     fn a_fiber_beyond_the_model_is_logged_as_a_warning_once() {
-        let (dir, token) = resources("hot");
         let mut log = Log::new();
-        let c = instantiate3(&dir, &token, &mut log);
-        assert!(!c.is_null(), "{log:?}");
+        let (dir, _, c) = initialised("hot", &mut log);
         // SAFETY: `c` is a live instance; arrays of the sizes given.
         unsafe {
-            assert_eq!(
-                fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0),
-                OK
-            );
-            assert_eq!(fmi3ExitInitializationMode(c), OK);
             assert_eq!(
                 fmi3SetFloat64(c, [1u32].as_ptr(), 1, [60.0].as_ptr(), 1),
                 OK

@@ -44,9 +44,10 @@ fn regression_readme_bend_beyond_reach_warns() {
     assert!(warning_codes(&v).is_empty(), "{}", v["warnings"]);
 }
 
-#[test]
-fn regression_optimum_on_the_notch_bound_warns_with_the_flag() {
-    let args = [
+/// `optimize` of a 5 mm stroke in a 20 x 60 mm envelope on a small grid
+/// (diameter, length and beta points, no refinement), then `extra`.
+fn small_optimize<'a>(points: [&'a str; 3], extra: &[&'a str]) -> Vec<&'a str> {
+    let mut a = vec![
         "optimize",
         "--envelope-diameter-mm",
         "20",
@@ -56,14 +57,20 @@ fn regression_optimum_on_the_notch_bound_warns_with_the_flag() {
         "5",
         "--quiet",
         "--diameter-points",
-        "6",
+        points[0],
         "--length-points",
-        "8",
+        points[1],
         "--beta-points",
-        "6",
+        points[2],
         "--no-refine",
     ];
-    let v = json(&args);
+    a.extend_from_slice(extra);
+    a
+}
+
+#[test]
+fn regression_optimum_on_the_notch_bound_warns_with_the_flag() {
+    let v = json(&small_optimize(["6", "8", "6"], &[]));
     let best = v["tables"]["designs"][0]["notches"].as_i64().unwrap();
     let on_bound = v["warnings"]
         .as_array()
@@ -314,27 +321,10 @@ fn a_given_fiber_temperature_beyond_the_model_warns_in_bend_and_optimize() {
     // temperature flags' range, but above the model's 400 C.
     let hot = |t: &str| {
         let bend = json(&["bend", "--preset", "two-pair", "--heat", &format!("A1={t}")]);
-        let opt = json(&[
-            "optimize",
-            "--envelope-diameter-mm",
-            "20",
-            "--envelope-length-mm",
-            "60",
-            "--stroke-mm",
-            "5",
-            "--quiet",
-            "--diameter-points",
-            "4",
-            "--length-points",
-            "4",
-            "--beta-points",
-            "4",
-            "--no-refine",
-            "--drive",
-            "temperature",
-            "--temperature-c",
-            t,
-        ]);
+        let opt = json(&small_optimize(
+            ["4", "4", "4"],
+            &["--drive", "temperature", "--temperature-c", t],
+        ));
         (
             warnings_of(&bend, "temperature-beyond-model"),
             warnings_of(&opt, "temperature-beyond-model"),
