@@ -11,6 +11,7 @@
 //! | `stays-martensite` | a current that never heats the fiber to As, or a simulated run that leaves it mostly Martensite: (almost) no contraction |
 //! | `beyond-reach` | a bend beyond the reachable angle in its direction |
 //! | `life-short` | a run whose expected life falls short of `--cycles` |
+//! | `step-dependent` | `simulate --check-step`: a summary figure that moves by more than 1 % (estimated) when the time step is halved (`cmd::simulate::step_check`) |
 
 use crate::format::number;
 use crate::study::Study;

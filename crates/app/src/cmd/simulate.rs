@@ -83,6 +83,14 @@ pub struct Args {
     /// thermal overrides (thermal_c_c_per_a2s, ...) still apply on top.
     #[command(flatten)]
     pub fiber: MaterialArgs,
+    /// Check the time step: run every run again at half its time.step_s and
+    /// report, in a step_check table, how far each summary figure moves. The
+    /// results converge at first order in the step (docs/MODEL-sim.md, "Known
+    /// step dependence"), so a run's own error is about twice that move;
+    /// warns (step-dependent) where that estimate exceeds 1 % of the figure.
+    /// Costs twice the run's steps again.
+    #[arg(long)]
+    pub check_step: bool,
     /// Run only the K-th of N contiguous blocks of the sweep's runs (for a
     /// batch scheduler's job array); join the shards' JSON with `smact merge`.
     #[arg(long, value_name = "K/N")]
@@ -167,6 +175,13 @@ pub fn study(args: &Args) -> Result<Study> {
         if args.cycles.get()?.is_some() {
             bail!(
                 "--cycles: a Monte Carlo analysis reports no life; run the nominal scenario with --cycles"
+            );
+        }
+        if args.check_step {
+            bail!(
+                "--check-step: scenario {} is a Monte Carlo analysis ([monte_carlo] or --monte-carlo); \
+                 check the nominal scenario's step with --check-step, then run the analysis at that step",
+                path.display()
             );
         }
         let base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
@@ -257,6 +272,9 @@ pub fn study(args: &Args) -> Result<Study> {
     let done = execute(prepared, args.quiet, keep, sweep_key.is_some())?;
     let (mut report, figure) = build_report(&done, path, sweep_key.as_deref(), keep, args.quiet);
     limits_of_runs(&mut report, &done)?;
+    if args.check_step {
+        step_check(&mut report, &done, sweep_key.is_some())?;
+    }
     life_of_runs(&mut report, &done, sweep_key.is_none(), args.cycles.get()?)?;
     if let Some((sh, start)) = first_run {
         report
@@ -280,6 +298,120 @@ fn limits_of_runs(r: &mut Study, done: &[Done]) -> Result<()> {
         };
         crate::warn::of_simulated_run(r, &d.scenario, &d.summary, label)?;
     }
+    Ok(())
+}
+
+/// Relative estimated error above which `--check-step` warns: 1 % of a
+/// figure, the resolution at which an engineer reads a lag, a stroke or an
+/// energy (the default steps of the examples are at or below 0.05 %).
+pub const STEP_CHECK_TOLERANCE: f64 = 0.01;
+
+/// `--check-step`: each run again at half its step (in parallel), every
+/// summary figure compared. The estimated error of the run's figure is
+/// `2 |x(h) - x(h/2)|` (first-order convergence: `x(h) = x* + C h`), and it
+/// is judged against the figure's scale: its own magnitude, the peak
+/// contraction (at least the motion threshold) for contractions, 1 for the
+/// Martensite fraction, at least one step for times, at least 1 uJ for the
+/// work. The peak's time (ill-conditioned on a plateau) and the efficiency
+/// (work over energy, both judged) are shown, not judged.
+fn step_check(r: &mut Study, done: &[Done], sweep: bool) -> Result<()> {
+    let halves: Vec<Result<RunSummary>> = done
+        .par_iter()
+        .map(|d| {
+            let mut sc = d.scenario.clone();
+            sc.time.step_s *= 0.5;
+            let what = || {
+                format!(
+                    "--check-step: the run{} at half its time.step_s ({} s)",
+                    sweep_label(&d.scenario, d.value),
+                    sc.time.step_s
+                )
+            };
+            let sim = Simulator::new(&sc).with_context(what)?;
+            sim.run(&mut smact::sim::NullSink).with_context(what)
+        })
+        .collect();
+    let mut cols = vec![
+        "figure",
+        "value",
+        "value_at_half_step",
+        "estimated_error",
+        "relative_error",
+    ];
+    if sweep {
+        cols.insert(0, "sweep_value");
+    }
+    let mut t = Table::new("step_check", &cols);
+    for (d, half) in done.iter().zip(halves) {
+        let half = half?;
+        let s = &d.summary;
+        let mut worst: Option<(&str, f64, f64, f64)> = None;
+        for (name, get) in SUMMARY_FIGURES {
+            let (Some(a), Some(b)) = (get(s), get(&half)) else {
+                continue;
+            };
+            let err = 2.0 * (a - b).abs();
+            let scale = if name.ends_with("_mm") {
+                s.peak_contraction_mm.abs().max(s.motion_threshold_mm)
+            } else if *name == "min_rm" {
+                1.0
+            } else if name.ends_with("_s") {
+                a.abs().max(s.step_s)
+            } else if *name == "work_j" {
+                // A cycle that returns to its start does no net work: below
+                // 1 uJ (1 mN over 1 mm) the work is rounding, not a figure.
+                a.abs().max(1e-6)
+            } else {
+                a.abs()
+            };
+            let rel = if scale > 0.0 { err / scale } else { 0.0 };
+            let mut row = vec![
+                Value::from(*name),
+                a.into(),
+                b.into(),
+                err.into(),
+                rel.into(),
+            ];
+            if sweep {
+                row.insert(0, d.value.unwrap_or(f64::NAN).into());
+            }
+            t.push(row);
+            // The time of the peak is not judged: on a plateau (a held
+            // contraction) the step at which the maximum falls is decided by
+            // rounding; the peak contraction itself is.
+            // Nor is the efficiency: it is work over energy, both judged.
+            let judged = !matches!(*name, "peak_time_s" | "efficiency");
+            if judged && rel > STEP_CHECK_TOLERANCE && worst.is_none_or(|w| rel > w.3) {
+                worst = Some((name, a, b, rel));
+            }
+        }
+        if let Some((name, a, b, rel)) = worst {
+            r.warn(
+                "step-dependent",
+                format!(
+                    "{}: {name} is {} at time.step_s = {} s and {} at half that step, an estimated \
+                     error of {} % (twice the change, the results converging at first order in the \
+                     step); check again at a shorter time.step_s (a figure set by a switching \
+                     controller's limit cycle may not converge)",
+                    match d.value {
+                        Some(v) => format!("sweep value {}", crate::format::number(v)),
+                        None => "the run".to_string(),
+                    },
+                    crate::format::number(a),
+                    crate::format::number(s.step_s),
+                    crate::format::number(b),
+                    crate::format::number(100.0 * rel)
+                ),
+            );
+        }
+    }
+    r.tables.push(t);
+    r.note(
+        "step_check: each run again at half its time.step_s; estimated_error = 2 |value - value_at_half_step| \
+         (first-order convergence), relative to the figure (contractions to the peak contraction); \
+         peak_time_s and efficiency are shown but not judged (on a plateau the time of the maximum is \
+         set by rounding; the efficiency is work over energy)",
+    );
     Ok(())
 }
 

@@ -568,3 +568,86 @@ fn a_series_beyond_the_in_memory_limit_names_csv_and_the_limit() {
         "{err}"
     );
 }
+
+#[test]
+fn check_step_reruns_at_half_the_step_and_warns_where_a_figure_moves() {
+    let ex = examples().join("constant-force-step.toml");
+    let p = ex.to_str().unwrap();
+    let row = |v: &serde_json::Value, fig: &str| -> serde_json::Value {
+        v["tables"]["step_check"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|r| r["figure"] == fig)
+            .unwrap()
+            .clone()
+    };
+    let codes = |v: &serde_json::Value| -> Vec<String> {
+        v["warnings"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|w| w["code"].as_str().unwrap().to_string())
+            .collect()
+    };
+    // The half-step column is the run at half the step, as `--set` gives it
+    // (the same computation: equal to the bit, JSON numbers round-trip).
+    let v = json(&["simulate", p, "--summary-only", "--check-step"]);
+    let half = json(&["simulate", p, "--summary-only", "--set", "time.step_s=5e-5"]);
+    for fig in ["lag_s", "rise_time_s", "peak_contraction_mm", "energy_j"] {
+        let r = row(&v, fig);
+        assert_eq!(r["value"], v["summary"][fig], "{fig}");
+        assert_eq!(r["value_at_half_step"], half["summary"][fig], "{fig}");
+    }
+    // The error estimate of first-order convergence, 2 |x(h) - x(h/2)|, where
+    // it is above the report's noise rule (a long table mixes units in its
+    // columns; what is within 1e-9 of a column's largest entry prints as 0).
+    for fig in ["lag_s", "rise_time_s"] {
+        let r = row(&v, fig);
+        let (a, b) = (
+            r["value"].as_f64().unwrap(),
+            r["value_at_half_step"].as_f64().unwrap(),
+        );
+        assert_eq!(
+            r["estimated_error"].as_f64().unwrap(),
+            2.0 * (a - b).abs(),
+            "{fig}"
+        );
+        assert!(a != b, "{fig}: the check compares two different runs");
+    }
+    // At the example's 1e-4 s the figures move by far less than 1 %
+    // (docs/MODEL-sim.md: 0.05 % of the stroke on the prototype pulse).
+    assert!(
+        !codes(&v).contains(&"step-dependent".to_string()),
+        "{}",
+        v["warnings"]
+    );
+    // At 5 ms the 22 ms rise spans four steps: it moves by more than 1 %.
+    let v = json(&[
+        "simulate",
+        p,
+        "--summary-only",
+        "--check-step",
+        "--set",
+        "time.step_s=5e-3",
+    ]);
+    let w: Vec<&serde_json::Value> = v["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|w| w["code"] == "step-dependent")
+        .collect();
+    assert_eq!(w.len(), 1, "{}", v["warnings"]);
+    assert!(
+        w[0]["message"].as_str().unwrap().contains("rise_time_s"),
+        "{}",
+        w[0]
+    );
+    assert!(row(&v, "rise_time_s")["relative_error"].as_f64().unwrap() > 0.01);
+    // A Monte Carlo analysis refuses it, saying what to do instead.
+    let mc = examples().join("prototype-monte-carlo.toml");
+    fails_with(
+        &["simulate", mc.to_str().unwrap(), "--check-step"],
+        "--check-step",
+    );
+}
