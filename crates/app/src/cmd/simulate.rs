@@ -49,7 +49,7 @@ pub struct Args {
     pub scenario: Option<PathBuf>,
     /// Instead of a scenario: the prototype pair's pulse families of thesis
     /// Fig. 4.8-4.9 (the amplitude and width sweeps), summarised.
-    #[arg(long, conflicts_with_all = ["scenario", "set", "every", "summary_only", "material", "diameter_mm", "shard", "monte_carlo"])]
+    #[arg(long, conflicts_with_all = ["scenario", "set", "every", "summary_only", "material", "diameter_mm", "shard", "monte_carlo", "check_step"])]
     pub prototype_pulse: bool,
     /// Override a scenario field, e.g. `--set input.amplitude_a=6.0` (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
