@@ -32,6 +32,13 @@ impl From<f64> for Value {
         Value::Num(v)
     }
 }
+/// A figure that may be undefined (a lag where nothing moved): `None` is
+/// NaN, which every renderer prints as blank.
+impl From<Option<f64>> for Value {
+    fn from(v: Option<f64>) -> Self {
+        Value::Num(v.unwrap_or(f64::NAN))
+    }
+}
 impl From<usize> for Value {
     fn from(v: usize) -> Self {
         Value::Int(v as i64)

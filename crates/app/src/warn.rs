@@ -148,14 +148,6 @@ pub fn beyond_reach(s: &mut Study, what: &str, angle_deg: f64, reach_deg: f64, l
 /// first cycles). A material without a table of its own is checked against
 /// Flexinol's, and the warning says so; it gets no life column.
 pub fn life_and_stress(s: &mut Study, what: &str, own: Option<&smact::fiber::FatigueTable>) {
-    let flexinol;
-    let table = match own {
-        Some(t) => t,
-        None => {
-            flexinol = smact::fiber::FatigueTable::flexinol();
-            &flexinol
-        }
-    };
     let (one_cycle, whose) = one_cycle_limit(own);
     let mut worst: Option<f64> = None;
     for t in &mut s.tables {
@@ -171,7 +163,9 @@ pub fn life_and_stress(s: &mut Study, what: &str, own: Option<&smact::fiber::Fat
         {
             worst = Some(worst.map_or(m, |w: f64| w.max(m)));
         }
-        if own.is_some() && t.column("life_cycles").is_none() {
+        if let Some(table) = own
+            && t.column("life_cycles").is_none()
+        {
             t.columns.push("life_cycles".into());
             for (row, (&sig, &eps)) in t.rows.iter_mut().zip(stress.iter().zip(&strain)) {
                 row.push(life_value(table.life(sig, eps)));
@@ -180,6 +174,14 @@ pub fn life_and_stress(s: &mut Study, what: &str, own: Option<&smact::fiber::Fat
     }
     if let Some(w) = worst {
         stress(s, what, w, one_cycle, whose);
+    }
+}
+
+/// [`temperature`] of a resolved drive's fiber temperature (none for a
+/// fixed fraction), the warning naming the drive.
+pub fn phase_temperature(s: &mut Study, drive: &str, phase: &smact::actuator::Phase) {
+    if let smact::actuator::Phase::Heated { temperature_c, .. } = *phase {
+        temperature(s, &format!("{drive}, fiber temperature"), temperature_c);
     }
 }
 
@@ -193,8 +195,7 @@ pub fn table_temperatures(s: &mut Study, what: &str) {
         .iter()
         .filter_map(|t| t.numbers("fiber_temperature_c"))
         .flatten()
-        .filter(|v| !v.is_nan())
-        .reduce(f64::max);
+        .reduce(f64::max); // f64::max skips the blanks (NaN) of fraction drives
     if let Some(t) = hottest {
         temperature(s, &format!("{what}, hottest fiber"), t);
     }
@@ -244,28 +245,22 @@ pub struct SimulatedRun<'a> {
 /// simulator refuses it as an error.
 pub fn simulated_runs(s: &mut Study, runs: &[SimulatedRun<'_>]) {
     let n = runs.len();
-    // "the run", "sweep value 4.2", or "3 of 11 runs (sweep values 4.2, 4.5, 4.8)".
+    // "run 2" alone, or "3 of 11 runs (run 1, run 4, run 7)", five named at most.
     let who = |hit: &[&SimulatedRun<'_>]| -> String {
-        if n == 1 {
+        if hit.len() == 1 {
             return hit[0].label.clone();
         }
-        let mut names: Vec<&str> = hit.iter().take(5).map(|r| r.label.as_str()).collect();
-        let more = hit.len().saturating_sub(5);
-        let tail = if more > 0 {
-            format!(" and {more} more")
-        } else {
-            String::new()
+        let names: Vec<&str> = hit.iter().take(5).map(|r| r.label.as_str()).collect();
+        let tail = match hit.len() - names.len() {
+            0 => String::new(),
+            more => format!(" and {more} more"),
         };
-        if hit.len() == 1 {
-            return names.remove(0).to_string();
-        }
         format!("{} of {n} runs ({}{tail})", hit.len(), names.join(", "))
     };
+    // `temperature` words the warning (and a runaway, +inf, is above too).
     let hot: Vec<&SimulatedRun<'_>> = runs
         .iter()
-        .filter(|r| {
-            r.summary.peak_temperature_c > MODEL_MAX_C || r.summary.peak_temperature_c.is_infinite()
-        })
+        .filter(|r| r.summary.peak_temperature_c > MODEL_MAX_C)
         .collect();
     if !hot.is_empty() {
         let worst = hot

@@ -212,9 +212,15 @@ impl FatigueTable {
     }
 
     /// The shipped Dynalloy Flexinol table (`data/flexinol-fatigue.toml`; the
-    /// sources and what is judged are in the module docs).
+    /// sources and what is judged are in the module docs). Parsed once per
+    /// process: the default of every material without a table, asked for by
+    /// every Monte Carlo run and every flexinol preset.
     pub fn flexinol() -> Self {
-        Self::from_toml_str(FLEXINOL_FATIGUE_TOML).expect("the shipped fatigue table is valid")
+        static FLEXINOL: std::sync::LazyLock<FatigueTable> = std::sync::LazyLock::new(|| {
+            FatigueTable::from_toml_str(FLEXINOL_FATIGUE_TOML)
+                .expect("the shipped fatigue table is valid")
+        });
+        FLEXINOL.clone()
     }
 
     /// Parses and validates a table given on its own (keys `source` and

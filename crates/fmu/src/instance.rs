@@ -483,7 +483,8 @@ mod tests {
     fn a_fiber_beyond_the_models_temperature_is_warned_once_until_a_reset() {
         // 60 A into the 12 fibers (5 A each, fitted C = 2120, a = 2) heats
         // them by 2120*25/2*(1 - e^-(2*0.01)) = 524.7 C, to 549.7 C, in the first 10 ms
-        // step: beyond 400 C at once. 6 A (250 C at most) never is.
+        // step: beyond 400 C at once. 6 A never is (after 1 s:
+        // 25 + 2120*0.25/2*(1 - e^-2) = 254 C).
         let mut i = instance();
         run(&mut i, 6.0, 50, 0.02);
         assert_eq!(i.take_warning(), None);

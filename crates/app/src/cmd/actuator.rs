@@ -504,13 +504,7 @@ pub fn force_stroke(a: &ForceStrokeArgs) -> Result<(Study, Figure)> {
     for d in &drives {
         let ph = m.phase(d)?;
         let label = d.label();
-        if let smact::actuator::Phase::Heated { temperature_c, .. } = ph {
-            crate::warn::temperature(
-                &mut r,
-                &format!("{label}, fiber temperature"),
-                temperature_c,
-            );
-        }
+        crate::warn::phase_temperature(&mut r, &label, &ph);
         let curve = m.curve(&ph, max_x, n);
         for p in &curve {
             t.push(vec![
@@ -600,13 +594,7 @@ pub fn recover(a: &RecoverArgs) -> Result<Study> {
         "Strain recovery of {} (thesis Strain_recover)",
         spec.name
     ));
-    if let smact::actuator::Phase::Heated { temperature_c, .. } = ph {
-        crate::warn::temperature(
-            &mut r,
-            &format!("{}, fiber temperature", drive.label()),
-            temperature_c,
-        );
-    }
+    crate::warn::phase_temperature(&mut r, &drive.label(), &ph);
     r.kv("prestretch_mm", x0).kv("heated_to", drive.label());
     let sb = m.spring_back(x0, 1.0)?;
     r.kv("cold_residual_stroke_mm", sb.residual_fiber_stroke_mm)

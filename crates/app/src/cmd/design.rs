@@ -131,9 +131,7 @@ fn candidate_row(c: &Candidate) -> Vec<Value> {
         c.fiber_strain.into(),
         c.stress_mpa.into(),
         c.rm.into(),
-        c.temperature_c
-            .map(Value::Num)
-            .unwrap_or(Value::Num(f64::NAN)),
+        c.temperature_c.into(),
         c.gain.into(),
         c.overall_length_mm.into(),
         c.strain_ok.into(),

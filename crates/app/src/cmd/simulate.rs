@@ -292,13 +292,17 @@ pub fn study(args: &Args) -> Result<Study> {
 /// warnings (a count over the runs would differ from shard to shard).
 fn limits_of_runs(r: &mut Study, done: &[Done]) -> Result<()> {
     for d in done {
-        let label = match d.value {
-            Some(v) => format!("sweep value {}", crate::format::number(v)),
-            None => "the run".to_string(),
-        };
-        crate::warn::of_simulated_run(r, &d.scenario, &d.summary, label)?;
+        crate::warn::of_simulated_run(r, &d.scenario, &d.summary, run_name(d.value))?;
     }
     Ok(())
+}
+
+/// A run's name in a warning: "the run", or "sweep value 4.2".
+fn run_name(value: Option<f64>) -> String {
+    match value {
+        Some(v) => format!("sweep value {}", crate::format::number(v)),
+        None => "the run".to_string(),
+    }
 }
 
 /// Relative estimated error above which `--check-step` warns: 1 % of a
@@ -393,10 +397,7 @@ fn step_check(r: &mut Study, done: &[Done], sweep: bool) -> Result<()> {
                      error of {} % (twice the change, the results converging at first order in the \
                      step); check again at a shorter time.step_s (a figure set by a switching \
                      controller's limit cycle may not converge)",
-                    match d.value {
-                        Some(v) => format!("sweep value {}", crate::format::number(v)),
-                        None => "the run".to_string(),
-                    },
+                    run_name(d.value),
                     crate::format::number(a),
                     crate::format::number(s.step_s),
                     crate::format::number(b),
@@ -935,7 +936,7 @@ impl RowSource for SeriesRows {
 }
 
 fn opt(v: Option<f64>) -> Value {
-    v.map(Value::Num).unwrap_or(Value::Num(f64::NAN))
+    v.into()
 }
 
 /// The open-loop summary figures of a run (name, getter; `None` where the

@@ -582,14 +582,6 @@ fn check_step_reruns_at_half_the_step_and_warns_where_a_figure_moves() {
             .unwrap()
             .clone()
     };
-    let codes = |v: &serde_json::Value| -> Vec<String> {
-        v["warnings"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|w| w["code"].as_str().unwrap().to_string())
-            .collect()
-    };
     // The half-step column is the run at half the step, as `--set` gives it
     // (the same computation: equal to the bit, JSON numbers round-trip).
     let v = json(&["simulate", p, "--summary-only", "--check-step"]);
@@ -618,7 +610,7 @@ fn check_step_reruns_at_half_the_step_and_warns_where_a_figure_moves() {
     // At the example's 1e-4 s the figures move by far less than 1 %
     // (docs/MODEL-sim.md: 0.05 % of the stroke on the prototype pulse).
     assert!(
-        !codes(&v).contains(&"step-dependent".to_string()),
+        !warning_codes(&v).contains(&"step-dependent".to_string()),
         "{}",
         v["warnings"]
     );
@@ -631,18 +623,9 @@ fn check_step_reruns_at_half_the_step_and_warns_where_a_figure_moves() {
         "--set",
         "time.step_s=5e-3",
     ]);
-    let w: Vec<&serde_json::Value> = v["warnings"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .filter(|w| w["code"] == "step-dependent")
-        .collect();
+    let w = warnings_of(&v, "step-dependent");
     assert_eq!(w.len(), 1, "{}", v["warnings"]);
-    assert!(
-        w[0]["message"].as_str().unwrap().contains("rise_time_s"),
-        "{}",
-        w[0]
-    );
+    assert!(w[0].contains("rise_time_s"), "{}", w[0]);
     assert!(row(&v, "rise_time_s")["relative_error"].as_f64().unwrap() > 0.01);
     // A Monte Carlo analysis refuses it, saying what to do instead.
     let mc = examples().join("prototype-monte-carlo.toml");

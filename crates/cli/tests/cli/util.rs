@@ -61,3 +61,24 @@ pub fn profile_dir() -> PathBuf {
 pub fn target_dir() -> PathBuf {
     profile_dir().parent().unwrap().to_path_buf()
 }
+
+/// The codes of a JSON study's warnings, in order.
+pub fn warning_codes(v: &Value) -> Vec<String> {
+    v["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|w| w["code"].as_str().unwrap().to_string())
+        .collect()
+}
+
+/// The messages of a JSON study's warnings with `code`, in order.
+pub fn warnings_of(v: &Value, code: &str) -> Vec<String> {
+    v["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|w| w["code"] == code)
+        .map(|w| w["message"].as_str().unwrap().to_string())
+        .collect()
+}

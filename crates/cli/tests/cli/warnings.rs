@@ -3,15 +3,6 @@
 
 use crate::util::*;
 
-fn warning_codes(v: &serde_json::Value) -> Vec<String> {
-    v["warnings"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|w| w["code"].as_str().unwrap().to_string())
-        .collect()
-}
-
 #[test]
 fn regression_readme_bend_beyond_reach_warns() {
     // The README's `bend --axis-deg 30 --angle-deg 40` asked A2 for +5.67 %
@@ -162,16 +153,6 @@ fn deny_warnings_fails_after_writing_and_exit_codes_tell_usage_from_failure() {
         "{}",
         String::from_utf8_lossy(&o.stderr)
     );
-}
-
-fn warnings_of(v: &serde_json::Value, code: &str) -> Vec<String> {
-    v["warnings"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .filter(|w| w["code"] == code)
-        .map(|w| w["message"].as_str().unwrap().to_string())
-        .collect()
 }
 
 #[test]
