@@ -187,10 +187,13 @@ fn regression_simulate_reported_a_22561_c_fiber_without_a_warning() {
 
 #[test]
 fn simulated_pulses_that_never_move_the_actuator_warn_as_the_thesis_reading_predicts() {
-    // docs/MODEL-sim.md, the pulse experiments: read literally, the 13
-    // pulses heat the fibers to 37.4-67.6 C, below As = 97.9 C under the
-    // pre-stretch: none moves. The warm start (80 C) moves 9 of 13, from
-    // 5.4 A up: 4.2, 4.5, 4.8 and 5.1 A do not.
+    // docs/MODEL-sim.md, the pulse experiments (C = 2120, a = 2, I/12 per
+    // fiber, 50 ms: T = T_ss + (T0 - T_ss) e^-0.1, T_ss = 25 + 1060 i^2).
+    // Read literally (T0 = 25 C) the 13 pulses reach 37.4-67.6 C, below
+    // As = 97.9 C under the pre-stretch: none moves. From the warm start
+    // (T0 = 80 C) 5.1 A reaches 216.5 - 136.5*0.905 = 93.0 C, still below
+    // As, and so do 4.2-4.8 A; that 5.4 A and up move (9 of 13, the docs'
+    // table) is the phase model's gradual onset, smact's own result.
     // One warning per run (a sweep's shards merge into the whole sweep's
     // warnings), in the sweep's order.
     let sweep = |file: &str| {
