@@ -318,7 +318,14 @@ pub struct Optimizer {
     problem: OptimizeProblem,
     cases: Vec<FiberCase>,
     lengths: Vec<f64>,
+    /// Longest length searched: the envelope's room, at most the actuator
+    /// range's largest length (SPEC_RANGES).
     l_max: f64,
+    /// Smallest length and disk diameter of the actuator ranges
+    /// (SPEC_RANGES): no design below them is scored, so the winner is a
+    /// valid actuator (the refinement once walked a length down to 4e-10 mm).
+    l_min: f64,
+    d_min: f64,
     /// Free angles `(beta, sin(beta/2))`.
     free_angles: Vec<(f64, f64)>,
     max_strain: f64,
@@ -368,16 +375,21 @@ impl Optimizer {
             ));
         }
         let l_max = env.length_mm - p.stroke_mm - p.base.disk_thickness_mm;
-        if l_max <= 0.0 {
+        let length_range = smact_fiber::range::lookup(SPEC_RANGES, "length_mm");
+        let diameter_range = smact_fiber::range::lookup(SPEC_RANGES, "disk_diameter_mm");
+        if l_max < length_range.lo {
             return Err(ActuatorError::invalid(
                 "stroke_mm",
                 p.stroke_mm,
                 format!(
-                    "leaves no contracted length in the {} mm envelope (disk thickness {} mm)",
-                    env.length_mm, p.base.disk_thickness_mm
+                    "leaves no contracted length of at least {} mm in the {} mm envelope \
+                     (disk thickness {} mm)",
+                    length_range.lo, env.length_mm, p.base.disk_thickness_mm
                 ),
             ));
         }
+        // A longer envelope than an actuator may be: searched up to the range.
+        let l_max = l_max.min(length_range.hi);
         if p.fiber_diameters_mm.is_empty() {
             return Err(ActuatorError::invalid(
                 "fiber_diameters_mm",
@@ -471,7 +483,7 @@ impl Optimizer {
             let diameters = (0..n)
                 .map(|i| {
                     let d = d_max * (i + 1) as f64 / n as f64;
-                    (d > fd).then(|| (d, disk_mass_g(&p.base, d)))
+                    (d > fd && d >= diameter_range.lo).then(|| (d, disk_mass_g(&p.base, d)))
                 })
                 .collect();
             cases.push(FiberCase {
@@ -487,6 +499,7 @@ impl Optimizer {
         let nl = g.length_points;
         let lengths = (0..nl)
             .map(|i| l_max * (i + 1) as f64 / nl as f64)
+            .filter(|&l| l >= length_range.lo)
             .collect();
         let (free_angles, beta_slots) = match g.offset_angle {
             OffsetAngleGrid::Free { points } => (
@@ -505,6 +518,8 @@ impl Optimizer {
             cases,
             lengths,
             l_max,
+            l_min: length_range.lo,
+            d_min: diameter_range.lo,
             free_angles,
             max_strain,
             max_stress: p.limits.max_stress_mpa.unwrap_or(f64::INFINITY),
@@ -613,8 +628,12 @@ impl Optimizer {
         let case = &self.cases[fiber];
         let d = p.disk_diameter_mm;
         let env = self.problem.envelope;
-        if !(d > case.diameter_mm && d <= case.d_max && p.length_mm > 0.0)
-            || p.length_mm > self.l_max
+        let within = d > case.diameter_mm
+            && d >= self.d_min
+            && d <= case.d_max
+            && p.length_mm >= self.l_min
+            && p.length_mm <= self.l_max;
+        if !within
             || d + case.diameter_mm > env.diameter_mm
             || std::f64::consts::PI * d / p.notches as f64 + 1e-12 < self.min_pitch
         {
@@ -935,8 +954,13 @@ impl Optimizer {
         for _ in 0..3 {
             for var in 0..3 {
                 let (v0, h, lo_bound, hi_bound) = match var {
-                    0 => (best.length_mm, h_l, 0.0, self.l_max),
-                    1 => (best.diameter_mm, h_d, case.diameter_mm, case.d_max),
+                    0 => (best.length_mm, h_l, self.l_min, self.l_max),
+                    1 => (
+                        best.diameter_mm,
+                        h_d,
+                        case.diameter_mm.max(self.d_min),
+                        case.d_max,
+                    ),
                     _ => match free_beta {
                         Some(h) => (best.offset_angle_deg, h, 0.0, 180.0),
                         None => continue,

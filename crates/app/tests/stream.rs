@@ -94,7 +94,7 @@ fn only_csv_streams_and_the_in_memory_limit_names_the_way_out() {
         "a usage error: the options ask for too much"
     );
     let m = e.message();
-    assert!(m.contains("--format csv") && m.contains("5000000"), "{m}");
+    assert!(m.contains("--format csv") && m.contains("500000"), "{m}");
     // ... and beyond the streamed limit of 10^9 rows (checked before any work).
     let e = smact_app::study(
         &Command::from_args([

@@ -24,8 +24,8 @@ mod write;
                   Units everywhere: mm, N, MPa, s, A, degC. `smact <command> --help` lists \
                   every option with its unit and default.\n\
                   Exit status: 0 success, 1 failure (infeasible design, unreadable or invalid \
-                  file), 2 usage error (a bad option value or combination; with \
-                  --deny-warnings, a warning)."
+                  file; with --deny-warnings, a warning), 2 usage error (a bad option value or \
+                  combination)."
 )]
 struct Cli {
     #[command(flatten)]

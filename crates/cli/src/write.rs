@@ -43,11 +43,18 @@ fn parse_size(s: &str) -> std::result::Result<(u32, u32), String> {
     Ok((w, h))
 }
 
-/// Runs a command end to end; the exit status on success (0, or 2 when
+/// Runs a command end to end; the exit status on success (0, or 1 when
 /// `--deny-warnings` meets a warning).
 pub fn run(command: &Command, global: &GlobalArgs) -> Result<u8> {
     smact_app::cmd::common::within("--scale", global.scale, 0.25, 8.0)?;
     let out = command.output();
+    // A PNG too large to draw is refused before any work.
+    if let (Some((w, h)), Some(p)) = (global.size, out.as_ref().and_then(|o| o.plot.as_ref()))
+        && figure_format(p)? == ImageFormat::Png
+    {
+        smact_plot::check_png_size(w, h, global.scale)
+            .map_err(|e| usage!("--size {w}x{h}: {e}"))?;
+    }
     if let Some(o) = &out {
         check_outputs(o)?;
     }

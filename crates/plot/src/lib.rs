@@ -80,6 +80,44 @@ pub enum PlotError {
     /// The drawing backend failed.
     #[error("drawing failed: {0}")]
     Backend(String),
+    /// A PNG of more pixels than [`MAX_PNG_PIXELS`].
+    #[error(
+        "a PNG of {width} x {height} pixels (the figure's size times --scale) is more than {max} \
+         pixels: a smaller --size or --scale, or an SVG figure"
+    )]
+    TooLarge {
+        /// Width in pixels.
+        width: u64,
+        /// Height in pixels.
+        height: u64,
+        /// The limit, [`MAX_PNG_PIXELS`].
+        max: u64,
+    },
+}
+
+/// Most pixels of a PNG figure: 1e8 (10000 x 10000), a 300 MB picture in
+/// memory while it is drawn (8 x a 10000 x 10000 figure asked for 19 GB).
+pub const MAX_PNG_PIXELS: u64 = 100_000_000;
+
+/// Refuses a PNG of `width` x `height` units at `scale` pixels per unit
+/// beyond [`MAX_PNG_PIXELS`] (the front ends call it before any work, the
+/// renderer before it draws).
+///
+/// ```
+/// assert!(smact_plot::check_png_size(10_000, 10_000, 1.0).is_ok());
+/// assert!(smact_plot::check_png_size(10_000, 10_000, 2.0).is_err());
+/// ```
+pub fn check_png_size(width: u32, height: u32, scale: f64) -> Result<(), PlotError> {
+    let fw = (width as f64 * scale).round().max(1.0);
+    let fh = (height as f64 * scale).round().max(1.0);
+    if fw * fh > MAX_PNG_PIXELS as f64 || !(fw * fh).is_finite() {
+        return Err(PlotError::TooLarge {
+            width: fw as u64,
+            height: fh as u64,
+            max: MAX_PNG_PIXELS,
+        });
+    }
+    Ok(())
 }
 
 /// Cells of a heat map (see [`Panel::heatmap`]).

@@ -220,6 +220,7 @@ pub(crate) fn dashes(pts: &[(f64, f64)], on: f64, off: f64) -> Vec<Vec<(f64, f64
 /// The display list rasterised to PNG bytes at `scale` pixels per unit
 /// (`w` x `h` units), with a pHYs chunk of 96 x `scale` dots per inch.
 pub(crate) fn png(prims: &[Prim], w: u32, h: u32, scale: f64) -> Result<Vec<u8>, PlotError> {
+    crate::check_png_size(w, h, scale)?;
     let fw = ((w as f64 * scale).round() as u32).max(1);
     let fh = ((h as f64 * scale).round() as u32).max(1);
     // Supersample twice unless the picture is huge.

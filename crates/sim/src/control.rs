@@ -198,8 +198,10 @@ impl ControllerConfig {
         check(
             f("resolution_mm"),
             self.resolution_mm,
-            self.resolution_mm >= 0.0,
-            "must be a sensor resolution of 0 mm (exact) or more",
+            // Below 1e-9 mm (a picometre) the quantisation's quotient can
+            // overflow (1e-310 gave a silently wrong run): 0 means exact.
+            self.resolution_mm == 0.0 || self.resolution_mm >= 1e-9,
+            "must be a sensor resolution of 0 mm (exact) or at least 1e-9 mm",
         )?;
         check(
             f("sample_s"),

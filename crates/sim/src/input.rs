@@ -334,13 +334,18 @@ impl CurrentInput {
                         "must be at least 1 (leave it out for no limit)",
                     ));
                 }
-                let n = count
-                    .map(|c| c as f64)
-                    .unwrap_or(((duration_s - start_s) / period_s).ceil().max(0.0));
+                // The pulses that start within the run (the schedule holds no
+                // more: a count of 10^7 in a 2 s run built 10^7 pulses).
+                let fit = ((duration_s - start_s) / period_s).ceil().max(0.0) + 1.0;
+                let n = count.map_or(fit, |c| (c as f64).min(fit));
                 if 2.0 * n > MAX_SEGMENTS as f64 {
+                    let (field, value) = match count {
+                        Some(c) if (*c as f64) < fit => (f("count"), *c as f64),
+                        _ => (f("period_s"), *period_s),
+                    };
                     return Err(SimError::invalid(
-                        f("period_s"),
-                        period_s,
+                        field,
+                        value,
                         format!(
                             "gives {n} pulses in the run, more than the limit {}",
                             MAX_SEGMENTS / 2
@@ -484,7 +489,7 @@ impl CurrentInput {
                 let mut k = 0u64;
                 loop {
                     let t = start_s + k as f64 * period_s;
-                    if count.is_some_and(|c| k >= c as u64) || (count.is_none() && t > duration_s) {
+                    if count.is_some_and(|c| k >= c as u64) || t > duration_s {
                         break;
                     }
                     b.hold_from(t, amplitude_a);
@@ -911,6 +916,36 @@ mod tests {
         let mut c = 0;
         assert_eq!(p.current_at(&mut c, 0.205), 1.0);
         assert_eq!(p.current_at(&mut c, 0.305), 0.0);
+    }
+
+    /// Regression (the bad-input audit of 2026-12-25): `count = 10^7` in a
+    /// 2 s run built all 10^7 pulses (633 MB) though 5 start in the run.
+    #[test]
+    fn regression_pulse_count_beyond_the_run_builds_only_the_run() {
+        let p = CurrentInput::PulseTrain {
+            amplitude_a: 1.0,
+            width_s: 0.1,
+            period_s: 0.4,
+            start_s: 0.0,
+            count: Some(10_000_000),
+            base_a: 0.0,
+        };
+        assert!(p.validate("input", 2.0).is_ok());
+        // Pulses start at 0, 0.4, ..., 2.0 (t <= duration): 6, each an on
+        // and an off switch after the initial hold: at most 13 segments.
+        let s = p.schedule(2.0);
+        assert!(s.segments().len() <= 13, "{}", s.segments().len());
+        // The same as the train without a count.
+        let free = CurrentInput::PulseTrain {
+            amplitude_a: 1.0,
+            width_s: 0.1,
+            period_s: 0.4,
+            start_s: 0.0,
+            count: None,
+            base_a: 0.0,
+        }
+        .schedule(2.0);
+        assert_eq!(s.segments(), free.segments());
     }
 
     #[test]

@@ -71,7 +71,32 @@ pub enum Distribution {
     },
 }
 
+/// The largest magnitude of a standard normal draw of [`standard_normal`]:
+/// `sqrt(-2 ln 2^-53)` (the smallest `1 - u` of a 53-bit uniform is 2^-53,
+/// and `|cos| <= 1`).
+pub const MAX_ABS_Z: f64 = 8.571_674_348_652_905;
+
 impl Distribution {
+    /// The interval every draw lies in: `[low, high]`, `mean +- MAX_ABS_Z sd`,
+    /// `median * exp(+-MAX_ABS_Z sigma_log)` (ends that overflow are
+    /// infinite: [`MonteCarlo::from_doc`] refuses such a distribution).
+    ///
+    /// ```
+    /// use smact_sim::monte_carlo::{Distribution, MAX_ABS_Z};
+    /// let d = Distribution::Normal { mean: 3.0, sd: 0.1 };
+    /// assert_eq!(d.support(), (3.0 - 0.1 * MAX_ABS_Z, 3.0 + 0.1 * MAX_ABS_Z));
+    /// ```
+    pub fn support(&self) -> (f64, f64) {
+        match *self {
+            Distribution::Normal { mean, sd } => (mean - MAX_ABS_Z * sd, mean + MAX_ABS_Z * sd),
+            Distribution::Uniform { low, high } => (low, high),
+            Distribution::LogNormal { median, sigma_log } => (
+                median * (-MAX_ABS_Z * sigma_log).exp(),
+                median * (MAX_ABS_Z * sigma_log).exp(),
+            ),
+        }
+    }
+
     /// One draw from `rng`.
     pub fn sample(&self, rng: &mut impl Rng) -> f64 {
         match *self {
@@ -191,6 +216,26 @@ impl MonteCarlo {
             }
         }
         Ok(Some(MonteCarlo { runs, seed, vary }))
+    }
+
+    /// Refuses an analysis whose runs together take more than
+    /// [`crate::MAX_STEPS`] steps (`steps_per_run` each), before any run:
+    /// the limit of one run and of a sweep ([`ScenarioDoc::expand_sweep`]).
+    pub fn check_work(&self, steps_per_run: u64) -> Result<(), SimError> {
+        let total = self.runs as f64 * steps_per_run as f64;
+        if total > crate::MAX_STEPS as f64 {
+            return Err(SimError::invalid(
+                "monte_carlo.runs",
+                self.runs,
+                format!(
+                    "gives {} runs of {steps_per_run} steps, {total:.3e} steps in all, more than \
+                     the limit {:.0e}: fewer runs or a longer time.step_s",
+                    self.runs,
+                    crate::MAX_STEPS
+                ),
+            ));
+        }
+        Ok(())
     }
 
     /// The varied fields' values of run `index` (in the order of `vary`).
@@ -413,6 +458,31 @@ fn parse_vary(
             Distribution::LogNormal { median, sigma_log }
         }
     };
+    // Every draw must be a finite number (a spread of 1e300 would hand the
+    // runs an infinity): the support's ends, named by the spread's key.
+    // (A uniform draw is `low + (high - low) u`: its width must be finite too.)
+    let (lo, hi) = d.support();
+    if !(lo.is_finite() && hi.is_finite() && (hi - lo).is_finite()) {
+        let spread = [
+            "sd",
+            "sd_rel",
+            "half_width",
+            "half_width_rel",
+            "sigma_log",
+            "high",
+        ]
+        .into_iter()
+        .find(|k| num.contains_key(k))
+        .unwrap_or("low");
+        return Err(SimError::invalid(
+            format!("{path}.{spread}"),
+            num.get(spread).copied().unwrap_or(f64::NAN),
+            format!(
+                "is too wide: the {dist} distribution's draws (up to {MAX_ABS_Z:.2} standard \
+                 deviations, or its ends) must be finite numbers"
+            ),
+        ));
+    }
     Ok((key, d))
 }
 
@@ -464,6 +534,75 @@ mod tests {
 
     fn err(extra: &str) -> String {
         mc(extra).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn box_muller_bound_is_the_largest_draw() {
+        // The largest |z| of `standard_normal`: 1 - u1 = 2^-53 and cos = 1.
+        let z = (-2.0 * (2f64.powi(-53)).ln()).sqrt();
+        assert_eq!(z, MAX_ABS_Z);
+    }
+
+    /// Regression (the bad-input audit of 2026-12-25): spreads whose draws
+    /// overflow were accepted and every run failed later with "= inf is
+    /// invalid" in its note; each is now refused by its own key.
+    #[test]
+    fn regression_spreads_whose_draws_overflow_are_refused_by_key() {
+        let vary = |body: &str| {
+            format!(
+                "[monte_carlo]\nruns = 5\n[[monte_carlo.vary]]\nkey = \"actuator.ambient_c\"\n{body}"
+            )
+        };
+        for (body, key) in [
+            (
+                "dist = \"lognormal\"\nsigma_log = 1e300",
+                "monte_carlo.vary[0].sigma_log",
+            ),
+            // ln(1e308 / 25) / 8.57 = 82.5: the upper end overflows at 83.
+            (
+                "dist = \"lognormal\"\nsigma_log = 83",
+                "monte_carlo.vary[0].sigma_log",
+            ),
+            (
+                "dist = \"uniform\"\nlow = -1e308\nhigh = 1e308",
+                "monte_carlo.vary[0].high",
+            ),
+            (
+                "dist = \"uniform\"\nhalf_width_rel = 1e308",
+                "monte_carlo.vary[0].half_width_rel",
+            ),
+            // 8.57 x 1e308 overflows.
+            ("dist = \"normal\"\nsd = 1e308", "monte_carlo.vary[0].sd"),
+        ] {
+            let e = err(&vary(body));
+            assert!(e.starts_with(&format!("{key} = ")), "{body}: {e}");
+            assert!(e.contains("too wide") && !e.contains("inf"), "{body}: {e}");
+        }
+        // Wide but finite spreads stay allowed (the runs judge their values):
+        // 25 * e^(82 * 8.57) = 25 * e^702.9 = 8e306.
+        for body in [
+            "dist = \"lognormal\"\nsigma_log = 82",
+            "dist = \"normal\"\nsd = 1e300",
+        ] {
+            assert!(mc(&vary(body)).is_ok(), "{body}");
+        }
+    }
+
+    #[test]
+    fn the_runs_together_keep_the_step_limit() {
+        // 100 steps a run (0.1 s / 1e-3 s): 1e8 runs would be 1e10 steps, at
+        // the limit; the check refuses 1e10 + 100 and accepts the limit.
+        let m = mc("[monte_carlo]\nruns = 100000\n[[monte_carlo.vary]]\nkey = \"actuator.ambient_c\"\ndist = \"normal\"\nsd = 1.0")
+            .unwrap()
+            .unwrap();
+        assert!(m.check_work(100_000).is_ok()); // 1e5 x 1e5 = 1e10
+        let e = m.check_work(100_001).unwrap_err().to_string();
+        assert!(
+            e.starts_with(
+                "monte_carlo.runs = 100000 is invalid: gives 100000 runs of 100001 steps"
+            ),
+            "{e}"
+        );
     }
 
     #[test]

@@ -370,6 +370,19 @@ type TableAndCycles = (smact::fiber::FatigueTable, f64);
 /// each at most the fatigue table's strain for `--cycles` (with the table
 /// and the cycles, for the life report).
 fn strain_limits(args: &Args, cfg: &BendConfig) -> Result<(f64, f64, Option<TableAndCycles>)> {
+    // Checked for every request (a pose's warnings and a reach's limits).
+    for (flag, v) in [
+        ("--max-contraction", args.max_contraction),
+        ("--max-stretch", args.max_stretch),
+    ] {
+        if !(v.is_finite() && v > 0.0 && v <= 1.0) {
+            return super::common::refused(
+                flag,
+                v,
+                "must be a strain above 0 and at most 1 (e.g. 0.04 for 4 %)",
+            );
+        }
+    }
     let (mut c, mut st) = (args.max_contraction, args.max_stretch);
     let Some(n) = args.cycles.get()? else {
         return Ok((c, st, None));
@@ -866,18 +879,6 @@ fn reach(
     act: &Actuator,
     name: &str,
 ) -> Result<(Study, Option<Figure>)> {
-    for (flag, v) in [
-        ("--max-contraction", args.max_contraction),
-        ("--max-stretch", args.max_stretch),
-    ] {
-        if !(v.is_finite() && v > 0.0 && v <= 1.0) {
-            return super::common::refused(
-                flag,
-                v,
-                "must be a strain above 0 and at most 1 (e.g. 0.04 for 4 %)",
-            );
-        }
-    }
     super::common::count("--directions", args.directions, 1, 100_000)?;
     let (max_contraction, max_stretch, life) = strain_limits(args, cfg)?;
     let limits = StrainLimits {

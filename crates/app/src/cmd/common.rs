@@ -262,9 +262,15 @@ pub fn count(flag: &str, n: usize, lo: usize, hi: usize) -> Result<usize> {
     }
 }
 
-/// A count of points for a curve: at least 2, at most 10 million.
+/// Most points of a curve (`--points`): 10^5, a hundred points per pixel of
+/// the widest figure. The curves are kept in memory as tables (measured
+/// 2026-12-25: 10^6 points of `actuator force-stroke` took 7.6 GB as JSON,
+/// of `fiber stress-strain` 2.9 GB).
+pub const MAX_POINTS: usize = 100_000;
+
+/// A count of points for a curve: at least 2, at most [`MAX_POINTS`].
 pub fn points(flag: &str, n: usize) -> Result<usize> {
-    count(flag, n, 2, 10_000_000)
+    count(flag, n, 2, MAX_POINTS)
 }
 
 /// `n` evenly spaced values from `a` to `b` inclusive.

@@ -273,8 +273,12 @@ impl Command {
     }
 }
 
-/// Most samples one curve of `fiber heat` (or the Python `Fiber.heat`) may have.
-pub const MAX_SAMPLES: usize = 10_000_000;
+/// Most rows of a `fiber heat` study (the samples of every current
+/// together), of a `fiber phase` path, and samples of the Python
+/// `Fiber.heat`: the table is kept in memory (measured 2026-12-25: 6 x 10^6
+/// rows took 1.9 GB as CSV, 3.1 GB as text, 5.7 GB as JSON, so 10^6 stay
+/// under 1 GB).
+pub const MAX_SAMPLES: usize = 1_000_000;
 
 fn model(material: &str) -> Result<(Material, FiberModel)> {
     let m = load_material(material)?;
@@ -300,11 +304,26 @@ pub fn heat(a: &HeatArgs) -> Result<(Study, Figure)> {
     let dt = positive("--dt-ms", a.dt_ms)? * 1e-3;
     let start = temperature("--start-c", a.start_c.unwrap_or(m.ambient_c))?;
     let samples = (duration / dt).round() + 1.0;
-    if !(2.0..=MAX_SAMPLES as f64).contains(&samples) {
+    // Every current's curve is a table row per sample: the limit is on
+    // their sum (a count beyond f64 is said in words, not as inf).
+    let rows = samples * a.current_a.len() as f64;
+    if !(samples >= 2.0 && rows <= MAX_SAMPLES as f64) {
+        let shown = |x: f64| {
+            if x.is_finite() {
+                smact::fiber::range::show(x)
+            } else {
+                "more than 1.8e308".to_string()
+            }
+        };
         bail!(
-            "--duration-s {duration} with --dt-ms {} gives {samples} samples; \
-             allowed 2 to {MAX_SAMPLES} (--duration-s must be at least --dt-ms)",
-            a.dt_ms
+            "--duration-s {} with --dt-ms {} gives {} samples for each of {} current(s), {} rows; \
+             allowed 2 samples to {MAX_SAMPLES} rows in all (--duration-s must be at least \
+             --dt-ms; a longer --dt-ms or fewer --current-a for more)",
+            smact::fiber::range::show(duration),
+            smact::fiber::range::show(a.dt_ms),
+            shown(samples),
+            a.current_a.len(),
+            shown(rows)
         );
     }
     let steps = samples as usize - 1;

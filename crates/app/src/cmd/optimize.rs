@@ -592,6 +592,26 @@ fn finish_report(
             0.5,
             ("--disks-min", "--disks-max"),
         );
+        // The length is searched over the envelope's room within the
+        // actuator range: an optimum at the range's end is the model's edge,
+        // not a search bound the user can widen.
+        let lr = smact::fiber::range::lookup(smact::actuator::SPEC_RANGES, "length_mm");
+        // On it within the refinement's resolution (1e-9 of a grid step).
+        let tol = 1e-7 * p.envelope.length_mm.min(lr.hi);
+        for (end, side) in [(lr.lo, "smallest"), (lr.hi, "largest")] {
+            if (q.length_mm - end).abs() <= tol {
+                r.warn(
+                    "on-search-bound",
+                    format!(
+                        "the optimum's length_mm = {} is the {side} actuator length smact \
+                         models ({} mm): the goal would go beyond it, so this design is at the \
+                         edge of the model, not an optimum within it",
+                        crate::format::number(q.length_mm),
+                        crate::format::number(end)
+                    ),
+                );
+            }
+        }
         let ds = &p.fiber_diameters_mm;
         if ds.len() > 1 {
             let (lo, hi) = ds

@@ -23,9 +23,10 @@ use crate::render::Format;
 use crate::study::{RowSource, SourceFailure, StreamedTable, Study, Table, Value};
 
 /// Most time-series rows one command keeps in memory, for the aligned-text
-/// and JSON reports (each row holds some 25 numbers: 5e6 rows are about 1 GB
-/// as values, more as JSON); a CSV report streams its rows instead.
-pub const MAX_ROWS: u64 = 5_000_000;
+/// and JSON reports (each row holds some 25 numbers; measured 2026-12-25:
+/// 10^6 rows took 3.6 GB as JSON, so 5 x 10^5 stay under 2 GB); a CSV
+/// report streams its rows instead, in constant memory.
+pub const MAX_ROWS: u64 = 500_000;
 /// Most time-series rows of a streamed (CSV) report. A row is some 210 bytes
 /// of CSV for one actuator, 390 for a pair, so 10^9 rows are 0.2-0.4 TB:
 /// beyond that a run is a mistyped step or duration that would fill the disk
@@ -63,7 +64,7 @@ pub struct Args {
     /// Include the time series in the printed report (it is included anyway
     /// when the report goes to a file with --out). Default: the summary only.
     /// As CSV the series is streamed, row by row, in memory independent of
-    /// its length (up to 1e9 rows); as text or JSON it is kept, up to 5e6 rows.
+    /// its length (up to 1e9 rows); as text or JSON it is kept, up to 5e5 rows.
     #[arg(long)]
     pub series: bool,
     /// Never show a progress bar.

@@ -243,7 +243,7 @@ fn heat_start_below_absolute_zero_is_refused() {
 fn heat_sample_count_error_names_both_flags() {
     fails_with(
         &["fiber", "heat", "--duration-s", "0.5", "--dt-ms", "1e-6"],
-        "--duration-s 0.5 with --dt-ms 0.000001 gives",
+        "--duration-s 0.5 with --dt-ms 1e-6 gives",
     );
     // A duration shorter than half a sample interval gives one sample only.
     fails_with(

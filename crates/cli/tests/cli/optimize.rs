@@ -216,3 +216,44 @@ fn optimize_takes_the_material_flags() {
         "--fiber-diameter-mm",
     );
 }
+
+/// Regression: the min-mass refinement walked the length down towards 0 (to
+/// 3.9e-10 mm) and the run failed validating its own winner ("design 1:
+/// length_mm = 3.938e-10 is invalid"). The search now stays within the
+/// actuator range (length at least 0.01 mm, docs/RELIABILITY.md), and an
+/// optimum at that edge is warned of: this goal favours ever shorter stacks.
+#[test]
+fn regression_min_mass_refinement_stays_within_the_length_range() {
+    let j = json(&[
+        "optimize",
+        "--preset",
+        "microgripper-a",
+        "--envelope-diameter-mm",
+        "6",
+        "--envelope-length-mm",
+        "13",
+        "--stroke-mm",
+        "0.3",
+        "--notches-max",
+        "1",
+        "--disks-max",
+        "20",
+        "--goal",
+        "min-mass",
+        "--force-n",
+        "0.5",
+    ]);
+    let d = &j["tables"]["designs"][0];
+    let la = d["length_mm"].as_f64().unwrap();
+    assert!(la >= 0.01, "length {la} below the actuator range");
+    assert!(d["force_n"].as_f64().unwrap() >= 0.5);
+    // The refinement ends within 1e-9 of a grid step (13/48 mm) of the edge.
+    assert!(la - 0.01 < 1e-6, "expected the edge of the range, got {la}");
+    assert!(
+        warnings_of(&j, "on-search-bound")
+            .iter()
+            .any(|m| m.contains("length_mm = 0.01 is the smallest")),
+        "{}",
+        j["warnings"]
+    );
+}

@@ -564,7 +564,7 @@ fn a_series_beyond_the_in_memory_limit_names_csv_and_the_limit() {
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(
-        err.contains("5000000") && err.contains("--format csv"),
+        err.contains("500000") && err.contains("--format csv"),
         "{err}"
     );
 }

@@ -323,3 +323,66 @@ fn a_given_fiber_temperature_beyond_the_model_warns_in_bend_and_optimize() {
     let (bend, opt) = hot("150");
     assert!(bend.is_empty() && opt.is_empty(), "{bend:?} {opt:?}");
 }
+
+/// Regressions of the bad-input audit of 2026-12-25: values the commands
+/// took silently or turned into an 19 GB allocation; each is now refused
+/// before any work, naming its flag or key.
+#[test]
+fn regression_audit_inputs_are_refused_by_name() {
+    let ex = examples();
+    let switching = ex.join("control-switching.toml");
+    let switching = switching.to_str().unwrap();
+    // A pose checked its strain limits only with --reach: -inf silently
+    // removed the check (and printed "beyond -inf %").
+    fails_with(
+        &[
+            "bend",
+            "--preset",
+            "two-pair",
+            "--angle-deg",
+            "40",
+            "--max-contraction=-inf",
+        ],
+        "--max-contraction = -inf is invalid",
+    );
+    // 8 x a 10000 x 10000 figure: 80000^2 pixels, beyond 1e8; refused
+    // before any work, so nothing is written.
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("b.png");
+    fails_with(
+        &[
+            "--scale",
+            "8",
+            "--size",
+            "10000x10000",
+            "fiber",
+            "heat",
+            "--plot",
+            png.to_str().unwrap(),
+        ],
+        "a PNG of 80000 x 80000 pixels",
+    );
+    assert!(!png.exists());
+    // A subnormal sensor resolution overflowed the quantisation's quotient
+    // and gave a silently different run (1 switch instead of 363).
+    fails_with(
+        &["simulate", switching, "--set", "input.resolution_mm=1e-310"],
+        "input.resolution_mm = 1e-310 is invalid",
+    );
+    // 6 currents x 200001 samples = 1200006 rows, beyond 1e6 in memory.
+    fails_with(
+        &["fiber", "heat", "--duration-s", "200", "--dt-ms", "1"],
+        "gives 200001 samples for each of 6 current(s), 1200006 rows",
+    );
+    // A duration beyond f64's range is said in words, not as inf.
+    let out = smact()
+        .args(["fiber", "heat", "--duration-s", "1e308"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("more than 1.8e308 samples") && !err.contains("inf"),
+        "{err}"
+    );
+}
