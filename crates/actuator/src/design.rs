@@ -507,6 +507,27 @@ impl DesignProblem {
         }
     }
 
+    /// Checks a value a sweep or a map evaluates: [`DesignParams::check`],
+    /// then the actuator's own range of the variable (SPEC_RANGES: a swept
+    /// length of 1.7e306 mm was evaluated), and a disk wider than the
+    /// fiber (a narrower one gave a 3029 N row), as `ActuatorSpec::validate`
+    /// asks of every actuator.
+    pub fn check_value(&self, var: DesignVariable, v: f64) -> Result<(), ActuatorError> {
+        DesignParams::check(var, v)?;
+        if var != DesignVariable::OffsetAngle {
+            crate::spec::check_spec_range(var.key(), v)?;
+        }
+        let fd = self.model.alloy.diameter_mm;
+        if var == DesignVariable::Diameter && v <= fd {
+            return Err(ActuatorError::invalid(
+                var.key(),
+                v,
+                format!("must be larger than the fiber diameter ({fd} mm)"),
+            ));
+        }
+        Ok(())
+    }
+
     fn check_range(
         &self,
         var: DesignVariable,
@@ -722,7 +743,7 @@ impl DesignProblem {
         values
             .iter()
             .map(|&v| {
-                DesignParams::check(var, v)?;
+                self.check_value(var, v)?;
                 Ok(self.evaluate(var, v))
             })
             .collect()
@@ -763,10 +784,10 @@ impl DesignProblem {
             ));
         }
         for &v in x.1 {
-            DesignParams::check(x.0, v)?;
+            self.check_value(x.0, v)?;
         }
         for &v in y.1 {
-            DesignParams::check(y.0, v)?;
+            self.check_value(y.0, v)?;
         }
         let mut out = Vec::with_capacity(x.1.len() * y.1.len());
         for &b in y.1 {
@@ -867,7 +888,7 @@ impl DesignProblem {
         }
         let mut out = Vec::with_capacity(values.len());
         for &v in values {
-            DesignParams::check(var, v)?;
+            self.check_value(var, v)?;
             let mut p = self.clone();
             p.params = p.params.with(var, v);
             match p.solve(free, range) {

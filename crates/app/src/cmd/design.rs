@@ -245,7 +245,12 @@ fn design_study(
                 Err(e @ ActuatorError::NoSolution { .. }) => bail!("{e}"),
                 Err(e) => {
                     return Err(crate::error::AppError::from(e)).with_context(|| match range {
-                        Some((lo, hi)) => format!("--solve {} --range {lo} {hi}", var.key()),
+                        Some((lo, hi)) => format!(
+                            "--solve {} --range {} {}",
+                            var.key(),
+                            crate::format::quote(lo),
+                            crate::format::quote(hi)
+                        ),
                         None => format!("--solve {}", var.key()),
                     });
                 }
@@ -277,8 +282,7 @@ fn design_study(
             }
             r.tables.push(t);
             if let Some(path) = &a.tolerances {
-                let t = tolerance_table(a, path, spec, req, constraints, var, &s.candidates)?;
-                r.tables.push(t);
+                tolerance_table(&mut r, a, path, spec, req, constraints, var, &s.candidates)?;
             }
             if s.feasible().count() == 0 {
                 r.note("no solution meets every constraint: see strain_ok, stress_ok, envelope_ok");
@@ -418,7 +422,13 @@ fn map_axis(
     for v in [lo, hi] {
         smact::actuator::design::DesignParams::check(var, v)
             .map_err(AppError::from)
-            .with_context(|| format!("{flag} {lo} {hi}"))?;
+            .with_context(|| {
+                format!(
+                    "{flag} {} {}",
+                    crate::format::quote(lo),
+                    crate::format::quote(hi)
+                )
+            })?;
     }
     if var.is_integer() {
         let (a, b) = (lo.ceil(), hi.floor());
@@ -571,7 +581,8 @@ fn design_map(
 }
 
 fn sweep_context(var: DesignVariable, from: f64, to: f64) -> String {
-    format!("--sweep {} --from {from} --to {to}", var.key())
+    let q = crate::format::quote;
+    format!("--sweep {} --from {} --to {}", var.key(), q(from), q(to))
 }
 
 /// The force at the stroke across the solve's range, the required force,
@@ -617,7 +628,9 @@ fn solve_figure(
 /// solution's design exactly as the solver does; it meets the requirement if
 /// its force at the stroke is at least the required force (to the solver's
 /// relative 1e-12).
+#[allow(clippy::too_many_arguments)]
 fn tolerance_table(
+    r: &mut Study,
     a: &Args,
     path: &std::path::Path,
     spec: &smact::actuator::ActuatorSpec,
@@ -625,7 +638,7 @@ fn tolerance_table(
     constraints: Constraints,
     var: DesignVariable,
     candidates: &[Candidate],
-) -> Result<Table> {
+) -> Result<()> {
     use super::tolerance::ToleranceFile;
     let file = ToleranceFile::read(path, a.monte_carlo)?;
     let strain = a.actuator.strain.into();
@@ -635,6 +648,7 @@ fn tolerance_table(
     );
     // One set of draws for every candidate (they depend on the description only).
     let draws = file.draws(spec)?;
+    let mut all = Vec::new();
     for c in candidates {
         let f = draws.forces(|spec_i| {
             let p =
@@ -642,6 +656,9 @@ fn tolerance_table(
             Ok(p.evaluate(var, c.value).force_n)
         })?;
         t.push(f.row(vec![Value::Num(c.value)], Some(req.force_n)));
+        all.push(f);
     }
-    Ok(t)
+    r.tables.push(t);
+    super::tolerance::warn_failed_runs(r, &all);
+    Ok(())
 }

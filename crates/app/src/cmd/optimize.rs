@@ -630,8 +630,7 @@ fn finish_report(
         }
     }
     if let Some(file) = tolerances {
-        r.tables
-            .push(tolerance_table(file, prep, goal, &res.designs)?);
+        tolerance_table(&mut r, file, prep, goal, &res.designs)?;
     }
     if let Some(cl) = &cycle_limits {
         super::common::CyclesArg::report(cl, &mut r);
@@ -649,11 +648,12 @@ fn finish_report(
 /// evaluates a design (the same model, strain model and drive), and for
 /// `--goal min-mass` the probability that it still pulls the required force.
 fn tolerance_table(
+    r: &mut Study,
     file: &super::tolerance::ToleranceFile,
     prep: &Prepared,
     goal: Goal,
     ds: &[OptimizedDesign],
-) -> Result<Table> {
+) -> Result<()> {
     use super::tolerance::ToleranceFile;
     let p = &prep.p;
     let required = match goal {
@@ -664,6 +664,7 @@ fn tolerance_table(
         "tolerance_analysis",
         &ToleranceFile::columns(&["rank", "force_n"], required.is_some()),
     );
+    let mut all = Vec::new();
     for (k, d) in ds.iter().enumerate() {
         let spec = prep.opt.spec_of(d);
         let f = file.forces(&spec, |spec_i| {
@@ -677,8 +678,11 @@ fn tolerance_table(
             vec![((k + 1) as i64).into(), Value::Num(d.force_n)],
             required,
         ));
+        all.push(f);
     }
-    Ok(t)
+    r.tables.push(t);
+    super::tolerance::warn_failed_runs(r, &all);
+    Ok(())
 }
 
 fn design_table(name: &str, p: &OptimizeProblem, goal: Goal, ds: &[OptimizedDesign]) -> Table {

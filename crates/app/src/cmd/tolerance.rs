@@ -30,6 +30,33 @@ pub struct Forces {
     pub forces_n: Vec<f64>,
     /// Runs whose description or force failed.
     pub failed: usize,
+    /// The first failed run's error, if any.
+    pub first_failure: Option<String>,
+}
+
+/// Warns when runs of a tolerance analysis failed (a drawn description the
+/// model refuses, such as As above Af): the probability and the force
+/// percentiles are then over the runs that evaluated only, which the table's
+/// `runs_failed` column shows but a script reading `p_meets_force` would
+/// not. `forces` are the analysis's rows; the worst is quoted.
+pub fn warn_failed_runs(r: &mut crate::study::Study, forces: &[Forces]) {
+    let Some(worst) = forces.iter().max_by_key(|f| f.failed) else {
+        return;
+    };
+    if worst.failed == 0 {
+        return;
+    }
+    r.warn(
+        "tolerance-runs-failed",
+        format!(
+            "tolerance analysis: {} of {} runs failed (the first: {}); p_meets_force and the \
+             force percentiles are over the runs that evaluated, so they hold for the drawn \
+             actuators the model accepts, not for every wire the tolerances describe",
+            worst.failed,
+            worst.runs,
+            worst.first_failure.as_deref().unwrap_or("unknown")
+        ),
+    );
 }
 
 impl Forces {
@@ -205,10 +232,12 @@ impl Draws {
             bail!("{ctx}: every run failed; the first: {first}");
         }
         forces_n.sort_by(f64::total_cmp);
+        let first_failure = all.iter().find_map(|f| f.as_ref().err()).cloned();
         Ok(Forces {
             runs: self.runs,
             forces_n,
             failed,
+            first_failure,
         })
     }
 }

@@ -155,3 +155,80 @@ fn design_map_covers_the_grid_and_force_grows_with_the_notch_count() {
         "two different",
     );
 }
+
+/// Regression (the bad-input audit of 2026-12-25): a sweep's or a map's
+/// values skipped the actuator's ranges, so lengths of 1.7e306 mm were
+/// evaluated and a disk narrower than the fiber gave a 3029 N row. Each
+/// value is now checked as an actuator's field is (docs/RELIABILITY.md).
+#[test]
+fn regression_sweep_and_map_values_keep_the_actuator_ranges() {
+    let base = [
+        "design",
+        "--preset",
+        "thesis-prototype",
+        "--stroke-mm",
+        "2.5",
+        "--force-n",
+        "3",
+    ];
+    let with = |extra: &[&'static str]| -> Vec<&'static str> {
+        base.iter().chain(extra).copied().collect()
+    };
+    fails_with(
+        &with(&["--sweep", "la", "--from", "1e-300", "--to", "1e308"]),
+        "--sweep length_mm --from 1e-300 --to 1e308: length_mm = 1e-300 is invalid: must be \
+         between 0.01 and 10000 mm",
+    );
+    // The prototype's fiber is 0.1 mm: a 0.1 mm disk is no wider.
+    fails_with(
+        &with(&["--sweep", "d", "--from", "0.1", "--to", "20"]),
+        "disk_diameter_mm = 0.1 is invalid: must be larger than the fiber diameter (0.1 mm)",
+    );
+    fails_with(
+        &with(&["--map", "la", "d", "--map-y", "1e-300", "1e308"]),
+        "disk_diameter_mm = 1e-300 is invalid",
+    );
+}
+
+/// Regression (the bad-input audit of 2026-12-25): with runs failing (a
+/// drawn As below Mf is refused by the material's validation), the
+/// probability was over the runs that evaluated only, with no warning, so
+/// `--deny-warnings` passed a `p_meets_force` of 1 with 32 of 50 runs
+/// failed. The count in the warning is the table's own `runs_failed`.
+#[test]
+fn regression_failed_tolerance_runs_are_warned() {
+    let dir = tempfile::tempdir().unwrap();
+    let tol = dir.path().join("tol.toml");
+    // As = 87.5 +-30 C (1 sd): a draw outside (Mf, Af) = (62, 97.5) C is
+    // refused, with probability 1 - (Phi(0.333) - Phi(-0.85)) = 0.57 (about
+    // 28 of 50 runs; any seed fails some).
+    std::fs::write(
+        &tol,
+        "[monte_carlo]\nruns = 50\n[[monte_carlo.vary]]\nkey = \"material.as_c\"\ndist = \"normal\"\nsd = 30\n",
+    )
+    .unwrap();
+    let j = json(&[
+        "design",
+        "--preset",
+        "thesis-prototype",
+        "--stroke-mm",
+        "2.5",
+        "--force-n",
+        "3",
+        "--solve",
+        "la",
+        "--tolerances",
+        tol.to_str().unwrap(),
+    ]);
+    let failed = j["tables"]["tolerance_analysis"][0]["runs_failed"]
+        .as_i64()
+        .unwrap();
+    assert!(failed > 0, "{}", j["tables"]["tolerance_analysis"]);
+    let w = warnings_of(&j, "tolerance-runs-failed");
+    assert_eq!(w.len(), 1, "{}", j["warnings"]);
+    assert!(
+        w[0].starts_with(&format!("tolerance analysis: {failed} of 50 runs failed")),
+        "{}",
+        w[0]
+    );
+}
