@@ -71,8 +71,10 @@ pub enum ActuatorError {
     /// actuator cannot hold it ([`crate::model::holds_strain`], the rule the
     /// simulator applies too).
     #[error(
-        "a load of {force_n} N needs a fiber strain of {strain:.4} ({when}), beyond the \
-         actuator's max_fiber_strain {max_strain}: the actuator cannot hold this load"
+        "a load of {} N needs a fiber strain of {} ({when}), beyond the \
+         actuator's max_fiber_strain {max_strain}: the actuator cannot hold this load",
+        smact_fiber::range::show(*.force_n),
+        strain_text(*.strain)
     )]
     LoadTooLarge {
         /// The load, N.
@@ -102,5 +104,18 @@ impl ActuatorError {
             value,
             allowed: allowed.into(),
         }
+    }
+}
+
+/// A strain as the errors print it: four decimals where that is readable,
+/// the exponent form beyond (a load of 1e30 N printed a 27-digit strain), and
+/// words where it overflowed.
+fn strain_text(strain: f64) -> String {
+    if !strain.is_finite() {
+        "more than any finite value".to_string()
+    } else if strain.abs() < 1e6 {
+        format!("{strain:.4}")
+    } else {
+        smact_fiber::range::show(strain)
     }
 }

@@ -588,11 +588,14 @@ impl ActuatorModel {
             lo = hi;
             glo = ghi;
         }
+        // The force itself, not `glo + force_n`: for a huge load that sum
+        // cancels to 0 (1e20 N printed "pulls only 0.0000 N").
+        let show = smact_fiber::range::show;
         Err(ActuatorError::Unreachable {
-            what: format!("stroke at {force_n} N"),
+            what: format!("stroke at {} N", show(force_n)),
             detail: format!(
                 "the actuator pulls only {:.4} N at 50 % fiber strain (stroke {lo:.4} mm)",
-                glo + force_n
+                self.force_at(lo, phase)
             ),
         })
     }

@@ -327,6 +327,17 @@ pub struct SweepConfig {
 impl SweepConfig {
     /// The list of values, validated (at most 1000).
     pub fn values(&self) -> Result<Vec<f64>, SimError> {
+        // A sweep varies the physics or the time grid of one run; the
+        // study's own tables are no field to sweep (`monte_carlo.runs` was
+        // swept as a run count 4.2 ... 7.8, silently).
+        let top = self.key.split('.').next().unwrap_or("");
+        if ["sweep", "monte_carlo", "name", "description"].contains(&top) {
+            return Err(SimError::invalid(
+                "sweep.key",
+                &self.key,
+                "cannot be swept: sweep an actuator, load, input, dynamics, time or output field",
+            ));
+        }
         let v = match (&self.values, self.from, self.to, self.step) {
             (Some(v), None, None, None) => v.clone(),
             (None, Some(a), Some(b), Some(s)) => {
@@ -853,6 +864,34 @@ mod tests {
         assert_eq!(runs.len(), 2);
         assert!(matches!(runs[1].1.input, CurrentInput::Pulse { width_s, .. } if width_s == 0.065));
         assert!(runs[1].1.sweep.is_none());
+    }
+
+    /// Regression (the bad-input audit of 2026-12-25): `sweep.key =
+    /// "monte_carlo.runs"` ran 13 identical runs, the values taken as counts.
+    #[test]
+    fn regression_a_study_table_is_no_sweep_key() {
+        for key in ["monte_carlo.runs", "sweep.step", "name"] {
+            let text = format!("{BASE}\n[sweep]\nkey = \"{key}\"\nvalues = [1, 2]\n");
+            let e = ScenarioDoc::parse(&text)
+                .unwrap()
+                .expand_sweep()
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.starts_with(&format!("sweep.key = {key} is invalid: cannot be swept")),
+                "{e}"
+            );
+        }
+        // A convergence study over the step stays allowed.
+        let text = format!("{BASE}\n[sweep]\nkey = \"time.step_s\"\nvalues = [1e-3, 5e-4]\n");
+        assert_eq!(
+            ScenarioDoc::parse(&text)
+                .unwrap()
+                .expand_sweep()
+                .unwrap()
+                .len(),
+            2
+        );
     }
 
     #[test]

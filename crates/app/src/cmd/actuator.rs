@@ -561,7 +561,7 @@ pub fn force_stroke(a: &ForceStrokeArgs) -> Result<(Study, Figure)> {
             let f = non_negative("--force-n", f)?;
             let x = m
                 .stroke_at_force(f, &ph)
-                .with_context(|| format!("--force-n {f} with {label}"))?;
+                .with_context(|| format!("--force-n {} with {label}", crate::format::quote(f)))?;
             at_force.push(vec![label.into(), f.into(), x.into()]);
         }
     }
@@ -616,7 +616,7 @@ pub fn recover(a: &RecoverArgs) -> Result<Study> {
         let f = non_negative("--load-n", f)?;
         let rc = m
             .strain_recover(x0, f, &ph)
-            .with_context(|| format!("--load-n {f}"))?;
+            .with_context(|| format!("--load-n {}", crate::format::quote(f)))?;
         t.push_nums(&[
             f,
             rc.cold_stroke_mm,

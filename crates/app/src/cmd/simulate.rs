@@ -434,6 +434,13 @@ fn life_of_runs(r: &mut Study, done: &[Done], single: bool, cycles: Option<f64>)
             }
             continue;
         };
+        if let Some(n) = cycles {
+            // The same range as design's and bend's --cycles: within the table.
+            table
+                .limits(n)
+                .map_err(AppError::from)
+                .with_context(|| format!("--cycles {}", super::common::quote(n)))?;
+        }
         let s = &d.summary;
         let life = table.life(s.peak_stress_mpa, s.peak_fiber_strain);
         if single {

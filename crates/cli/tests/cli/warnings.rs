@@ -369,6 +369,21 @@ fn regression_audit_inputs_are_refused_by_name() {
         &["simulate", switching, "--set", "input.resolution_mm=1e-310"],
         "input.resolution_mm = 1e-310 is invalid",
     );
+    // simulate took --cycles beyond the fatigue table (design and bend
+    // refuse it): Flexinol's table ends at 1e6 cycles.
+    let step = ex.join("constant-force-step.toml");
+    fails_with(
+        &[
+            "simulate",
+            step.to_str().unwrap(),
+            "--material",
+            "flexinol-lt",
+            "--cycles",
+            "1e308",
+        ],
+        "--cycles 1e308: cycles = 1e308 is invalid: is beyond the fatigue table, whose last point \
+         is 1e6 cycles",
+    );
     // 6 currents x 200001 samples = 1200006 rows, beyond 1e6 in memory.
     fails_with(
         &["fiber", "heat", "--duration-s", "200", "--dt-ms", "1"],
@@ -383,6 +398,59 @@ fn regression_audit_inputs_are_refused_by_name() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(
         err.contains("more than 1.8e308 samples") && !err.contains("inf"),
+        "{err}"
+    );
+}
+
+/// Regression (the bad-input audit of 2026-12-25): the force an actuator
+/// reaches at 50 % strain was printed as `(its force - the load) + the load`,
+/// which cancels to 0 for a load of 1e20 N; it is the actuator's own force,
+/// the same whatever load was asked. Huge loads print in exponent form and an
+/// overflowing strain in words, never as inf or in 300 digits.
+#[test]
+fn regression_unreachable_load_messages_keep_their_numbers() {
+    let reach = |load: &str| {
+        let out = smact()
+            .args([
+                "actuator",
+                "force-stroke",
+                "--preset",
+                "thesis-prototype",
+                "--force-n",
+                load,
+            ])
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(1), "{load}");
+        let err = String::from_utf8_lossy(&out.stderr).to_string();
+        let pulls = err
+            .split("pulls only ")
+            .nth(1)
+            .and_then(|r| r.split(' ').next())
+            .unwrap_or_else(|| panic!("{err}"))
+            .to_string();
+        (err, pulls)
+    };
+    let (e5, f5) = reach("1e5");
+    let (e20, f20) = reach("1e20");
+    assert_eq!(f5, f20, "{e5}\n{e20}");
+    assert!(f20.parse::<f64>().unwrap() > 1000.0, "{e20}");
+    assert!(e20.contains("--force-n 1e20 with"), "{e20}");
+    let out = smact()
+        .args([
+            "actuator",
+            "recover",
+            "--preset",
+            "thesis-prototype",
+            "--load-n",
+            "1e308",
+        ])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("a load of 1e308 N needs a fiber strain of more than any finite value")
+            && !err.contains("inf"),
         "{err}"
     );
 }
