@@ -277,6 +277,12 @@ pub fn study(args: &Args) -> Result<Study> {
         step_check(&mut report, &done, sweep_key.is_some())?;
     }
     life_of_runs(&mut report, &done, sweep_key.is_none(), args.cycles.get()?)?;
+    // The overrides belong to the result (a figure in a paper must say how
+    // its scenario was changed), and `merge` refuses shards whose summaries
+    // differ, so shards run with other overrides are no longer joined.
+    if !args.set.is_empty() {
+        report.kv("overrides", args.set.join("; "));
+    }
     if let Some((sh, start)) = first_run {
         report
             .kv("shard", sh.to_string())

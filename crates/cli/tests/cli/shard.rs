@@ -187,3 +187,37 @@ fn optimize_shards_merged_equal_the_unsharded_search() {
         }
     }
 }
+
+/// Regression (the bad-input audit of 2026-12-25): shards run with different
+/// `--set` overrides merged without a word. The overrides are now in the
+/// summary (`overrides`), which merge compares like every summary figure.
+#[test]
+fn regression_shards_of_different_overrides_are_not_merged() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = examples().join("prototype-pulse-amplitude.toml");
+    let mut shards = Vec::new();
+    for (k, ambient) in [(1, "20"), (2, "30")] {
+        let p = dir.path().join(format!("shard{k}.json"));
+        smact()
+            .arg("simulate")
+            .arg(&scenario)
+            .args(["--shard", &format!("{k}/2"), "--quiet", "--format", "json"])
+            .args(["--set", &format!("actuator.ambient_c={ambient}"), "--out"])
+            .arg(&p)
+            .assert()
+            .success();
+        assert_eq!(
+            read(&p)["summary"]["overrides"],
+            format!("actuator.ambient_c={ambient}")
+        );
+        shards.push(p);
+    }
+    fails_with(
+        &[
+            "merge",
+            shards[0].to_str().unwrap(),
+            shards[1].to_str().unwrap(),
+        ],
+        "differ in summary.overrides",
+    );
+}
