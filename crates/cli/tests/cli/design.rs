@@ -156,13 +156,9 @@ fn design_map_covers_the_grid_and_force_grows_with_the_notch_count() {
     );
 }
 
-/// Regression (the bad-input audit of 2026-12-25): a sweep's or a map's
-/// values skipped the actuator's ranges, so lengths of 1.7e306 mm were
-/// evaluated and a disk narrower than the fiber gave a 3029 N row. Each
-/// value is now checked as an actuator's field is (docs/RELIABILITY.md).
-#[test]
-fn regression_sweep_and_map_values_keep_the_actuator_ranges() {
-    let base = [
+/// `design` of the thesis prototype for 3 N at 2.5 mm, then `extra`.
+fn prototype_3n_at_2_5mm<'a>(extra: &[&'a str]) -> Vec<&'a str> {
+    [
         "design",
         "--preset",
         "thesis-prototype",
@@ -170,10 +166,19 @@ fn regression_sweep_and_map_values_keep_the_actuator_ranges() {
         "2.5",
         "--force-n",
         "3",
-    ];
-    let with = |extra: &[&'static str]| -> Vec<&'static str> {
-        base.iter().chain(extra).copied().collect()
-    };
+    ]
+    .into_iter()
+    .chain(extra.iter().copied())
+    .collect()
+}
+
+/// Regression (the bad-input audit of 2026-12-25): a sweep's or a map's
+/// values skipped the actuator's ranges, so lengths of 1.7e306 mm were
+/// evaluated and a disk narrower than the fiber gave a 3029 N row. Each
+/// value is now checked as an actuator's field is (docs/RELIABILITY.md).
+#[test]
+fn regression_sweep_and_map_values_keep_the_actuator_ranges() {
+    let with = prototype_3n_at_2_5mm;
     fails_with(
         &with(&["--sweep", "la", "--from", "1e-300", "--to", "1e308"]),
         "--sweep length_mm --from 1e-300 --to 1e308: length_mm = 1e-300 is invalid: must be \
@@ -207,19 +212,12 @@ fn regression_failed_tolerance_runs_are_warned() {
         "[monte_carlo]\nruns = 50\n[[monte_carlo.vary]]\nkey = \"material.as_c\"\ndist = \"normal\"\nsd = 30\n",
     )
     .unwrap();
-    let j = json(&[
-        "design",
-        "--preset",
-        "thesis-prototype",
-        "--stroke-mm",
-        "2.5",
-        "--force-n",
-        "3",
+    let j = json(&prototype_3n_at_2_5mm(&[
         "--solve",
         "la",
         "--tolerances",
         tol.to_str().unwrap(),
-    ]);
+    ]));
     let failed = j["tables"]["tolerance_analysis"][0]["runs_failed"]
         .as_i64()
         .unwrap();

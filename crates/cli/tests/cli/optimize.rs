@@ -224,25 +224,23 @@ fn optimize_takes_the_material_flags() {
 /// optimum at that edge is warned of: this goal favours ever shorter stacks.
 #[test]
 fn regression_min_mass_refinement_stays_within_the_length_range() {
-    let j = json(&[
-        "optimize",
-        "--preset",
-        "microgripper-a",
-        "--envelope-diameter-mm",
-        "6",
-        "--envelope-length-mm",
-        "13",
-        "--stroke-mm",
-        "0.3",
-        "--notches-max",
-        "1",
-        "--disks-max",
-        "20",
-        "--goal",
-        "min-mass",
-        "--force-n",
-        "0.5",
-    ]);
+    // The SMALL envelope and stroke, with the default diameter and length
+    // grids (the refinement's step is a grid step).
+    let args: Vec<&str> = SMALL[..9]
+        .iter()
+        .copied()
+        .chain([
+            "--notches-max",
+            "1",
+            "--disks-max",
+            "20",
+            "--goal",
+            "min-mass",
+            "--force-n",
+            "0.5",
+        ])
+        .collect();
+    let j = json(&args);
     let d = &j["tables"]["designs"][0];
     let la = d["length_mm"].as_f64().unwrap();
     assert!(la >= 0.01, "length {la} below the actuator range");
