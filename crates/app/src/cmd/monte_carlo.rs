@@ -97,8 +97,12 @@ pub fn study(
         super::common::set_count(&mut doc, "monte_carlo.runs", n).context("--monte-carlo")?;
     }
     let ctx = || format!("scenario {}", path.display());
+    let mut sets: Vec<String> = Vec::new();
+    if let Some(n) = runs_override {
+        sets.push(format!("monte_carlo.runs={n}"));
+    }
     let mc = MonteCarlo::from_doc(&doc)
-        .with_context(ctx)?
+        .map_err(|e| super::simulate::scenario_error(e, path, &sets))?
         .context("no [monte_carlo] table")?;
     let nominal = doc.scenario().with_context(ctx)?;
     if nominal.sweep.is_some() {

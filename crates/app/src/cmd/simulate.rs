@@ -201,12 +201,12 @@ pub fn study(args: &Args) -> Result<Study> {
     }
     let sweep_key = doc
         .scenario()
-        .with_context(|| format!("scenario {}", path.display()))?
+        .map_err(|e| scenario_error(e, path, &args.set))?
         .sweep
         .map(|s| s.key);
     let runs = doc
         .expand_sweep()
-        .with_context(|| format!("scenario {}", path.display()))?;
+        .map_err(|e| scenario_error(e, path, &args.set))?;
     let (runs, first_run) = match args.shard {
         None => (runs, None),
         Some(sh) => {
@@ -290,6 +290,33 @@ pub fn study(args: &Args) -> Result<Study> {
     }
     report.chart("simulate", figure);
     Ok(report)
+}
+
+/// A scenario's validation error with its exit code: a usage error (2) when
+/// the field it names was given by `--set` (a bad option value), else an
+/// error of the scenario file (1: an invalid file, as a material's or an
+/// actuator file's; an out-of-range value in the file exited 2 while a type
+/// error in it exited 1).
+pub(super) fn scenario_error(e: smact::sim::SimError, path: &Path, sets: &[String]) -> AppError {
+    let by_flag = match e.innermost() {
+        smact::sim::SimError::InvalidField { field, .. } => sets.iter().any(|s| {
+            let key = s.split('=').next().unwrap_or("").trim();
+            // A rule of two fields names both (`time.duration_s / time.step_s`).
+            field.split(" / ").any(|f| {
+                f == key || f.starts_with(&format!("{key}.")) || key.starts_with(&format!("{f}."))
+            })
+        }),
+        _ => false,
+    };
+    let what = format!("scenario {}", path.display());
+    if by_flag {
+        AppError::Context {
+            context: what,
+            source: Box::new(e.into()),
+        }
+    } else {
+        AppError::from(e).in_file(what)
+    }
 }
 
 /// The model-limit warnings of the runs ([`crate::warn::simulated_runs`]):

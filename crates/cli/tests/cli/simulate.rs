@@ -634,3 +634,34 @@ fn check_step_reruns_at_half_the_step_and_warns_where_a_figure_moves() {
         "--check-step",
     );
 }
+
+/// Regression (the bad-input audit of 2026-12-25): an out-of-range value in a
+/// scenario file exited 2 (usage) while a type error in the same file, and a
+/// range error in a material or actuator file, exit 1 (an invalid file,
+/// ARCHITECTURE.md "Exit codes"). The same value given by `--set` is a bad
+/// option: 2. Both messages name the key and the value.
+#[test]
+fn regression_a_bad_value_in_the_file_exits_1_and_by_set_exits_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("neg.toml");
+    let text = std::fs::read_to_string(examples().join("constant-force-step.toml")).unwrap();
+    let text = text.replace("amplitude_a = 6.0", "amplitude_a = -6.0");
+    assert!(
+        text.contains("amplitude_a = -6.0"),
+        "the example's current moved"
+    );
+    std::fs::write(&bad, text).unwrap();
+    let file = smact().arg("simulate").arg(&bad).output().unwrap();
+    assert_eq!(file.status.code(), Some(1));
+    let flag = smact()
+        .arg("simulate")
+        .arg(examples().join("constant-force-step.toml"))
+        .args(["--set", "input.amplitude_a=-6"])
+        .output()
+        .unwrap();
+    assert_eq!(flag.status.code(), Some(2));
+    for out in [&file, &flag] {
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains("input.amplitude_a = -6 is invalid"), "{err}");
+    }
+}
