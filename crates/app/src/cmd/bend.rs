@@ -18,7 +18,7 @@ use smact_view::{
     PictureFormat, ViewOptions, build_scene, gltf_json, html_page, picture_with_options,
 };
 
-use super::common::{finite, material_flag, positive};
+use super::common::{finite, material_flag, positive, within};
 use crate::output::OutputArgs;
 use crate::study::{Study, Table, Value};
 
@@ -222,9 +222,12 @@ pub fn study(args: &Args) -> Result<Study> {
         });
         return Ok(r);
     }
-    finite("--axis-deg", args.axis_deg)?;
+    // In the flags' own unit (the library's check is in radians and named
+    // `angle (theta)`): 1e6 degrees, some 2800 turns, is far beyond any
+    // bend and within the library's 1e6 rad.
+    within("--axis-deg", args.axis_deg, -1e6, 1e6)?;
     if let Some(t) = args.angle_deg {
-        finite("--angle-deg", t)?;
+        within("--angle-deg", t, -1e6, 1e6)?;
     }
     if let Some(p) = &args.view {
         check_extension("--view", p, "html")?;

@@ -141,11 +141,10 @@ pub fn options(a: &Args) -> Result<StudyOptions> {
             .transpose()?,
         solenoid,
         mckibben: mk,
-        // 100 bar is far beyond any pneumatic muscle (they run at 2 to 8 bar).
-        mckibben_pressure_mpa: positive(
-            "--pressure-bar",
-            within("--pressure-bar", a.pressure_bar, 0.0, 100.0)?,
-        )? * 0.1,
+        // 100 bar is far beyond any pneumatic muscle (they run at 2 to 8
+        // bar); below 1 mbar the conversion to MPa could underflow to 0 and
+        // be refused under the library's name (`mckibben_pressure_mpa`).
+        mckibben_pressure_mpa: within("--pressure-bar", a.pressure_bar, 1e-3, 100.0)? * 0.1,
         material: a.fiber.choice()?,
         fiber_diameter_mm: a.fiber.diameter()?,
     })

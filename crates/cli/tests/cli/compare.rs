@@ -7,7 +7,7 @@ fn compare_takes_negative_numbers_to_the_validator() {
     // Without allow_negative_numbers clap said "unexpected argument '-1'".
     fails_with(
         &["compare", "--pressure-bar", "-1"],
-        "--pressure-bar = -1 is invalid: must be between 0 and 100",
+        "--pressure-bar = -1 is invalid: must be between 0.001 and 100",
     );
 }
 
@@ -15,7 +15,7 @@ fn compare_takes_negative_numbers_to_the_validator() {
 fn compare_pressure_and_currents_are_bounded() {
     fails_with(
         &["compare", "--pressure-bar", "1e9"],
-        "--pressure-bar = 1e9 is invalid: must be between 0 and 100",
+        "--pressure-bar = 1e9 is invalid: must be between 0.001 and 100",
     );
     // Before: a nonsense library message ("steady temperature ... is only 1e21 C").
     fails_with(

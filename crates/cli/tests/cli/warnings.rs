@@ -384,6 +384,17 @@ fn regression_audit_inputs_are_refused_by_name() {
         "--cycles 1e308: cycles = 1e308 is invalid: is beyond the fatigue table, whose last point \
          is 1e6 cycles",
     );
+    // Refusals in the flag's own name and unit: 5e-324 bar became 0 MPa
+    // and was refused as `mckibben_pressure_mpa`; 1e308 deg as the angle in
+    // radians under the library's name `angle (theta)`.
+    fails_with(
+        &["compare", "--pressure-bar", "5e-324"],
+        "--pressure-bar = 5e-324 is invalid: must be between 0.001 and 100",
+    );
+    fails_with(
+        &["bend", "--preset", "two-pair", "--angle-deg", "1e308"],
+        "--angle-deg = 1e308 is invalid",
+    );
     // 6 currents x 200001 samples = 1200006 rows, beyond 1e6 in memory.
     fails_with(
         &["fiber", "heat", "--duration-s", "200", "--dt-ms", "1"],
