@@ -149,3 +149,19 @@ pub fn show(v: f64) -> String {
         format!("{v:e}")
     }
 }
+
+/// A count or size as a message states it: [`show`] where it is finite, in
+/// words where it overflowed (`1e308 s / 1e-4 s` of steps), never `inf`.
+///
+/// ```
+/// use smact_fiber::range::show_count;
+/// assert_eq!(show_count(2e10), "2e10");
+/// assert_eq!(show_count(1e308 / 1e-4), "more than 1.8e308");
+/// ```
+pub fn show_count(v: f64) -> String {
+    if v.is_finite() {
+        show(v)
+    } else {
+        "more than 1.8e308".to_string()
+    }
+}

@@ -590,8 +590,8 @@ mod tests {
 
     #[test]
     fn the_runs_together_keep_the_step_limit() {
-        // 100 steps a run (0.1 s / 1e-3 s): 1e8 runs would be 1e10 steps, at
-        // the limit; the check refuses 1e10 + 100 and accepts the limit.
+        // 10^5 runs (the most allowed) of 10^5 steps each are 10^10 steps,
+        // exactly the limit; 10^5 runs of 100 001 steps are 10^10 + 10^5.
         let m = mc("[monte_carlo]\nruns = 100000\n[[monte_carlo.vary]]\nkey = \"actuator.ambient_c\"\ndist = \"normal\"\nsd = 1.0")
             .unwrap()
             .unwrap();

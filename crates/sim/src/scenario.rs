@@ -485,14 +485,9 @@ impl Scenario {
         if n > MAX_STEPS as f64 {
             let show = smact_fiber::range::show;
             // A count beyond f64 (1e308 s over 1e-4 s) is said in words.
-            let count = if n.is_finite() {
-                n.to_string()
-            } else {
-                "more than 1.8e308".to_string()
-            };
             return Err(SimError::invalid(
                 "time.duration_s / time.step_s",
-                count,
+                smact_fiber::range::show_count(n),
                 format!(
                     "the number of steps (time.duration_s = {} s over time.step_s = {} s) \
                      must be at most {MAX_STEPS:.0e}: a shorter time.duration_s or a longer \

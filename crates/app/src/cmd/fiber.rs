@@ -308,22 +308,16 @@ pub fn heat(a: &HeatArgs) -> Result<(Study, Figure)> {
     // their sum (a count beyond f64 is said in words, not as inf).
     let rows = samples * a.current_a.len() as f64;
     if !(samples >= 2.0 && rows <= MAX_SAMPLES as f64) {
-        let shown = |x: f64| {
-            if x.is_finite() {
-                smact::fiber::range::show(x)
-            } else {
-                "more than 1.8e308".to_string()
-            }
-        };
+        let (quote, count) = (crate::format::quote, smact::fiber::range::show_count);
         bail!(
             "--duration-s {} with --dt-ms {} gives {} samples for each of {} current(s), {} rows; \
              allowed 2 samples to {MAX_SAMPLES} rows in all (--duration-s must be at least \
              --dt-ms; a longer --dt-ms or fewer --current-a for more)",
-            smact::fiber::range::show(duration),
-            smact::fiber::range::show(a.dt_ms),
-            shown(samples),
+            quote(duration),
+            quote(a.dt_ms),
+            count(samples),
             a.current_a.len(),
-            shown(rows)
+            count(rows)
         );
     }
     let steps = samples as usize - 1;

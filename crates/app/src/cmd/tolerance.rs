@@ -223,16 +223,12 @@ impl Draws {
             .copied()
             .collect();
         let failed = all.len() - forces_n.len();
+        let first_failure = all.iter().find_map(|f| f.as_ref().err()).cloned();
         if forces_n.is_empty() {
-            let first = all
-                .iter()
-                .find_map(|f| f.as_ref().err())
-                .cloned()
-                .unwrap_or_default();
+            let first = first_failure.unwrap_or_default();
             bail!("{ctx}: every run failed; the first: {first}");
         }
         forces_n.sort_by(f64::total_cmp);
-        let first_failure = all.iter().find_map(|f| f.as_ref().err()).cloned();
         Ok(Forces {
             runs: self.runs,
             forces_n,

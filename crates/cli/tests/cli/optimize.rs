@@ -245,7 +245,9 @@ fn regression_min_mass_refinement_stays_within_the_length_range() {
     let la = d["length_mm"].as_f64().unwrap();
     assert!(la >= 0.01, "length {la} below the actuator range");
     assert!(d["force_n"].as_f64().unwrap() >= 0.5);
-    // The refinement ends within 1e-9 of a grid step (13/48 mm) of the edge.
+    // That this goal's optimum lies at the edge is smact's own result (the
+    // run before the fix failed just there, walking below it); the
+    // refinement then ends within 1e-9 of a grid step (13/48 mm) of it.
     assert!(la - 0.01 < 1e-6, "expected the edge of the range, got {la}");
     assert!(
         warnings_of(&j, "on-search-bound")

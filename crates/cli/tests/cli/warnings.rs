@@ -325,7 +325,7 @@ fn a_given_fiber_temperature_beyond_the_model_warns_in_bend_and_optimize() {
 }
 
 /// Regressions of the bad-input audit of 2026-12-25: values the commands
-/// took silently or turned into an 19 GB allocation; each is now refused
+/// took silently or turned into a 19 GB allocation; each is now refused
 /// before any work, naming its flag or key.
 #[test]
 fn regression_audit_inputs_are_refused_by_name() {
