@@ -459,10 +459,9 @@ impl FiberModel {
         // the bit and that stress is the root. The usual case away from a
         // transformation: one phase evaluation (no exponential where the
         // phase is held in its dead band) instead of Newton's two or three.
-        // The test uses `advance`, the iteration `advance_with_slope`, which
-        // agree to rounding: near the edge between the two cases a solve as
-        // a function of the temperature may step by an ulp, far below the
-        // iteration's tolerance.
+        // Otherwise that evaluation (with the phase's slope, from the same
+        // exponential) is Newton's first point: each moving solve costs one
+        // phase evaluation less than a test followed by a fresh iteration.
         let rm0 = s.phase.rm;
         let held = if thesis {
             crate::stress_strain::mix(a, b, rm0)
@@ -470,20 +469,20 @@ impl FiberModel {
             // `blend_memory` leaves `mem` as it is when the fraction stays.
             self.mech.stress_mem(strain, rm0, mem)
         };
-        let phase = self
-            .phase
-            .advance(&s.phase, self.phase.generalised_c(temperature_c, held));
+        // The phase and its slope dRm/dTg from one exponential (a separate
+        // slope function took two more per Newton step).
+        let phase_at = |sigma: f64| {
+            self.phase
+                .advance_with_slope(&s.phase, self.phase.generalised_c(temperature_c, sigma))
+        };
+        let (phase, d_rm) = phase_at(held);
         if phase.rm == rm0 {
             return StressSolution {
                 stress_mpa: held,
                 phase,
             };
         }
-        // The phase and its slope dRm/dTg from one exponential (a separate
-        // slope function took two more per Newton step).
-        let eval = |sigma: f64| {
-            let tg = self.phase.generalised_c(temperature_c, sigma);
-            let (ph, d_rm) = self.phase.advance_with_slope(&s.phase, tg);
+        let residual = |sigma: f64, ph: &PhaseState| {
             let stress = if thesis {
                 // `stress_mem` of the thesis law, the same bits.
                 crate::stress_strain::mix(a, b, ph.rm)
@@ -493,14 +492,22 @@ impl FiberModel {
                     .blend_memory(mem, s.strain, s.phase.rm, ph.rm, sigma);
                 self.mech.stress_mem(strain, ph.rm, m)
             };
-            (sigma - stress, ph, d_rm)
+            sigma - stress
+        };
+        let eval = |sigma: f64| {
+            let (ph, d_rm) = phase_at(sigma);
+            (residual(sigma, &ph), ph, d_rm)
         };
         let (lo, hi) = if a < b { (a, b) } else { (b, a) };
         let tol = 1e-9 * (1.0 + hi.abs());
         // The phase and dRm/dTg of the last evaluation (the slope is asked
-        // at the point just evaluated).
-        let last = std::cell::Cell::new((s.phase, 0.0));
-        let root = smact_root::rtsafe(
+        // at the point just evaluated), primed with the first point's.
+        let last = std::cell::Cell::new((phase, d_rm));
+        let first = smact_root::Point {
+            x: held,
+            f: residual(held, &phase),
+        };
+        let root = smact_root::rtsafe_from(
             |sigma| {
                 let (h, ph, d_rm) = eval(sigma);
                 last.set((ph, d_rm));
@@ -512,7 +519,7 @@ impl FiberModel {
             hi,
             // From the stress at the old fraction (where the fraction moves
             // little, closer to the root than the previous stress).
-            held,
+            first,
             tol,
             100,
         );

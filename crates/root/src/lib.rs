@@ -8,7 +8,8 @@
 //!   by bisection (the actuator's force-stroke inversions and design solves).
 //! * [`rtsafe`]: Newton's method safeguarded by a bracket and by bisection
 //!   whenever a Newton step would not halve the previous one (Numerical
-//!   Recipes' `rtsafe`; the fiber's stress-induced-Martensite solve).
+//!   Recipes' `rtsafe`; the fiber's stress-induced-Martensite solve), and
+//!   [`rtsafe_from`], the same from a first point already evaluated.
 //! * [`bisect_by`]: bisection on a predicate (the bending actuator's angle
 //!   solves and strain limits).
 //! * [`golden_max`] and [`all_roots`]: golden-section maximisation and a
@@ -215,20 +216,60 @@ pub fn brent(f: impl Fn(f64) -> f64, a: f64, b: f64, fa: f64, fb: f64, tol: f64)
 #[inline]
 pub fn rtsafe(
     mut f: impl FnMut(f64) -> f64,
-    mut slope: impl FnMut(f64) -> f64,
+    slope: impl FnMut(f64) -> f64,
     lo: f64,
     hi: f64,
     x0: f64,
     tol: f64,
     max_iter: u32,
 ) -> Root {
-    let (mut lo, mut hi) = (lo, hi);
     // max/min, not clamp: a non-finite bracket must give a NaN the caller
     // refuses, never a panic.
-    let mut x = x0.max(lo).min(hi);
+    let x = x0.max(lo).min(hi);
+    if max_iter == 0 {
+        return Root {
+            x,
+            f: f64::NAN,
+            evals: 0,
+            converged: false,
+        };
+    }
+    let first = Point { x, f: f(x) };
+    rtsafe_from(f, slope, lo, hi, first, tol, max_iter)
+}
+
+/// [`rtsafe`] from a first point the caller has already evaluated
+/// (`first.f = f(first.x)`, counted as the first of the `max_iter`
+/// evaluations; `first.x` in the bracket): for a caller whose own test at
+/// its starting point computed `f` there (the fiber's stress solve, whose
+/// held-fraction test is the residual at its Newton start). `slope` is
+/// first asked at `first.x` without a call of `f` before it, so a slope
+/// that reuses `f`'s work must be primed with `first`'s. The same points
+/// and result as `rtsafe` from `first.x` (which is how `rtsafe` runs).
+///
+/// ```
+/// let f = |x: f64| x * x * x + x - 3.0;
+/// let first = smact_root::Point { x: 0.5, f: f(0.5) };
+/// let r = smact_root::rtsafe_from(f, |x| 3.0 * x * x + 1.0, 0.0, 2.0, first, 1e-14, 100);
+/// let same = smact_root::rtsafe(f, |x| 3.0 * x * x + 1.0, 0.0, 2.0, 0.5, 1e-14, 100);
+/// assert_eq!(r, same);
+/// assert!(r.converged && (r.x - 1.213_411_662_762_229_6).abs() < 1e-13);
+/// ```
+#[inline]
+pub fn rtsafe_from(
+    mut f: impl FnMut(f64) -> f64,
+    mut slope: impl FnMut(f64) -> f64,
+    lo: f64,
+    hi: f64,
+    first: Point,
+    tol: f64,
+    max_iter: u32,
+) -> Root {
+    let (mut lo, mut hi) = (lo, hi);
+    let Point { mut x, f: mut h } = first;
     let mut dx_old = hi - lo;
-    for evals in 1..=max_iter {
-        let h = f(x);
+    let mut evals = 1;
+    loop {
         if h.abs() <= tol || hi - lo <= tol {
             return Root {
                 x,
@@ -250,12 +291,16 @@ pub fn rtsafe(
             dx_old = 0.5 * (hi - lo);
             x = 0.5 * (lo + hi);
         }
-    }
-    Root {
-        x,
-        f: f64::NAN,
-        evals: max_iter,
-        converged: false,
+        if evals >= max_iter {
+            return Root {
+                x,
+                f: f64::NAN,
+                evals: max_iter,
+                converged: false,
+            };
+        }
+        h = f(x);
+        evals += 1;
     }
 }
 
@@ -871,6 +916,67 @@ mod tests {
             100,
         );
         assert!(r.converged && (r.x - 1.0).abs() < 1e-12, "{r:?}");
+    }
+
+    #[test]
+    fn rtsafe_from_takes_the_given_first_point_and_never_evaluates_it_again() {
+        // The steep sigmoid above (root x = 1): from a given first point the
+        // solver follows the points `rtsafe` follows from it, with one call
+        // of `f` fewer (the caller's), and counts that point as an
+        // evaluation. The start 3 is right of the root, -7 left of it.
+        let h = |x: f64| x + 50.0 * (20.0 * (x - 1.0)).tanh() - 1.0;
+        let dh = |x: f64| 1.0 + 1000.0 * (1.0 - (20.0 * (x - 1.0)).tanh().powi(2));
+        for x0 in [3.0, -7.0] {
+            let mut calls = 0;
+            let first = Point { x: x0, f: h(x0) };
+            let from = rtsafe_from(
+                |x| {
+                    calls += 1;
+                    h(x)
+                },
+                dh,
+                -60.0,
+                60.0,
+                first,
+                1e-12,
+                100,
+            );
+            assert_eq!(from, rtsafe(h, dh, -60.0, 60.0, x0, 1e-12, 100));
+            assert!(from.converged && (from.x - 1.0).abs() < 1e-12, "{from:?}");
+            assert_eq!(calls, from.evals - 1);
+        }
+        // A first point that meets the tolerance is the root, with no call.
+        let at_root = rtsafe_from(
+            |_| panic!("not called"),
+            dh,
+            0.0,
+            2.0,
+            Point { x: 1.0, f: 0.0 },
+            1e-12,
+            100,
+        );
+        assert_eq!(
+            (at_root.x, at_root.evals, at_root.converged),
+            (1.0, 1, true)
+        );
+        // One evaluation allowed: the next point is returned unevaluated, as
+        // `rtsafe` does when its limit is reached.
+        let one = rtsafe_from(
+            |_| panic!("not called"),
+            dh,
+            -60.0,
+            60.0,
+            Point { x: 3.0, f: h(3.0) },
+            1e-12,
+            1,
+        );
+        let same = rtsafe(h, dh, -60.0, 60.0, 3.0, 1e-12, 1);
+        // (Root's f is NaN in both, and NaN != NaN: compare the rest.)
+        assert_eq!(
+            (one.x, one.evals, one.converged),
+            (same.x, same.evals, same.converged)
+        );
+        assert!(!one.converged && one.f.is_nan() && same.f.is_nan() && one.evals == 1);
     }
 
     #[test]
