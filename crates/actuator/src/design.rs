@@ -181,26 +181,25 @@ impl DesignParams {
         self
     }
 
-    /// Checks one variable's value, naming it.
+    /// Checks one variable's value, naming it: the actuator's own range of
+    /// the field ([`crate::SPEC_RANGES`]; the offset angle's open range),
+    /// the rule `ActuatorSpec::validate` applies, so a design the solvers
+    /// accept is an actuator smact models.
+    ///
+    /// ```
+    /// use smact_actuator::design::{DesignParams, DesignVariable};
+    /// assert!(DesignParams::check(DesignVariable::Length, 14.0).is_ok());
+    /// let e = DesignParams::check(DesignVariable::Length, 1e-3).unwrap_err();
+    /// assert!(e.to_string().contains("length_mm = 0.001"), "{e}");
+    /// assert!(DesignParams::check(DesignVariable::Disks, 1.0).is_err());
+    /// assert!(DesignParams::check(DesignVariable::OffsetAngle, 360.0).is_err());
+    /// ```
     pub fn check(var: DesignVariable, v: f64) -> Result<(), ActuatorError> {
-        let ok = v.is_finite()
-            && match var {
-                DesignVariable::Notches => v >= 1.0,
-                DesignVariable::Disks => v >= 2.0,
-                DesignVariable::Length | DesignVariable::Diameter => v > 0.0,
-                DesignVariable::OffsetAngle => v > 0.0 && v < 360.0,
-            };
-        if ok {
-            Ok(())
-        } else {
-            let allowed = match var {
-                DesignVariable::Notches => "must be at least 1",
-                DesignVariable::Disks => "must be at least 2",
-                DesignVariable::Length | DesignVariable::Diameter => "must be positive",
-                DesignVariable::OffsetAngle => "must be between 0 and 360 degrees (exclusive)",
-            };
-            Err(ActuatorError::invalid(var.key(), v, allowed))
+        match var {
+            DesignVariable::OffsetAngle => crate::spec::check_offset_angle(v),
+            _ => crate::spec::check_spec_range(var.key(), v),
         }
+        .map(|_| ())
     }
 
     /// The geometry of these variables (Eq. 4.1-4.4).
@@ -479,8 +478,22 @@ impl DesignProblem {
 
     /// The range searched for `var` when none is given: integers from their
     /// minimum to 400; `La` and `D` over a factor of 100 either side of the
-    /// base value, cut at the envelope; `beta` over (0, 360).
+    /// base value, cut at the envelope and at the actuator's range of the
+    /// field ([`crate::SPEC_RANGES`]: the prototype's 16 mm disk would
+    /// reach 1600 mm, beyond the 1000 mm smact models); `beta` over (0, 360).
     pub fn default_range(&self, var: DesignVariable) -> (f64, f64) {
+        let (lo, hi) = self.scaled_range(var);
+        match var {
+            DesignVariable::Length | DesignVariable::Diameter => {
+                let r = smact_fiber::range::lookup(crate::SPEC_RANGES, var.key());
+                (lo.max(r.lo), hi.min(r.hi))
+            }
+            _ => (lo, hi),
+        }
+    }
+
+    /// [`DesignProblem::default_range`] before the cut at the field's range.
+    fn scaled_range(&self, var: DesignVariable) -> (f64, f64) {
         let c = &self.constraints;
         let base = self.params.get(var);
         match var {
@@ -507,16 +520,13 @@ impl DesignProblem {
         }
     }
 
-    /// Checks a value a sweep or a map evaluates: [`DesignParams::check`],
-    /// then the actuator's own range of the variable (SPEC_RANGES: a swept
-    /// length of 1.7e306 mm was evaluated), and a disk wider than the
-    /// fiber (a narrower one gave a 3029 N row), as `ActuatorSpec::validate`
-    /// asks of every actuator.
+    /// Checks a value a sweep or a map evaluates: [`DesignParams::check`]
+    /// (the actuator's own range of the variable: a swept length of
+    /// 1.7e306 mm was evaluated), and a disk wider than the fiber (a
+    /// narrower one gave a 3029 N row), as `ActuatorSpec::validate` asks of
+    /// every actuator.
     pub fn check_value(&self, var: DesignVariable, v: f64) -> Result<(), ActuatorError> {
         DesignParams::check(var, v)?;
-        if var != DesignVariable::OffsetAngle {
-            crate::spec::check_spec_range(var.key(), v)?;
-        }
         let fd = self.model.alloy.diameter_mm;
         if var == DesignVariable::Diameter && v <= fd {
             return Err(ActuatorError::invalid(

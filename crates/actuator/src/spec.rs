@@ -252,16 +252,7 @@ impl ActuatorSpec {
         ] {
             check_spec_range(field, v)?;
         }
-        if !(self.offset_angle_deg.is_finite()
-            && self.offset_angle_deg > 0.0
-            && self.offset_angle_deg < 360.0)
-        {
-            return Err(ActuatorError::invalid(
-                "offset_angle_deg",
-                self.offset_angle_deg,
-                "must be between 0 and 360 degrees (exclusive)",
-            ));
-        }
+        check_offset_angle(self.offset_angle_deg)?;
         let gap = self.length_mm / (self.disks - 1) as f64;
         if self.spring_rate_n_per_mm > 0.0 && self.spring_free_gap_mm <= gap {
             return Err(ActuatorError::invalid(
@@ -315,6 +306,20 @@ impl ActuatorSpec {
 /// the error names the field, the value and the range).
 pub(crate) fn check_spec_range(field: &str, v: f64) -> Result<f64, ActuatorError> {
     smact_fiber::range::lookup(SPEC_RANGES, field).check(field, v, ActuatorError::invalid)
+}
+
+/// Checks the offset angle beta, an open range (0, 360) degrees (a turn of
+/// 0 or 360 degrees winds no helix), so not a [`SPEC_RANGES`] entry.
+pub(crate) fn check_offset_angle(v: f64) -> Result<f64, ActuatorError> {
+    if v.is_finite() && v > 0.0 && v < 360.0 {
+        Ok(v)
+    } else {
+        Err(ActuatorError::invalid(
+            "offset_angle_deg",
+            v,
+            "must be between 0 and 360 degrees (exclusive)",
+        ))
+    }
 }
 
 /// The documented range of every numeric actuator field (docs/RELIABILITY.md):

@@ -309,3 +309,30 @@ fn design_map_best_is_refined_not_the_grid_point() {
         grid_best.force_n, best.force_n, brute
     );
 }
+
+#[test]
+fn regression_default_brackets_stay_within_the_actuator_ranges() {
+    // The default bracket of a free length or disk diameter spans a factor
+    // of 100 either side of the base value; for the prototype's 16 mm disk
+    // that reached 1600 mm, beyond the 1000 mm of SPEC_RANGES, and the solve
+    // checked its ends with a looser second copy of the ranges ("positive").
+    // Now both ends are cut at the field's range: the lower end is
+    // max(16/100, 2 x the 0.1 mm fiber) = 0.2 mm, the upper min(1600, 1000).
+    let p = problem("thesis-prototype", Drive::AUSTENITE, Some(1.0), 0.05);
+    assert_eq!(p.default_range(DesignVariable::Diameter), (0.2, 1000.0));
+    // The length: 14 mm / 100 = 0.14 mm to 14 mm * 100 = 1400 mm, inside
+    // 0.01 to 10000 mm, so not cut.
+    assert_eq!(p.default_range(DesignVariable::Length), (0.14, 1400.0));
+    // A given bracket is checked by the same ranges, by the field's name.
+    for (var, range) in [
+        (DesignVariable::Length, (0.001, 5.0)),
+        (DesignVariable::Diameter, (2.0, 5000.0)),
+        (DesignVariable::Disks, (2.0, 20000.0)),
+    ] {
+        let e = p.solve(var, Some(range)).unwrap_err().to_string();
+        assert!(
+            e.contains(var.key()) && e.contains("must be between"),
+            "{e}"
+        );
+    }
+}
