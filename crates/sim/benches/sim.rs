@@ -17,7 +17,7 @@
 //! * `run_null_sink`: the whole `Simulator::run` (summary tracking included).
 //! * `control/*`: the closed-loop examples (examples/control-*.toml: the
 //!   prototype pair with a 7 g mass, 5 ms samples, set point 1.0 mm) in their
-//!   steady limit cycle; `predictive` steps up to three copies of the state
+//!   steady limit cycle; `predictive` steps up to two copies of the state
 //!   100 steps ahead at every sample (every 50 steps); `*_quasi_static`
 //!   without the mass.
 //! * `external/*`: the controller in the loop against the scheduled run, in

@@ -120,8 +120,12 @@ fn default_window_s() -> f64 {
 }
 
 /// Most steps a prediction horizon may span (each sample steps the model
-/// this far up to three times).
+/// this far up to [`PREDICTIONS_PER_SAMPLE`] times).
 pub const MAX_HORIZON_STEPS: u64 = 10_000;
+
+/// Most predictions the predictive law makes at a sample: the switching
+/// law's current, then the holding current `low_a` (off needs none).
+pub const PREDICTIONS_PER_SAMPLE: u64 = 2;
 
 fn check(field: String, v: f64, ok: bool, allowed: impl Into<String>) -> Result<(), SimError> {
     if v.is_finite() && ok {
@@ -239,6 +243,27 @@ impl ControllerConfig {
                     ),
                 ));
             }
+            // The predictions are model steps too: a run's work, look-ahead
+            // included, is held to the limit of a run's steps.
+            let steps = crate::scenario::step_count(duration_s, step_s) as f64;
+            let work = self.model_steps(steps, step_s);
+            if work > crate::MAX_STEPS as f64 {
+                let show = smact_fiber::range::show_count;
+                return Err(SimError::invalid(
+                    f("horizon_s"),
+                    self.horizon_s,
+                    format!(
+                        "gives up to {} model steps with the predictions ({PREDICTIONS_PER_SAMPLE} \
+                         x {h} steps at each of {} samples, besides the run's {} steps), more \
+                         than the limit {:.0e}: a shorter horizon_s, a longer sample_s or a \
+                         shorter time.duration_s",
+                        show(work),
+                        show((steps / n.round()).ceil()),
+                        show(steps),
+                        crate::MAX_STEPS
+                    ),
+                ));
+            }
         } else {
             check(
                 f("horizon_s"),
@@ -254,6 +279,29 @@ impl ControllerConfig {
             format!("must be a positive time of at most the run's duration ({duration_s} s)"),
         )?;
         Ok(())
+    }
+
+    /// Most model steps a run of `steps` steps of `step_s` takes with this
+    /// controller: the run's own, and for the predictive law
+    /// [`PREDICTIONS_PER_SAMPLE`] horizons at every sample (for a valid
+    /// configuration: `sample_s` a whole number of steps).
+    ///
+    /// ```
+    /// use smact_sim::{ControlLaw, ControllerConfig};
+    /// let mut c: ControllerConfig = toml::from_str("target_mm = 1.0\nhigh_a = 8.0").unwrap();
+    /// // 1000 steps of 1e-4 s; the default 1 ms sampling is 10 steps.
+    /// assert_eq!(c.model_steps(1000.0, 1e-4), 1000.0);
+    /// c.law = ControlLaw::Predictive;
+    /// // The default 10 ms horizon is 100 steps: 100 samples x 2 x 100 more.
+    /// assert_eq!(c.model_steps(1000.0, 1e-4), 1000.0 + 100.0 * 2.0 * 100.0);
+    /// ```
+    pub fn model_steps(&self, steps: f64, step_s: f64) -> f64 {
+        if self.law != ControlLaw::Predictive {
+            return steps;
+        }
+        let sample_steps = (self.sample_s / step_s).round().max(1.0);
+        let per_sample = (PREDICTIONS_PER_SAMPLE * self.horizon_steps(step_s)) as f64;
+        steps + (steps / sample_steps).ceil() * per_sample
     }
 
     /// Steps of the prediction horizon (`horizon_s` rounded up to whole steps).
@@ -440,5 +488,32 @@ mod tests {
         k.window_s = 6.0;
         assert_eq!(field(k).as_deref(), Some("input.window_s"));
         assert!(cfg().validate("input", 1e-4, 5.0).is_ok());
+    }
+
+    #[test]
+    fn regression_the_predictions_count_against_the_step_limit() {
+        // A 1 s horizon (10^4 steps of 1e-4 s, the most a horizon may span)
+        // sampled every step was accepted for any run the step count
+        // allowed, and ran for hours. Each sample predicts at most twice
+        // (the switching current, then the holding current): 40 s are
+        // 4e5 steps and 4e5 x 2 x 1e4 = 8e9 predicted steps, 8.0004e9 in
+        // all, within 1e10; 100 s are 1e6 + 1e6 x 2 x 1e4 = 2.0001e10.
+        let mut k = cfg();
+        k.law = ControlLaw::Predictive;
+        k.sample_s = 1e-4;
+        k.horizon_s = 1.0;
+        assert_eq!(k.model_steps(4e5, 1e-4), 8.0004e9);
+        assert!(k.validate("input", 1e-4, 40.0).is_ok());
+        let e = k.validate("input", 1e-4, 100.0).unwrap_err();
+        assert_eq!(e.field(), Some("input.horizon_s"));
+        let text = e.to_string();
+        assert!(
+            text.contains("up to 2.0001e10 model steps")
+                && text.contains("2 x 10000 steps at each of 1000000 samples"),
+            "{text}"
+        );
+        // The switching law predicts nothing: the same run is within the limit.
+        k.law = ControlLaw::Switching;
+        assert!(k.validate("input", 1e-4, 100.0).is_ok());
     }
 }

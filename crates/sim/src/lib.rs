@@ -68,7 +68,9 @@ mod scenario;
 pub mod thesis;
 
 pub use batch::{BLOCK_LANES, Batch, MAX_LANES};
-pub use control::{ControlLaw, ControllerConfig, MAX_HORIZON_STEPS, SetPoint};
+pub use control::{
+    ControlLaw, ControllerConfig, MAX_HORIZON_STEPS, PREDICTIONS_PER_SAMPLE, SetPoint,
+};
 pub use engine::{ActuatorState, FORCE_TOL, Inputs, PAIR_TOL, PAIR_X_TOL, SimState, Simulator};
 pub use error::SimError;
 pub use input::{

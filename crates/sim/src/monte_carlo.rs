@@ -219,18 +219,21 @@ impl MonteCarlo {
     }
 
     /// Refuses an analysis whose runs together take more than
-    /// [`crate::MAX_STEPS`] steps (`steps_per_run` each), before any run:
-    /// the limit of one run and of a sweep ([`ScenarioDoc::expand_sweep`]).
-    pub fn check_work(&self, steps_per_run: u64) -> Result<(), SimError> {
-        let total = self.runs as f64 * steps_per_run as f64;
+    /// [`crate::MAX_STEPS`] model steps (`steps_per_run` each,
+    /// [`crate::Scenario::model_steps`]: a predictive controller's look-ahead
+    /// counted), before any run: the limit of one run and of a sweep
+    /// ([`ScenarioDoc::expand_sweep`]).
+    pub fn check_work(&self, steps_per_run: f64) -> Result<(), SimError> {
+        let total = self.runs as f64 * steps_per_run;
         if total > crate::MAX_STEPS as f64 {
             return Err(SimError::invalid(
                 "monte_carlo.runs",
                 self.runs,
                 format!(
-                    "gives {} runs of {steps_per_run} steps, {total:.3e} steps in all, more than \
-                     the limit {:.0e}: fewer runs or a longer time.step_s",
+                    "gives {} runs of {} model steps, {total:.3e} in all, more than the limit \
+                     {:.0e}: fewer runs or a longer time.step_s",
                     self.runs,
+                    smact_fiber::range::show_count(steps_per_run),
                     crate::MAX_STEPS
                 ),
             ));
@@ -595,11 +598,11 @@ mod tests {
         let m = mc("[monte_carlo]\nruns = 100000\n[[monte_carlo.vary]]\nkey = \"actuator.ambient_c\"\ndist = \"normal\"\nsd = 1.0")
             .unwrap()
             .unwrap();
-        assert!(m.check_work(100_000).is_ok()); // 1e5 x 1e5 = 1e10
-        let e = m.check_work(100_001).unwrap_err().to_string();
+        assert!(m.check_work(1e5).is_ok()); // 1e5 x 1e5 = 1e10
+        let e = m.check_work(100_001.0).unwrap_err().to_string();
         assert!(
             e.starts_with(
-                "monte_carlo.runs = 100000 is invalid: gives 100000 runs of 100001 steps"
+                "monte_carlo.runs = 100000 is invalid: gives 100000 runs of 100001 model steps"
             ),
             "{e}"
         );

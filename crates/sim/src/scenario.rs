@@ -435,6 +435,13 @@ fn default_load() -> LoadConfig {
 /// The run's time grid: the end of step `k` of a run of `steps` steps of
 /// `step_s` is `k * step_s`, except that the last step ends at `duration_s`.
 #[inline]
+/// Steps of a run of `duration_s` in steps of `step_s` (the last one
+/// shortened to end at `duration_s`; at least one).
+pub(crate) fn step_count(duration_s: f64, step_s: f64) -> u64 {
+    let n = (duration_s / step_s * (1.0 - 1e-12)).ceil();
+    (n as u64).max(1)
+}
+
 pub(crate) fn grid_time(k: u64, step_s: f64, steps: u64, duration_s: f64) -> f64 {
     if k >= steps {
         duration_s
@@ -451,8 +458,19 @@ impl Scenario {
 
     /// Number of steps of the run.
     pub fn steps(&self) -> u64 {
-        let n = (self.time.duration_s / self.time.step_s * (1.0 - 1e-12)).ceil();
-        (n as u64).max(1)
+        step_count(self.time.duration_s, self.time.step_s)
+    }
+
+    /// Most model steps the run takes: its [`Scenario::steps`] and a
+    /// predictive controller's look-ahead
+    /// ([`crate::ControllerConfig::model_steps`]); what the work limits
+    /// count (a Monte Carlo analysis's runs together).
+    pub fn model_steps(&self) -> f64 {
+        let steps = self.steps() as f64;
+        match self.input.controller() {
+            Some(c) => c.model_steps(steps, self.time.step_s),
+            None => steps,
+        }
     }
 
     /// Time at the end of step `k` of the run: `k * step_s`, and

@@ -112,7 +112,7 @@ pub fn study(
             path.display()
         );
     }
-    mc.check_work(nominal.steps()).with_context(ctx)?;
+    mc.check_work(nominal.model_steps()).with_context(ctx)?;
     let grid = band_grid(nominal.steps());
     let one = |i: u64| -> std::result::Result<McRun, String> {
         let (values, rdoc) = mc.run_doc(&doc, i).map_err(|e| e.to_string())?;
