@@ -771,19 +771,19 @@ impl ScenarioDoc {
             return Ok(vec![(None, base)]);
         };
         let values = sweep.values()?;
-        // The sweep's work is its runs times the steps of each: the one
-        // limit of a single run holds for the whole sweep, refused before
-        // any run starts.
-        let total = values.len() as f64 * base.steps() as f64;
+        // The sweep's work is its runs times the model steps of each (a
+        // predictive controller's look-ahead counted): the one limit of a
+        // single run holds for the whole sweep, refused before any run starts.
+        let total = values.len() as f64 * base.model_steps();
         if total > MAX_STEPS as f64 {
             return Err(SimError::invalid(
                 "sweep",
                 values.len() as f64,
                 format!(
-                    "gives {} runs of {} steps, {total:.3e} steps in all, more than the \
+                    "gives {} runs of {} model steps, {total:.3e} in all, more than the \
                      limit {MAX_STEPS:.0e}: fewer values or a longer time.step_s",
                     values.len(),
-                    base.steps()
+                    smact_fiber::range::show_count(base.model_steps())
                 ),
             ));
         }
