@@ -126,6 +126,11 @@ pub struct MonteCarlo {
     pub seed: u64,
     /// The varied fields (dotted keys) and their distributions, in order.
     pub vary: Vec<(String, Distribution)>,
+    /// For each varied field, whether its distribution gives its own centre
+    /// (`mean`, `median`, or `low` and `high`), so that the scenario's value
+    /// of the field is not used by any run (a front end refuses to change
+    /// it: the change would be ignored).
+    pub own_centre: Vec<bool>,
 }
 
 const NORMAL_KEYS: &[&str] = &["mean", "sd", "sd_rel"];
@@ -194,7 +199,7 @@ impl MonteCarlo {
                 ));
             }
         };
-        let mut vary = Vec::new();
+        let (mut vary, mut own_centre) = (Vec::new(), Vec::new());
         for (i, item) in list.iter().enumerate() {
             let path = format!("monte_carlo.vary[{i}]");
             let toml::Value::Table(e) = item else {
@@ -204,7 +209,9 @@ impl MonteCarlo {
                     "must be a table with key, dist and its parameters",
                 ));
             };
-            vary.push(parse_vary(doc, &path, e)?);
+            let (key, dist, own) = parse_vary(doc, &path, e)?;
+            vary.push((key, dist));
+            own_centre.push(own);
         }
         for (i, (k, _)) in vary.iter().enumerate() {
             if vary[..i].iter().any(|(k2, _)| k2 == k) {
@@ -215,7 +222,12 @@ impl MonteCarlo {
                 ));
             }
         }
-        Ok(Some(MonteCarlo { runs, seed, vary }))
+        Ok(Some(MonteCarlo {
+            runs,
+            seed,
+            vary,
+            own_centre,
+        }))
     }
 
     /// Refuses an analysis whose runs together take more than
@@ -226,14 +238,17 @@ impl MonteCarlo {
     pub fn check_work(&self, steps_per_run: f64) -> Result<(), SimError> {
         let total = self.runs as f64 * steps_per_run;
         if total > crate::MAX_STEPS as f64 {
+            let show = smact_fiber::range::show_count;
+            // One rule of three fields, named by all (any may be the one to
+            // change), its value the count it limits.
             return Err(SimError::invalid(
-                "monte_carlo.runs",
-                self.runs,
+                "monte_carlo.runs / time.duration_s / time.step_s",
+                show(total),
                 format!(
-                    "gives {} runs of {} model steps, {total:.3e} in all, more than the limit \
-                     {:.0e}: fewer runs or a longer time.step_s",
+                    "the model steps of all the runs ({} runs of {}) must be at most {:.0e}: \
+                     fewer runs, a shorter time.duration_s or a longer time.step_s",
                     self.runs,
-                    smact_fiber::range::show_count(steps_per_run),
+                    show(steps_per_run),
                     crate::MAX_STEPS
                 ),
             ));
@@ -269,7 +284,7 @@ fn parse_vary(
     doc: &ScenarioDoc,
     path: &str,
     e: &toml::Table,
-) -> Result<(String, Distribution), SimError> {
+) -> Result<(String, Distribution, bool), SimError> {
     let key = match e.get("key") {
         Some(toml::Value::String(s)) => s.trim().to_string(),
         other => {
@@ -355,7 +370,10 @@ fn parse_vary(
         }
         num.insert(k.as_str(), x);
     }
+    // Whether the distribution's centre is the scenario's value.
+    let used_nominal = std::cell::Cell::new(false);
     let nominal = || -> Result<f64, SimError> {
+        used_nominal.set(true);
         match doc.get(&key) {
             Some(toml::Value::Float(x)) => Ok(*x),
             Some(toml::Value::Integer(n)) => Ok(*n as f64),
@@ -486,7 +504,7 @@ fn parse_vary(
             ),
         ));
     }
-    Ok((key, d))
+    Ok((key, d, !used_nominal.get()))
 }
 
 /// The `p`-quantile (`0 <= p <= 1`) of `sorted` (ascending, not empty) by
@@ -602,7 +620,8 @@ mod tests {
         let e = m.check_work(100_001.0).unwrap_err().to_string();
         assert!(
             e.starts_with(
-                "monte_carlo.runs = 100000 is invalid: gives 100000 runs of 100001 model steps"
+                "monte_carlo.runs / time.duration_s / time.step_s = 1.00001e10 is invalid: the \
+                 model steps of all the runs (100000 runs of 100001) must be at most 1e10"
             ),
             "{e}"
         );
@@ -631,6 +650,9 @@ mod tests {
         .unwrap()
         .unwrap();
         assert_eq!((m.runs, m.seed), (10, 3));
+        // The uniform gives its own ends; the others are centred on the
+        // scenario's values.
+        assert_eq!(m.own_centre, [false, true, false]);
         // sd_rel 0.1 of the nominal 3 N: sd = 0.3 N.
         assert_eq!(
             m.vary[0].1,
@@ -741,6 +763,7 @@ mod tests {
                     },
                 ),
             ],
+            own_centre: vec![true; 3],
         }
     }
 

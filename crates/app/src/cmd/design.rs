@@ -92,7 +92,7 @@ pub struct Args {
     #[arg(long, value_name = "FILE", requires = "solve")]
     pub tolerances: Option<std::path::PathBuf>,
     /// Runs of the tolerance analysis (overrides monte_carlo.runs of --tolerances).
-    #[arg(long, value_name = "N", requires = "tolerances", value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, value_name = "N", requires = "tolerances", value_parser = clap::value_parser!(u64).range(1..=smact::sim::monte_carlo::MAX_MC_RUNS))]
     pub monte_carlo: Option<u64>,
     /// Output format and files.
     #[command(flatten)]

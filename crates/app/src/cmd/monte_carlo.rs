@@ -78,9 +78,13 @@ struct McRun {
 /// Runs the Monte Carlo analysis of `doc` (its `[monte_carlo]` table, with
 /// `runs` overridden by `--monte-carlo N`). `prepare` applies the command's
 /// per-scenario options (material, table input) to each run's scenario.
+/// `sets` are the `--set` assignments already applied to `doc`: a value
+/// they gave that is refused is a bad option (exit 2), one of the file an
+/// invalid file (exit 1; [`super::simulate::scenario_error`]).
 pub fn study(
     doc: &ScenarioDoc,
     path: &Path,
+    sets: &[String],
     runs_override: Option<u64>,
     with_series: bool,
     prepare: &(dyn Fn(&mut smact::sim::Scenario) -> Result<()> + Sync),
@@ -96,15 +100,30 @@ pub fn study(
         }
         super::common::set_count(&mut doc, "monte_carlo.runs", n).context("--monte-carlo")?;
     }
-    let ctx = || format!("scenario {}", path.display());
-    let mut sets: Vec<String> = Vec::new();
+    let mut sets = sets.to_vec();
     if let Some(n) = runs_override {
         sets.push(format!("monte_carlo.runs={n}"));
     }
+    let refused = |e| super::simulate::scenario_error(e, path, &sets);
     let mc = MonteCarlo::from_doc(&doc)
-        .map_err(|e| super::simulate::scenario_error(e, path, &sets))?
+        .map_err(refused)?
         .context("no [monte_carlo] table")?;
-    let nominal = doc.scenario().with_context(ctx)?;
+    // A --set of a field whose distribution gives its own centre would be
+    // replaced in every run, in silence.
+    for s in &sets[..sets.len() - usize::from(runs_override.is_some())] {
+        let key = s.split('=').next().unwrap_or("").trim();
+        if let Some(i) = (0..mc.vary.len()).find(|&i| mc.vary[i].0 == key && mc.own_centre[i]) {
+            return Err(AppError::Usage(format!(
+                "--set {s}: scenario {} draws {key} in every run from monte_carlo.vary[{i}], whose \
+                 distribution gives its own centre (mean, median, or low and high), so the value \
+                 set would be ignored: change the distribution in the file, or centre it on the \
+                 scenario's value (no mean, median, low or high) so that --set moves it",
+                path.display()
+            ))
+            .into());
+        }
+    }
+    let nominal = doc.scenario().map_err(refused)?;
     if nominal.sweep.is_some() {
         bail!(
             "scenario {}: a [sweep] and a [monte_carlo] table cannot be combined: run the sweep's values \
@@ -112,7 +131,15 @@ pub fn study(
             path.display()
         );
     }
-    mc.check_work(nominal.model_steps()).with_context(ctx)?;
+    mc.check_work(nominal.model_steps()).map_err(refused)?;
+    // The nominal scenario is a valid run (its actuator, load and input:
+    // a value every run would refuse, or one the draws replace, is told
+    // now, by its field, rather than as a failure of every run).
+    {
+        let mut sc = nominal.clone();
+        prepare(&mut sc)?;
+        Simulator::new(&sc).map_err(refused)?;
+    }
     let grid = band_grid(nominal.steps());
     let one = |i: u64| -> std::result::Result<McRun, String> {
         let (values, rdoc) = mc.run_doc(&doc, i).map_err(|e| e.to_string())?;

@@ -73,7 +73,7 @@ pub struct Args {
     /// Monte Carlo tolerance analysis: N runs with the fields of the
     /// scenario's [monte_carlo] table drawn from their distributions
     /// (overrides monte_carlo.runs; a [monte_carlo] table alone also runs it).
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=smact::sim::monte_carlo::MAX_MC_RUNS))]
     pub monte_carlo: Option<u64>,
     /// Life required: the expected life of the driven actuator's fibers (from their
     /// peak stress and strain over the run and the material's fatigue table) must reach it.
@@ -194,6 +194,7 @@ pub fn study(args: &Args) -> Result<Study> {
         return super::monte_carlo::study(
             &doc,
             path,
+            &args.set,
             args.monte_carlo,
             args.wants_series(),
             &prepare,

@@ -665,3 +665,59 @@ fn regression_a_bad_value_in_the_file_exits_1_and_by_set_exits_2() {
         assert!(err.contains("input.amplitude_a = -6 is invalid"), "{err}");
     }
 }
+
+#[test]
+fn regression_a_monte_carlo_by_set_exits_2_and_refuses_a_value_its_draws_replace() {
+    // examples/prototype-monte-carlo.toml draws actuator.ambient_c from a
+    // uniform of its own (15 to 35 C) and load.force_n around the file's
+    // 3 N (sd_rel 0.02). Before: `--set monte_carlo.runs=0` exited 1 like an
+    // invalid file, as did a --set step that made the runs too many steps
+    // (refused by monte_carlo.runs alone); `--set actuator.ambient_c=1e9`
+    // (or any value) ran 200 runs that never used it; an invalid nominal
+    // value was reported only as a failure of every run.
+    let mc = examples().join("prototype-monte-carlo.toml");
+    let run = |set: &str| {
+        smact()
+            .arg("simulate")
+            .arg(&mc)
+            .args(["--quiet", "--set", set])
+            .output()
+            .unwrap()
+    };
+    for (set, says) in [
+        ("monte_carlo.runs=0", "monte_carlo.runs = 0 is invalid"),
+        ("actuator.ambient_c=30", "--set actuator.ambient_c=30: "),
+        ("actuator.ambient_c=1e9", "monte_carlo.vary[2]"),
+        ("load.force_n=-4", "load.force_n = -4 is invalid"),
+        // 200 runs of 1 s / 1e-9 s = 1e9 steps: 2e11 model steps in all.
+        (
+            "time.step_s=1e-9",
+            "monte_carlo.runs / time.duration_s / time.step_s = 2e11 is invalid",
+        ),
+    ] {
+        let out = run(set);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{set}: {err}");
+        assert!(err.contains(says) && out.stdout.is_empty(), "{set}: {err}");
+    }
+    // The flag's range is the library's (MAX_MC_RUNS), not u64's.
+    let out = smact()
+        .arg("simulate")
+        .arg(&mc)
+        .args(["--quiet", "--monte-carlo", "0"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        out.status.code() == Some(2) && err.contains("1..=100000"),
+        "{err}"
+    );
+    // A value its distribution is centred on moves it: 4 N +-2 % runs.
+    let out = run("load.force_n=4");
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
