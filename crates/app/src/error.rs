@@ -124,7 +124,7 @@ impl AppError {
                 _ => 1,
             },
             AppError::Sim(e) => match e.innermost() {
-                SimError::InvalidField { .. } => 2,
+                SimError::InvalidField { .. } | SimError::Assignment { .. } => 2,
                 _ => 1,
             },
             AppError::Bend(e) => match e {

@@ -21,6 +21,16 @@ pub enum SimError {
     /// (unknown key, missing key, wrong type).
     #[error("scenario: {0}")]
     Parse(String),
+    /// A `--set` assignment ([`crate::ScenarioDoc::set_assignment`]) gave a
+    /// value the scenario cannot take (wrong type or shape): a bad option,
+    /// where [`SimError::Parse`] is a bad file.
+    #[error("scenario: {message} (set by --set {assignment})")]
+    Assignment {
+        /// The assignment as given, `KEY=VALUE`.
+        assignment: String,
+        /// The reader's message, at the key's path.
+        message: String,
+    },
     /// An actuator of the scenario is invalid.
     #[error("{field}: {message}")]
     Actuator {

@@ -750,14 +750,18 @@ impl ScenarioDoc {
                 ));
             }
             // Say where an overridden key's value came from.
-            let set_by = self
+            match self
                 .overrides
                 .iter()
                 .rev()
                 .find(|(k, _)| msg.starts_with(&format!("at `{k}`")))
-                .map(|(_, a)| format!(" (set by --set {a})"))
-                .unwrap_or_default();
-            SimError::Parse(format!("{msg}{set_by}"))
+            {
+                Some((_, a)) => SimError::Assignment {
+                    assignment: a.clone(),
+                    message: msg,
+                },
+                None => SimError::Parse(msg),
+            }
         })?;
         s.validate()?;
         Ok(s)

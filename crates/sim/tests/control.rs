@@ -163,8 +163,9 @@ fn bad_controller_settings_are_refused_by_name() {
         assert_eq!(e.field(), Some("input.target_mm"), "{e}");
         assert!(e.to_string().contains("reach"), "{e}");
     }
+    // An unknown law given by --set: an assignment the scenario cannot take.
     let e = refused(SWITCHING, &["input.law=\"pid\""]);
-    assert!(matches!(e, SimError::Parse(_)), "{e}");
+    assert!(matches!(e, SimError::Assignment { .. }), "{e}");
     assert!(
         e.to_string().contains("input.law") && e.to_string().contains("pid"),
         "{e}"

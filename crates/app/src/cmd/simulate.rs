@@ -300,6 +300,8 @@ pub fn study(args: &Args) -> Result<Study> {
 /// error in it exited 1).
 pub(super) fn scenario_error(e: smact::sim::SimError, path: &Path, sets: &[String]) -> AppError {
     let by_flag = match e.innermost() {
+        // A value of the wrong type or shape that --set gave.
+        smact::sim::SimError::Assignment { .. } => true,
         smact::sim::SimError::InvalidField { field, .. } => sets.iter().any(|s| {
             let key = s.split('=').next().unwrap_or("").trim();
             // A rule of two fields names both (`time.duration_s / time.step_s`).

@@ -721,3 +721,34 @@ fn regression_a_monte_carlo_by_set_exits_2_and_refuses_a_value_its_draws_replace
         String::from_utf8_lossy(&out.stderr)
     );
 }
+
+#[test]
+fn regression_a_wrong_type_by_set_exits_2_as_in_a_file_1() {
+    // `--set input.amplitude_a=` (an empty string where a number goes) was
+    // a parse error of the scenario and exited 1, like an invalid file,
+    // though its message said "(set by --set ...)". The same value in the
+    // file still exits 1.
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("typed.toml");
+    let text = std::fs::read_to_string(examples().join("constant-force-step.toml")).unwrap();
+    let text = text.replace("amplitude_a = 6.0", "amplitude_a = \"\"");
+    assert!(
+        text.contains("amplitude_a = \"\""),
+        "the example's current moved"
+    );
+    std::fs::write(&bad, text).unwrap();
+    let file = smact().arg("simulate").arg(&bad).output().unwrap();
+    assert_eq!(file.status.code(), Some(1));
+    let flag = smact()
+        .arg("simulate")
+        .arg(examples().join("constant-force-step.toml"))
+        .args(["--set", "input.amplitude_a="])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&flag.stderr);
+    assert_eq!(flag.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("at `input.amplitude_a`") && err.contains("(set by --set input.amplitude_a=)"),
+        "{err}"
+    );
+}
