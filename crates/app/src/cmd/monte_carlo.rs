@@ -119,8 +119,7 @@ pub fn study(
                  set would be ignored: change the distribution in the file, or centre it on the \
                  scenario's value (no mean, median, low or high) so that --set moves it",
                 path.display()
-            ))
-            .into());
+            )));
         }
     }
     let nominal = doc.scenario().map_err(refused)?;
