@@ -642,6 +642,23 @@ impl ScenarioDoc {
                 "the key must be dotted names, such as input.amplitude_a",
             ));
         }
+        // TOML's bare keys: a part such as `vary[0]` would be taken as a
+        // table's name and refused later as an unknown key of its table.
+        let bare = |p: &str| {
+            p.chars()
+                .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
+        };
+        if let Some(p) = parts.iter().map(|p| p.trim()).find(|p| !bare(p)) {
+            let why = if p.contains('[') {
+                format!(
+                    "`{p}` indexes an array, which a key cannot: change the array's entry in the \
+                     file, or give the whole array (KEY=[...])"
+                )
+            } else {
+                format!("`{p}` is not a name (letters, digits, `_` and `-`)")
+            };
+            return Err(SimError::invalid("--set", key, why));
+        }
         self.text = None;
         let mut t = &mut self.table;
         for (k, part) in parts.iter().enumerate() {

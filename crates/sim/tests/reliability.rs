@@ -61,6 +61,32 @@ fn set_with_a_wrong_type_names_the_key() {
 }
 
 #[test]
+fn regression_set_of_an_array_entry_is_refused_as_such() {
+    // `--set monte_carlo.vary[0].sd=-1` made a table named `vary[0]` and
+    // was refused later as "not a key of [monte_carlo] (allowed: runs,
+    // seed, vary)", though `vary` is one.
+    let mut doc = ScenarioDoc::parse(BASE).unwrap();
+    let e = doc
+        .set_assignment("monte_carlo.vary[0].sd=-1")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("--set = monte_carlo.vary[0].sd is invalid: `vary[0]` indexes an array"),
+        "{e}"
+    );
+    let e = doc
+        .set_assignment("load.force n=3")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("`force n` is not a name"), "{e}");
+    // Neither changed the document: it is the file's scenario still.
+    assert_eq!(
+        doc.scenario().unwrap(),
+        ScenarioDoc::parse(BASE).unwrap().scenario().unwrap()
+    );
+}
+
+#[test]
 fn set_of_a_negative_count_names_the_key() {
     let mut doc = ScenarioDoc::parse(BASE).unwrap();
     doc.set_assignment("output.every=-1").unwrap();
