@@ -282,7 +282,20 @@ fn design_study(
             }
             r.tables.push(t);
             if let Some(path) = &a.tolerances {
-                tolerance_table(&mut r, a, path, spec, req, constraints, var, &s.candidates)?;
+                let file = super::tolerance::ToleranceFile::read(path, a.monte_carlo)?;
+                let strain = a.actuator.strain.into();
+                let problem = |spec_i: &smact::actuator::ActuatorSpec| {
+                    DesignProblem::new(spec_i, strain, req, constraints)
+                };
+                tolerance_table(
+                    &mut r,
+                    &file,
+                    spec,
+                    problem,
+                    var,
+                    &s.candidates,
+                    req.force_n,
+                )?;
             }
             if s.feasible().count() == 0 {
                 r.note("no solution meets every constraint: see strain_ok, stress_ok, envelope_ok");
@@ -628,20 +641,21 @@ fn solve_figure(
 /// solution's design exactly as the solver does; it meets the requirement if
 /// its force at the stroke is at least the required force (to the solver's
 /// relative 1e-12).
-#[allow(clippy::too_many_arguments)]
+/// `problem` builds the design problem of a drawn description, the
+/// requirement's force being `force_n`.
 fn tolerance_table(
     r: &mut Study,
-    a: &Args,
-    path: &std::path::Path,
+    file: &super::tolerance::ToleranceFile,
     spec: &smact::actuator::ActuatorSpec,
-    req: Requirement,
-    constraints: Constraints,
+    problem: impl Fn(
+        &smact::actuator::ActuatorSpec,
+    ) -> Result<DesignProblem, smact::actuator::ActuatorError>
+    + Sync,
     var: DesignVariable,
     candidates: &[Candidate],
+    force_n: f64,
 ) -> Result<()> {
     use super::tolerance::ToleranceFile;
-    let file = ToleranceFile::read(path, a.monte_carlo)?;
-    let strain = a.actuator.strain.into();
     let mut t = Table::new(
         "tolerance_analysis",
         &ToleranceFile::columns(&[var.key()], true),
@@ -651,11 +665,10 @@ fn tolerance_table(
     let mut all = Vec::new();
     for c in candidates {
         let f = draws.forces(|spec_i| {
-            let p =
-                DesignProblem::new(spec_i, strain, req, constraints).map_err(|e| e.to_string())?;
+            let p = problem(spec_i).map_err(|e| e.to_string())?;
             Ok(p.evaluate(var, c.value).force_n)
         })?;
-        t.push(f.row(vec![Value::Num(c.value)], Some(req.force_n)));
+        t.push(f.row(vec![Value::Num(c.value)], Some(force_n)));
         all.push(f);
     }
     r.tables.push(t);
