@@ -11,7 +11,6 @@
 //!   "notes": [str], "charts": [str], "files": [str], "parts": {name: <same schema>} }
 //! ```
 
-use std::borrow::Cow;
 use std::io::{self, Write};
 
 use serde_json::{Map, Value as Json};
@@ -53,14 +52,8 @@ impl Format {
 
 /// Renders a study in a format. A streamed table ([`Study::stream`]) is
 /// replayed into the text; [`render_to`] writes it to a writer instead, in
-/// memory independent of its length (CSV), and reports failures.
+/// memory independent of its length, and reports failures.
 pub fn render(study: &Study, format: Format) -> String {
-    if let Some(doc) = &study.document {
-        return doc.clone();
-    }
-    if let Some(kept) = Kept::of(study) {
-        return render_kept(&kept, format);
-    }
     let mut bytes = Vec::new();
     if let Err(e) = render_to(study, format, &mut bytes) {
         // Only the source can fail on a Vec: a replay the first pass ran
@@ -71,99 +64,21 @@ pub fn render(study: &Study, format: Format) -> String {
     String::from_utf8(bytes).unwrap_or_default()
 }
 
-/// Writes a study in a format to `w`. CSV streams a streamed table
-/// ([`Study::stream`]) row by row, so the memory does not grow with its
-/// length, with the same bytes as [`render`] of the study with the rows kept;
-/// aligned text and JSON need every row at once and gather them first.
-/// Errors: the writer's, or a failure of the table's source (a
-/// [`crate::study::SourceFailure`]).
+/// Writes a study in a format to `w`. A streamed table ([`Study::stream`])
+/// is written row by row in every format, so the memory does not grow with
+/// its length, with the same bytes as the study with the rows kept (as its
+/// study's last table): CSV and JSON in one replay of the source, aligned
+/// text in two (the first finds each column's width). Errors: the writer's,
+/// or a failure of the table's source (a [`crate::study::SourceFailure`]).
 pub fn render_to(study: &Study, format: Format, w: &mut dyn Write) -> io::Result<()> {
     if let Some(doc) = &study.document {
         return w.write_all(doc.as_bytes());
     }
     match format {
         Format::Csv => csv_to(study, w),
-        _ => {
-            let kept = match Kept::of(study) {
-                Some(kept) => kept,
-                None => {
-                    let (kept, result) = gathered(study);
-                    result?;
-                    Kept(Cow::Owned(kept))
-                }
-            };
-            w.write_all(render_kept(&kept, format).as_bytes())
-        }
+        Format::Table => text_to(study, w),
+        Format::Json => json_to(study, w),
     }
-}
-
-/// A study without a streamed table, in itself or in its parts: what the
-/// renderers that need every row at once take (made only by [`Kept::of`]
-/// and from [`gathered`], so they have no stream to handle).
-struct Kept<'a>(Cow<'a, Study>);
-
-impl<'a> Kept<'a> {
-    /// `study` as it is, when nothing in it streams.
-    fn of(study: &'a Study) -> Option<Self> {
-        (!has_stream(study)).then_some(Kept(Cow::Borrowed(study)))
-    }
-
-    /// Its parts, each without a stream too.
-    fn parts(&self) -> impl Iterator<Item = (&str, Kept<'_>)> {
-        self.0
-            .parts
-            .iter()
-            .map(|(name, p)| (name.as_str(), Kept(Cow::Borrowed(p))))
-    }
-}
-
-impl std::ops::Deref for Kept<'_> {
-    type Target = Study;
-    fn deref(&self) -> &Study {
-        &self.0
-    }
-}
-
-/// A study with its tables kept, in a format (its document, if it has one,
-/// is for the callers to print instead).
-fn render_kept(study: &Kept, format: Format) -> String {
-    match format {
-        Format::Table => text(study),
-        Format::Csv => {
-            let mut v = Vec::new();
-            // Writing to a Vec cannot fail, and a kept study has no source to fail.
-            let _ = csv_to(study, &mut v);
-            String::from_utf8(v).unwrap_or_default()
-        }
-        Format::Json => {
-            // Serialising a serde_json::Value cannot fail.
-            serde_json::to_string_pretty(&json(study)).unwrap_or_default() + "\n"
-        }
-    }
-}
-
-fn has_stream(study: &Study) -> bool {
-    study.stream.is_some() || study.parts.iter().any(|(_, p)| has_stream(p))
-}
-
-/// The study with every streamed table gathered into its tables (as its
-/// last), and the first failure of a source.
-fn gathered(study: &Study) -> (Study, io::Result<()>) {
-    let mut s = study.clone();
-    let mut result = Ok(());
-    if let Some(st) = s.stream.take() {
-        let (t, r) = st.to_table();
-        s.tables.push(t);
-        result = r;
-    }
-    for (_, p) in &mut s.parts {
-        let (q, r) = gathered(p);
-        *p = q;
-        if result.is_ok() {
-            result = r;
-        }
-    }
-    (s, result)
 }
 
 fn cell_text(v: &Value) -> String {
@@ -223,7 +138,8 @@ fn snapped(t: &Table) -> Vec<Vec<Value>> {
         .collect()
 }
 
-fn text(study: &Study) -> String {
+/// Aligned text of the study to `w`.
+fn text_to(study: &Study, w: &mut dyn Write) -> io::Result<()> {
     let mut s = String::new();
     if !study.title.is_empty() {
         s += &format!(
@@ -232,58 +148,90 @@ fn text(study: &Study) -> String {
             "=".repeat(study.title.chars().count())
         );
     }
-    let w = study
+    let width = study
         .summary
         .iter()
         .map(|(k, _)| k.len())
         .max()
         .unwrap_or(0);
     for (k, v) in &study.summary {
-        s += &format!("{k:<w$}  {}\n", cell_text(v));
+        s += &format!("{k:<width$}  {}\n", cell_text(v));
     }
+    let mut wrote = !s.is_empty();
+    w.write_all(s.as_bytes())?;
     for t in &study.tables {
-        s += &format!("\n[{}]\n", t.name);
         let cells: Vec<Vec<String>> = snapped(t)
             .iter()
             .map(|r| r.iter().map(cell_text).collect())
             .collect();
-        let widths: Vec<usize> = (0..t.columns.len())
-            .map(|i| {
-                cells
-                    .iter()
-                    .map(|r| r[i].chars().count())
-                    .chain([t.columns[i].chars().count()])
-                    .max()
-                    .unwrap_or(0)
-            })
-            .collect();
-        let line = |row: &[String]| -> String {
-            row.iter()
-                .zip(&widths)
-                .map(|(c, w)| format!("{c:>w$}"))
-                .collect::<Vec<_>>()
-                .join("  ")
-                + "\n"
-        };
-        s += &line(&t.columns);
+        let mut widths: Vec<usize> = t.columns.iter().map(|c| c.chars().count()).collect();
         for r in &cells {
-            s += &line(r);
+            for (wi, c) in widths.iter_mut().zip(r) {
+                *wi = (*wi).max(c.chars().count());
+            }
         }
+        write!(w, "\n[{}]\n", t.name)?;
+        text_line(w, &t.columns, &widths)?;
+        for r in &cells {
+            text_line(w, r, &widths)?;
+        }
+        wrote = true;
+    }
+    if let Some(st) = &study.stream {
+        stream_text(st, w)?;
+        wrote = true;
     }
     // Parts before the notes, so that a closing note ("next: ...") ends the text.
     for (i, (_, part)) in study.parts.iter().enumerate() {
-        if i > 0 || !s.is_empty() {
-            s.push('\n');
+        if i > 0 || wrote {
+            w.write_all(b"\n")?;
         }
-        s += &text(part);
+        text_to(part, w)?;
     }
+    let mut s = String::new();
     for n in &study.notes {
         s += &format!("\nnote: {n}");
     }
     if !study.notes.is_empty() {
         s.push('\n');
     }
-    s
+    w.write_all(s.as_bytes())
+}
+
+/// One line of an aligned table: the cells right-aligned in their widths.
+fn text_line<S: AsRef<str>>(w: &mut dyn Write, row: &[S], widths: &[usize]) -> io::Result<()> {
+    let line = row
+        .iter()
+        .zip(widths)
+        .map(|(c, wi)| format!("{:>wi$}", c.as_ref()))
+        .collect::<Vec<_>>()
+        .join("  ");
+    writeln!(w, "{line}")
+}
+
+/// A streamed table as aligned text, as a kept table's: one replay for the
+/// columns' widths, one to write the rows.
+fn stream_text(t: &StreamedTable, w: &mut dyn Write) -> io::Result<()> {
+    let limit: Vec<f64> = t.scale.iter().map(|s| COLUMN_NOISE * s).collect();
+    // As `snapped`: within the noise of its column's scale, a 0.
+    let cell = |x: f64, lim: f64| number(crate::format::snap(x, lim));
+    let mut widths: Vec<usize> = t.columns.iter().map(|c| c.chars().count()).collect();
+    t.source.each_row(&mut |row| {
+        for ((wi, &x), &lim) in widths.iter_mut().zip(row).zip(&limit) {
+            *wi = (*wi).max(cell(x, lim).chars().count());
+        }
+        Ok(())
+    })?;
+    write!(w, "\n[{}]\n", t.name)?;
+    text_line(w, &t.columns, &widths)?;
+    t.source.each_row(&mut |row| {
+        let cells: Vec<String> = row
+            .iter()
+            .zip(&limit)
+            .map(|(&x, &lim)| cell(x, lim))
+            .collect();
+        text_line(w, &cells, &widths)
+    })
 }
 
 fn csv_to(study: &Study, w: &mut dyn Write) -> io::Result<()> {
@@ -372,8 +320,69 @@ fn csv_io(e: csv::Error) -> io::Error {
     }
 }
 
-/// The study as a JSON value (the schema in the module doc).
-fn json(study: &Kept) -> Json {
+/// The study as JSON to `w`, pretty-printed. A streamed table is written
+/// row by row where the kept table would be: the study is serialised with a
+/// marker string in place of the table's rows, and the rows replace the
+/// marker's line, each row printed as the pretty printer prints it there.
+fn json_to(study: &Study, w: &mut dyn Write) -> io::Result<()> {
+    let mut streams = Vec::new();
+    let text = serde_json::to_string_pretty(&json(study, &mut streams)).unwrap_or_default();
+    let mut rest = text.as_str();
+    for (k, st) in streams.iter().enumerate() {
+        // The marker's own line: `<indent>"<marker>"`.
+        let needle = Json::from(marker(k)).to_string();
+        let Some(at) = rest.find(&needle) else {
+            return Err(io::Error::other("a streamed table's place was not found"));
+        };
+        let line_start = rest[..at].rfind('\n').map_or(0, |i| i + 1);
+        let indent = &rest[line_start..at];
+        w.write_all(&rest.as_bytes()[..line_start])?;
+        stream_json(st, indent, w)?;
+        rest = &rest[at + needle.len()..];
+    }
+    w.write_all(rest.as_bytes())?;
+    w.write_all(b"\n")
+}
+
+/// The placeholder of the `k`-th streamed table's rows in the serialised
+/// study (control characters, so that no text of a study is one).
+fn marker(k: usize) -> String {
+    format!("\u{1}smact-streamed-rows-{k}\u{1}")
+}
+
+/// A streamed table's rows as JSON objects, each line after `indent`, the
+/// rows joined by commas: the text of the kept table's array elements.
+fn stream_json(t: &StreamedTable, indent: &str, w: &mut dyn Write) -> io::Result<()> {
+    let limit: Vec<f64> = t.scale.iter().map(|s| COLUMN_NOISE * s).collect();
+    let keys: Vec<String> = t
+        .columns
+        .iter()
+        .map(|c| Json::from(c.as_str()).to_string())
+        .collect();
+    let mut first = true;
+    t.source.each_row(&mut |row| {
+        let mut s = String::new();
+        if !first {
+            s += ",\n";
+        }
+        first = false;
+        s += indent;
+        s += "{";
+        for (i, ((key, &x), &lim)) in keys.iter().zip(row).zip(&limit).enumerate() {
+            s += if i == 0 { "\n" } else { ",\n" };
+            // As `snapped`, then `value_json`.
+            let v = num_json(crate::format::snap(x, lim));
+            s += &format!("{indent}  {key}: {v}");
+        }
+        s += &format!("\n{indent}}}");
+        w.write_all(s.as_bytes())
+    })
+}
+
+/// The study as a JSON value (the schema in the module doc). A streamed
+/// table with rows is the placeholder [`marker`] (its table pushed onto
+/// `streams`), in the kept table's place: the last of its study's tables.
+fn json<'a>(study: &'a Study, streams: &mut Vec<&'a StreamedTable>) -> Json {
     let mut summary = Map::new();
     for (k, v) in &study.summary {
         summary.insert(k.clone(), value_json(v));
@@ -393,6 +402,15 @@ fn json(study: &Kept) -> Json {
             })
             .collect();
         tables.insert(t.name.clone(), Json::Array(rows));
+    }
+    if let Some(st) = &study.stream {
+        let rows = if st.rows == 0 {
+            Vec::new()
+        } else {
+            streams.push(st);
+            vec![Json::from(marker(streams.len() - 1))]
+        };
+        tables.insert(st.name.clone(), Json::Array(rows));
     }
     let mut o = Map::new();
     o.insert("title".into(), Json::from(study.title.clone()));
@@ -431,8 +449,8 @@ fn json(study: &Kept) -> Json {
     );
     if !study.parts.is_empty() {
         let mut parts = Map::new();
-        for (name, p) in study.parts() {
-            parts.insert(name.to_string(), json(&p));
+        for (name, p) in &study.parts {
+            parts.insert(name.to_string(), json(p, streams));
         }
         o.insert("parts".into(), Json::Object(parts));
     }
@@ -444,7 +462,7 @@ mod tests {
     use super::*;
 
     fn json(study: &Study) -> Json {
-        super::json(&Kept::of(study).expect("a study without a stream"))
+        serde_json::from_str(&render(study, Format::Json)).unwrap()
     }
 
     #[test]

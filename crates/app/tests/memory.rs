@@ -8,6 +8,7 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use smact_app::Command;
+use smact_app::render::Format;
 
 struct Counting;
 static LIVE: AtomicUsize = AtomicUsize::new(0);
@@ -47,10 +48,10 @@ duration_s = 0.5
 step_s = 1e-4
 "#;
 
-/// The peak of `simulate --series --format csv` (every step a row) and of
-/// rendering the study into a writer that drops the bytes, and the bytes
-/// rendered.
-fn peak_of_streamed_series(path: &str, steps: u64) -> (usize, u64) {
+/// The peak of `simulate --series --format csv` (every step a row: the
+/// series streamed) and of rendering the study in `format` into a writer
+/// that drops the bytes, and the bytes rendered.
+fn peak_of_streamed_series(path: &str, steps: u64, format: Format) -> (usize, u64) {
     let step = format!("time.step_s={}", 0.5 / steps as f64);
     let cmd = Command::from_args([
         "simulate", path, "--set", &step, "--every", "1", "--series", "--format", "csv", "--quiet",
@@ -70,7 +71,7 @@ fn peak_of_streamed_series(path: &str, steps: u64) -> (usize, u64) {
     PEAK.store(base, Ordering::SeqCst);
     let study = smact_app::study(&cmd).unwrap();
     let mut out = Counted(0);
-    smact_app::render::render_to(&study, smact_app::render::Format::Csv, &mut out).unwrap();
+    smact_app::render::render_to(&study, format, &mut out).unwrap();
     let peak = PEAK.load(Ordering::SeqCst) - base;
     assert_eq!(study.stream.as_ref().map(|t| t.rows), Some(steps + 1));
     (peak, out.0)
@@ -132,8 +133,8 @@ fn a_streamed_time_series_uses_memory_independent_of_its_length() {
     let path = dir.join("scenario.toml");
     std::fs::write(&path, SCENARIO).unwrap();
     let p = path.to_str().unwrap();
-    let (medium, medium_bytes) = peak_of_streamed_series(p, 100_000);
-    let (long, long_bytes) = peak_of_streamed_series(p, 1_000_000);
+    let (medium, medium_bytes) = peak_of_streamed_series(p, 100_000, Format::Csv);
+    let (long, long_bytes) = peak_of_streamed_series(p, 1_000_000, Format::Csv);
     std::fs::remove_dir_all(&dir).ok();
     // Every step is a row of some 210 bytes of CSV.
     assert!(
@@ -153,4 +154,36 @@ fn a_streamed_time_series_uses_memory_independent_of_its_length() {
         long.abs_diff(medium) < 256 * 1024,
         "{medium} vs {long} bytes"
     );
+}
+
+#[test]
+fn a_streamed_time_series_as_json_or_text_uses_memory_independent_of_its_length() {
+    // The renderers of JSON (one replay, each row printed in the kept
+    // table's place) and aligned text (two replays: the columns' widths,
+    // then the rows) hold one row at a time, as CSV's. Keeping the rows
+    // would take some 0.8 kB a row (samples and table values), 0.3 GB at
+    // 4 x 10^5 rows; the slack is the CSV test's.
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let dir = std::env::temp_dir().join(format!("smact-app-memory-json-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("scenario.toml");
+    std::fs::write(&path, SCENARIO).unwrap();
+    let p = path.to_str().unwrap();
+    for format in [Format::Json, Format::Table] {
+        let (medium, medium_bytes) = peak_of_streamed_series(p, 100_000, format);
+        let (long, long_bytes) = peak_of_streamed_series(p, 400_000, format);
+        assert!(
+            long_bytes > 3 * medium_bytes,
+            "{format:?}: {long_bytes} bytes"
+        );
+        assert!(
+            long < 8_000_000,
+            "{format:?}: 4 x 10^5 rows peaked at {long} bytes"
+        );
+        assert!(
+            long.abs_diff(medium) < 256 * 1024,
+            "{format:?}: {medium} vs {long} bytes"
+        );
+    }
+    std::fs::remove_dir_all(&dir).ok();
 }

@@ -37,8 +37,16 @@ fn same_bytes(args: &[&str]) -> usize {
     assert!(got == expected, "{args:?}: bytes differ");
     // `render` of the streamed study (a replay into memory) agrees too.
     assert!(render(&streamed, Format::Csv) == expected);
-    // And so do the gathered text and JSON reports.
-    assert_eq!(render(&streamed, Format::Json), render(&kept, Format::Json));
+    // And so do the streamed text (two replays) and JSON reports.
+    for format in [Format::Json, Format::Table] {
+        let mut bytes = Vec::new();
+        render_to(&streamed, format, &mut bytes).unwrap();
+        let expected = render(&kept, format);
+        assert!(
+            String::from_utf8(bytes).unwrap() == expected,
+            "{args:?}: {format:?} differs"
+        );
+    }
     let rows = kept.table("time_series").unwrap().rows.len();
     assert_eq!(st.rows, rows as u64);
     rows
@@ -70,31 +78,31 @@ fn a_streamed_series_has_the_bytes_of_the_kept_one() {
 }
 
 #[test]
-fn only_csv_streams_and_the_in_memory_limit_names_the_way_out() {
+fn a_series_beyond_the_kept_rows_streams_in_every_format() {
     let ex = examples().join("constant-force-step.toml");
     let p = ex.to_str().unwrap();
-    // 10^7 steps, every step: beyond the 5e6 rows kept in memory for JSON ...
-    let words = |format: &'static str| {
+    let words = |duration: &'static str, format: &'static str| {
         [
-            "simulate",
-            p,
-            "--set",
-            "time.duration_s=1000",
-            "--every",
-            "1",
-            "--series",
-            "--format",
-            format,
+            "simulate", p, "--set", duration, "--every", "1", "--series", "--format", format,
+            "--quiet",
         ]
     };
-    let e = smact_app::study(&Command::from_args(words("json")).unwrap()).unwrap_err();
-    assert_eq!(
-        e.exit_code(),
-        2,
-        "a usage error: the options ask for too much"
-    );
-    let m = e.message();
-    assert!(m.contains("--format csv") && m.contains("500000"), "{m}");
+    // 60 s of 1e-4 s steps, every step: 600 001 rows and the summary's
+    // last, beyond the 500 000 kept in memory (it was refused for JSON and
+    // text: "use --format csv"). Now streamed, as CSV always is; 30 s
+    // (300 001 rows) stay kept.
+    for format in ["json", "table"] {
+        let s = smact_app::study(&Command::from_args(words("time.duration_s=60", format)).unwrap())
+            .unwrap();
+        assert_eq!(s.stream.as_ref().map(|t| t.rows), Some(600_001), "{format}");
+        assert!(s.tables.iter().all(|t| t.name != "time_series"), "{format}");
+        let s = smact_app::study(&Command::from_args(words("time.duration_s=30", format)).unwrap())
+            .unwrap();
+        assert!(
+            s.stream.is_none() && s.table("time_series").is_some(),
+            "{format}"
+        );
+    }
     // ... and beyond the streamed limit of 10^9 rows (checked before any work).
     let e = smact_app::study(
         &Command::from_args([

@@ -24,11 +24,12 @@ use crate::study::{RowSource, SourceFailure, StreamedTable, Study, Table, Value}
 
 /// Most time-series rows one command keeps in memory, for the aligned-text
 /// and JSON reports (each row holds some 25 numbers; measured 2026-12-25:
-/// 10^6 rows took 3.6 GB as JSON, so 5 x 10^5 stay under 2 GB); a CSV
-/// report streams its rows instead, in constant memory.
+/// 10^6 rows took 3.6 GB as JSON, so 5 x 10^5 stay under 2 GB). A longer
+/// series is streamed in every format, as a CSV report's always is: its rows
+/// are written one by one from a replay of the run, in constant memory.
 pub const MAX_ROWS: u64 = 500_000;
-/// Most time-series rows of a streamed (CSV) report. A row is some 210 bytes
-/// of CSV for one actuator, 390 for a pair, so 10^9 rows are 0.2-0.4 TB:
+/// Most time-series rows of a streamed report. A row is some 210 bytes of
+/// CSV for one actuator, 390 for a pair, so 10^9 rows are 0.2-0.4 TB:
 /// beyond that a run is a mistyped step or duration that would fill the disk
 /// for hours before failing, and is refused before any work.
 pub const MAX_STREAMED_ROWS: u64 = 1_000_000_000;
@@ -106,12 +107,6 @@ impl Args {
     /// goes to a file (--out), unless --summary-only.
     pub fn wants_series(&self) -> bool {
         !self.summary_only && (self.series || self.output.out.is_some())
-    }
-    /// Whether the time series is streamed ([`Study::stream`]) rather than
-    /// kept: a CSV report, whose rows a front end writes one by one (the
-    /// aligned text and JSON need every row at once).
-    pub fn streams_series(&self) -> bool {
-        self.wants_series() && self.output.format == Format::Csv
     }
 }
 
@@ -244,32 +239,24 @@ pub fn study(args: &Args) -> Result<Study> {
         });
     }
     let with_series = args.wants_series();
-    let keep = match (with_series, args.streams_series()) {
-        (false, _) => Keep::Summary,
-        (true, false) => Keep::Rows,
-        (true, true) => Keep::Stream,
+    let rows: u64 = prepared
+        .iter()
+        .map(|p| p.sim.steps() / p.sim.every() + 2)
+        .sum();
+    let keep = if !with_series {
+        Keep::Summary
+    } else if args.output.format == Format::Csv || rows > MAX_ROWS {
+        Keep::Stream
+    } else {
+        Keep::Rows
     };
-    if with_series {
-        let rows: u64 = prepared
-            .iter()
-            .map(|p| p.sim.steps() / p.sim.every() + 2)
-            .sum();
-        let runs = prepared.len();
-        if keep == Keep::Rows && rows > MAX_ROWS {
-            bail!(
-                "the time series would have {rows} rows (steps / output.every, over {runs} run(s)), more than \
-                 {MAX_ROWS} kept in memory for --format {}: use --format csv (streamed, up to \
-                 {MAX_STREAMED_ROWS:.0e} rows), raise output.every (--every N) or use --summary-only",
-                args.output.format.name()
-            );
-        }
-        if keep == Keep::Stream && rows > MAX_STREAMED_ROWS {
-            bail!(
-                "the time series would have {rows} rows (steps / output.every, over {runs} run(s)), more than \
-                 {MAX_STREAMED_ROWS:.0e} (0.2-0.4 TB of CSV): raise output.every (--every N) or use \
-                 --summary-only"
-            );
-        }
+    if keep == Keep::Stream && rows > MAX_STREAMED_ROWS {
+        bail!(
+            "the time series would have {rows} rows (steps / output.every, over {} run(s)), more than \
+             {MAX_STREAMED_ROWS:.0e} (0.2-0.4 TB of CSV, more as text or JSON): raise output.every \
+             (--every N) or use --summary-only",
+            prepared.len()
+        );
     }
     let done = execute(prepared, args.quiet, keep, sweep_key.is_some())?;
     let (mut report, figure) = build_report(&done, path, sweep_key.as_deref(), keep, args.quiet);

@@ -247,13 +247,16 @@ fn a_bad_plot_extension_fails_before_running() {
 
 #[test]
 fn a_huge_time_series_is_refused_before_running() {
+    // 2e5 s of 1e-4 s steps, every step a row: 2e9 rows, beyond the 1e9 a
+    // streamed series may have (in every format: JSON streams too beyond
+    // the 5e5 rows kept in memory).
     let ex = examples().join("constant-force-step.toml");
     fails_naming(
         &[
             "simulate",
             ex.to_str().unwrap(),
             "--set",
-            "time.duration_s=1000",
+            "time.duration_s=200000",
             "--every",
             "1",
         ],
@@ -541,31 +544,6 @@ fn a_csv_run_refused_at_the_start_leaves_no_file() {
         std::fs::read_dir(dir.path()).unwrap().count(),
         0,
         "a file was left"
-    );
-}
-
-#[test]
-fn a_series_beyond_the_in_memory_limit_names_csv_and_the_limit() {
-    let ex = examples().join("constant-force-step.toml");
-    let base = [
-        "simulate",
-        ex.to_str().unwrap(),
-        "--set",
-        "time.duration_s=1000",
-        "--every",
-        "1",
-        "--series",
-    ];
-    let out = smact()
-        .args(base)
-        .args(["--format", "json"])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        err.contains("500000") && err.contains("--format csv"),
-        "{err}"
     );
 }
 
