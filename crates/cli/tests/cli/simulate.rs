@@ -613,6 +613,33 @@ fn check_step_reruns_at_half_the_step_and_warns_where_a_figure_moves() {
     );
 }
 
+/// The example's `amplitude_a = 6.0` written as `file_value` in a scenario
+/// file (exit 1: an invalid file) and given as `input.amplitude_a=<set>` by
+/// `--set` (exit 2: a bad option); both outputs.
+fn amplitude_in_file_and_by_set(
+    file_value: &str,
+    set: &str,
+) -> (std::process::Output, std::process::Output) {
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.toml");
+    let text = std::fs::read_to_string(examples().join("constant-force-step.toml")).unwrap();
+    let written = format!("amplitude_a = {file_value}");
+    let text = text.replace("amplitude_a = 6.0", &written);
+    assert!(text.contains(&written), "the example's current moved");
+    std::fs::write(&bad, text).unwrap();
+    let file = smact().arg("simulate").arg(&bad).output().unwrap();
+    let flag = smact()
+        .arg("simulate")
+        .arg(examples().join("constant-force-step.toml"))
+        .args(["--set", &format!("input.amplitude_a={set}")])
+        .output()
+        .unwrap();
+    let err = |o: &std::process::Output| String::from_utf8_lossy(&o.stderr).to_string();
+    assert_eq!(file.status.code(), Some(1), "{}", err(&file));
+    assert_eq!(flag.status.code(), Some(2), "{}", err(&flag));
+    (file, flag)
+}
+
 /// Regression (the bad-input audit of 2026-12-25): an out-of-range value in a
 /// scenario file exited 2 (usage) while a type error in the same file, and a
 /// range error in a material or actuator file, exit 1 (an invalid file,
@@ -620,24 +647,7 @@ fn check_step_reruns_at_half_the_step_and_warns_where_a_figure_moves() {
 /// option: 2. Both messages name the key and the value.
 #[test]
 fn regression_a_bad_value_in_the_file_exits_1_and_by_set_exits_2() {
-    let dir = tempfile::tempdir().unwrap();
-    let bad = dir.path().join("neg.toml");
-    let text = std::fs::read_to_string(examples().join("constant-force-step.toml")).unwrap();
-    let text = text.replace("amplitude_a = 6.0", "amplitude_a = -6.0");
-    assert!(
-        text.contains("amplitude_a = -6.0"),
-        "the example's current moved"
-    );
-    std::fs::write(&bad, text).unwrap();
-    let file = smact().arg("simulate").arg(&bad).output().unwrap();
-    assert_eq!(file.status.code(), Some(1));
-    let flag = smact()
-        .arg("simulate")
-        .arg(examples().join("constant-force-step.toml"))
-        .args(["--set", "input.amplitude_a=-6"])
-        .output()
-        .unwrap();
-    assert_eq!(flag.status.code(), Some(2));
+    let (file, flag) = amplitude_in_file_and_by_set("-6.0", "-6");
     for out in [&file, &flag] {
         let err = String::from_utf8_lossy(&out.stderr);
         assert!(err.contains("input.amplitude_a = -6 is invalid"), "{err}");
@@ -706,25 +716,8 @@ fn regression_a_wrong_type_by_set_exits_2_as_in_a_file_1() {
     // a parse error of the scenario and exited 1, like an invalid file,
     // though its message said "(set by --set ...)". The same value in the
     // file still exits 1.
-    let dir = tempfile::tempdir().unwrap();
-    let bad = dir.path().join("typed.toml");
-    let text = std::fs::read_to_string(examples().join("constant-force-step.toml")).unwrap();
-    let text = text.replace("amplitude_a = 6.0", "amplitude_a = \"\"");
-    assert!(
-        text.contains("amplitude_a = \"\""),
-        "the example's current moved"
-    );
-    std::fs::write(&bad, text).unwrap();
-    let file = smact().arg("simulate").arg(&bad).output().unwrap();
-    assert_eq!(file.status.code(), Some(1));
-    let flag = smact()
-        .arg("simulate")
-        .arg(examples().join("constant-force-step.toml"))
-        .args(["--set", "input.amplitude_a="])
-        .output()
-        .unwrap();
+    let (_, flag) = amplitude_in_file_and_by_set("\"\"", "");
     let err = String::from_utf8_lossy(&flag.stderr);
-    assert_eq!(flag.status.code(), Some(2), "{err}");
     assert!(
         err.contains("at `input.amplitude_a`") && err.contains("(set by --set input.amplitude_a=)"),
         "{err}"
