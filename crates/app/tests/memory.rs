@@ -48,6 +48,16 @@ duration_s = 0.5
 step_s = 1e-4
 "#;
 
+/// The test scenario written into a fresh directory named after `tag`
+/// (removed by the caller): the directory and the file's path.
+fn scenario_file(tag: &str) -> (std::path::PathBuf, std::path::PathBuf) {
+    let dir = std::env::temp_dir().join(format!("{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("scenario.toml");
+    std::fs::write(&path, SCENARIO).unwrap();
+    (dir, path)
+}
+
 /// The peak of `simulate --series --format csv` (every step a row: the
 /// series streamed) and of rendering the study in `format` into a writer
 /// that drops the bytes, and the bytes rendered.
@@ -105,10 +115,7 @@ fn peak_of_study(path: &str, steps: u64) -> usize {
 #[test]
 fn a_summary_only_simulation_uses_memory_independent_of_its_length() {
     let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
-    let dir = std::env::temp_dir().join(format!("smact-app-memory-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("scenario.toml");
-    std::fs::write(&path, SCENARIO).unwrap();
+    let (dir, path) = scenario_file("smact-app-memory");
     let p = path.to_str().unwrap();
     let medium = peak_of_study(p, 100_000);
     let long = peak_of_study(p, 1_000_000);
@@ -128,10 +135,7 @@ fn a_summary_only_simulation_uses_memory_independent_of_its_length() {
 #[test]
 fn a_streamed_time_series_uses_memory_independent_of_its_length() {
     let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
-    let dir = std::env::temp_dir().join(format!("smact-app-memory-series-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("scenario.toml");
-    std::fs::write(&path, SCENARIO).unwrap();
+    let (dir, path) = scenario_file("smact-app-memory-series");
     let p = path.to_str().unwrap();
     let (medium, medium_bytes) = peak_of_streamed_series(p, 100_000, Format::Csv);
     let (long, long_bytes) = peak_of_streamed_series(p, 1_000_000, Format::Csv);
@@ -164,10 +168,7 @@ fn a_streamed_time_series_as_json_or_text_uses_memory_independent_of_its_length(
     // would take some 0.8 kB a row (samples and table values), 0.3 GB at
     // 4 x 10^5 rows; the slack is the CSV test's.
     let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
-    let dir = std::env::temp_dir().join(format!("smact-app-memory-json-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("scenario.toml");
-    std::fs::write(&path, SCENARIO).unwrap();
+    let (dir, path) = scenario_file("smact-app-memory-json");
     let p = path.to_str().unwrap();
     for format in [Format::Json, Format::Table] {
         let (medium, medium_bytes) = peak_of_streamed_series(p, 100_000, format);
