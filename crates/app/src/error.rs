@@ -211,9 +211,30 @@ impl<T> Context<T> for Option<T> {
     }
 }
 
-/// Reads a text file; the error names it (exit 1).
+/// The largest input file smact reads (a scenario, a material, a current
+/// table, a tolerance file, a measured loop): 256 MiB, some 10^7 rows of a
+/// CSV table. Beyond it the file is refused rather than read whole (a
+/// scenario naming `/dev/zero` as its table grew the process to 24 GB).
+pub const MAX_INPUT_BYTES: u64 = 256 << 20;
+
+/// Reads a text file of at most [`MAX_INPUT_BYTES`]; the error names it
+/// (exit 1).
 pub fn read_text(path: &std::path::Path) -> Result<String> {
-    std::fs::read_to_string(path).map_err(|source| AppError::Read {
+    use std::io::Read;
+    let read = || -> std::io::Result<String> {
+        let mut text = String::new();
+        std::fs::File::open(path)?
+            .take(MAX_INPUT_BYTES + 1)
+            .read_to_string(&mut text)?;
+        if text.len() as u64 > MAX_INPUT_BYTES {
+            return Err(std::io::Error::other(format!(
+                "it is larger than {} MiB, the most smact reads as an input file",
+                MAX_INPUT_BYTES >> 20
+            )));
+        }
+        Ok(text)
+    };
+    read().map_err(|source| AppError::Read {
         path: path.display().to_string(),
         source,
     })
@@ -222,6 +243,19 @@ pub fn read_text(path: &std::path::Path) -> Result<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn regression_an_endless_input_file_is_refused_at_the_size_limit() {
+        // /dev/zero (NUL bytes, valid UTF-8) as a scenario's table was read
+        // until the process held 24 GB. Now at most 256 MiB + 1 byte is read.
+        let e = read_text(std::path::Path::new("/dev/zero")).unwrap_err();
+        assert_eq!(e.exit_code(), 1);
+        assert!(
+            e.message().contains("larger than 256 MiB"),
+            "{}",
+            e.message()
+        );
+    }
 
     #[test]
     fn usage_and_failure_have_their_exit_codes() {

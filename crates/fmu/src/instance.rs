@@ -145,6 +145,11 @@ impl Instance {
             _ => {}
         }
         self.model.check_value(var, value)?;
+        // While stepping, the load is built: the external force's range is
+        // known now, and a refused value is not stored (FMU.md).
+        if var.role == Role::Input(InputKind::ExternalForce) && self.mode == Mode::Step {
+            self.check_external(value)?;
+        }
         self.values[vr as usize] = value;
         Ok(())
     }
@@ -215,14 +220,19 @@ impl Instance {
         Ok(())
     }
 
-    /// An external force may pull, but never push the load below zero.
+    /// An external force may pull, but never push the load below zero, and
+    /// is at most the largest load smact takes (the simulator's own rule,
+    /// `external_force_n` of `Simulator::check_inputs`).
     fn check_external(&self, ext: f64) -> Result<(), String> {
         let f0 = self.model.load_force_n(&self.values);
-        if ext < -f0 {
+        let most = smact_sim::MAX_LOAD_NUMBER;
+        if !(ext >= -f0 && ext <= most) {
+            let show = smact_fiber::range::show;
             return Err(format!(
-                "external_force_n = {ext} is invalid: must be at least {} N (minus the load's \
-                 constant force: the load may pull, never push)",
-                -f0
+                "external_force_n = {} is invalid: must be at least {} N (minus the load's \
+                 constant force: the load may pull, never push) and at most {most:.0e} N",
+                show(ext),
+                show(-f0)
             ));
         }
         Ok(())
@@ -548,14 +558,19 @@ mod tests {
         i.set(amb, 25.0).unwrap();
         i.exit_initialization().unwrap();
         assert!(i.set(amb, 30.0).unwrap_err().contains("fixed parameter"));
-        // A force that would push (below minus the 3 N load) fails at the step.
+        // A force that would push (below minus the 3 N load), or beyond the
+        // largest load, is refused when set while stepping (it was stored
+        // and failed at the step; 1e200 N stepped with the actuator slack),
+        // and not stored.
         let f = vr(&i, "external_force_n");
-        i.set(f, -5.0).unwrap();
-        assert!(
-            i.do_step(0.0, 0.01)
-                .unwrap_err()
-                .contains("external_force_n")
-        );
+        for bad in [-5.0, 1e200] {
+            let e = i.set(f, bad).unwrap_err();
+            assert!(
+                e.contains("external_force_n") && e.contains("at most 1e6 N"),
+                "{e}"
+            );
+            assert_eq!(i.get(f).unwrap(), 0.0, "a refused value is not stored");
+        }
         i.set(f, 0.0).unwrap();
         assert!(
             i.do_step(0.5, 0.01)

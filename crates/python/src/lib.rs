@@ -465,6 +465,13 @@ impl Actuator {
         max_stroke_mm: f64,
         rm: f64,
     ) -> PyResult<f64> {
+        if n > MAX_BENCH_POINTS {
+            return Err(PyValueError::new_err(format!(
+                "n = {n} is invalid: must be at most {MAX_BENCH_POINTS:.0e} strokes"
+            )));
+        }
+        let max_stroke_mm = common::finite("max_stroke_mm", max_stroke_mm).map_err(err)?;
+        let rm = common::fraction("rm", rm).map_err(err)?;
         let phase = self.model.phase(&Drive::Fraction(rm)).map_err(err)?;
         let model = &self.model;
         Ok(py.detach(|| {
@@ -507,7 +514,22 @@ fn actuators() -> Vec<&'static str> {
 #[derive(Clone, Copy)]
 pub struct State {
     inner: SimState,
+    /// The [`Simulator`] whose `state()` made it (`Simulator::id`).
+    owner: u64,
 }
+
+/// Ids of the simulators built in this process, so that `set_state` takes
+/// only a state of its own simulator (a pair's state put into a single
+/// actuator's simulator stepped on in silence).
+static NEXT_SIMULATOR_ID: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+
+/// Most rows `Simulator.run` keeps (steps / output.every): some 25 numpy
+/// float64 columns, 200 bytes a row, so 1e7 rows are about 2 GB (a run of
+/// 1e10 steps kept every step asked for 2 TB and aborted the process).
+const MAX_RUN_ROWS: u64 = 10_000_000;
+
+/// Most strokes of the binding's benchmark loop (`Actuator._force_rust_loop`).
+const MAX_BENCH_POINTS: usize = 100_000_000;
 
 #[pymethods]
 impl State {
@@ -582,6 +604,8 @@ pub struct Simulator {
     state: SimState,
     /// The sample's keys as Python strings, in `sample_dict`'s order.
     keys: Vec<Py<pyo3::types::PyString>>,
+    /// This simulator's id (the owner of the states it saves).
+    id: u64,
 }
 
 impl Simulator {
@@ -602,6 +626,7 @@ impl Simulator {
             sim,
             state,
             keys,
+            id: NEXT_SIMULATOR_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
         })
     }
 
@@ -751,6 +776,15 @@ impl Simulator {
     /// stress beyond the one-cycle limit, fibers that stay Martensite).
     /// Does not change the stepping state.
     fn run<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let rows = self.sim.steps() / self.sim.every() + 2;
+        if rows > MAX_RUN_ROWS {
+            return Err(PyValueError::new_err(format!(
+                "output.every = {} is invalid: run() would keep {rows} rows (time.duration_s / \
+                 time.step_s / output.every), more than {MAX_RUN_ROWS:.0e} (about 2 GB of arrays): \
+                 a larger output.every, a shorter run, or step() / advance() in a loop of your own",
+                self.sim.every()
+            )));
+        }
         let mut cols = Columns {
             every: self.sim.every(),
             ..Default::default()
@@ -812,9 +846,11 @@ impl Simulator {
             bias_current_a,
             external_force_n,
         };
-        self.sim
-            .step_with_inputs(&mut self.state, inputs)
-            .map_err(err)?;
+        // On a copy, kept only if the step succeeds: a failed step (a load
+        // the actuator cannot hold) leaves the state as it was.
+        let mut s = self.state;
+        self.sim.step_with_inputs(&mut s, inputs).map_err(err)?;
+        self.state = s;
         self.sample_dict(py)
     }
 
@@ -836,12 +872,10 @@ impl Simulator {
         };
         let sim = &self.sim;
         let mut s = self.state;
-        let r = py.detach(|| {
-            let r = sim.advance(&mut s, inputs, h_s);
-            (r, s)
-        });
-        self.state = r.1;
-        r.0.map_err(err)?;
+        // The state moves only if the whole communication step succeeds.
+        py.detach(|| sim.advance(&mut s, inputs, h_s))
+            .map_err(err)?;
+        self.state = s;
         self.sample_dict(py)
     }
 
@@ -866,12 +900,25 @@ impl Simulator {
 
     /// A copy of the whole state (give it back to `set_state`).
     fn state(&self) -> State {
-        State { inner: self.state }
+        State {
+            inner: self.state,
+            owner: self.id,
+        }
     }
 
-    /// Restores a state saved by `state()` of this simulator.
-    fn set_state(&mut self, state: State) {
+    /// Restores a state saved by `state()` of this simulator (a state of
+    /// another simulator, even of the same scenario, is refused: its
+    /// actuators, load and schedule are that one's).
+    fn set_state(&mut self, state: State) -> PyResult<()> {
+        if state.owner != self.id {
+            return Err(PyValueError::new_err(format!(
+                "state = {} is invalid: it was saved by another Simulator (set_state takes a state \
+                 from state() of this one)",
+                state.__repr__()
+            )));
+        }
         self.state = state.inner;
+        Ok(())
     }
 
     /// Time now, s.

@@ -352,6 +352,38 @@ def test_step_refuses_a_negative_current_and_leaves_the_state():
     assert sim.time_s == 0.0
 
 
+def test_regression_bad_input_audit_of_the_python_front():
+    # The audit of 2026-12-25 (docs/RELIABILITY.md): each of these was
+    # accepted, hung, aborted the process or changed the state.
+    ex = EXAMPLES / "constant-force-step.toml"
+    sim = smact.Simulator.from_toml(ex)
+    before = sim.sample()
+    # A force the load cannot hold fails the step and leaves the state
+    # (the supply current, temperature and energy had moved).
+    with pytest.raises(ValueError, match="load"):
+        sim.step(5.0, external_force_n=1e5)
+    assert sim.sample() == before
+    # 1e200 N was accepted and the actuator reported slack (force 0).
+    with pytest.raises(ValueError, match="external_force_n = 1e200"):
+        sim.step(1.0, external_force_n=1e200)
+    # A communication step of 1e308 s stepped for ever; 1e10 steps of
+    # 1e-4 s (1e6 s) is the most a run takes.
+    with pytest.raises(ValueError, match="h_s = 1e308"):
+        sim.advance(1e308, 1.0)
+    assert sim.sample() == before
+    # A state of another simulator (a pair's) was taken and stepped on.
+    pair = smact.Simulator.from_toml(EXAMPLES / "prototype-pair-mass.toml")
+    with pytest.raises(ValueError, match="another Simulator"):
+        sim.set_state(pair.state())
+    # run() kept every row of 1e10 steps and aborted the process: 1e10 / 1
+    # + 2 rows are refused before any work, by the field to change.
+    long = smact.Simulator.from_toml(
+        ex, {"time.step_s": 1e-6, "time.duration_s": 1e4, "output.every": 1}
+    )
+    with pytest.raises(ValueError, match="output.every = 1 is invalid"):
+        long.run()
+
+
 def test_from_dict_equals_the_file_and_bad_fields_are_named():
     import tomllib
 

@@ -81,6 +81,6 @@ pub use record::{
     ActuatorField, ActuatorSample, ControlSummary, NullSink, Recorder, RunSummary, Sample, Sink,
 };
 pub use scenario::{
-    ActuatorConfig, DynamicsConfig, LoadConfig, MAX_STEPS, OutputConfig, ResolvedActuator,
-    Scenario, ScenarioDoc, SweepConfig, TimeConfig,
+    ActuatorConfig, DynamicsConfig, LoadConfig, MAX_LOAD_NUMBER, MAX_STEPS, OutputConfig,
+    ResolvedActuator, Scenario, ScenarioDoc, SweepConfig, TimeConfig,
 };

@@ -35,6 +35,13 @@ use crate::input::CurrentInput;
 /// Most steps one run may take.
 pub const MAX_STEPS: u64 = 10_000_000_000;
 
+/// The largest number a load takes (its force in N, spring rate in N/mm,
+/// damping, mass in g, prestretch in mm), and the largest external force a
+/// caller may add (`external_force_n`): a tonne, a meganewton, far beyond
+/// any SMA actuator, and small enough that the equilibrium's arithmetic
+/// stays finite.
+pub const MAX_LOAD_NUMBER: f64 = 1e6;
+
 /// One actuator of a scenario: a preset or an inline description, with
 /// optional overrides of the fiber's thermal constants and initial temperature.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -534,13 +541,15 @@ impl Scenario {
             ));
         }
         let nonneg = |field: &str, v: f64, unit: &str| {
-            if v.is_finite() && (0.0..=1e6).contains(&v) {
+            if v.is_finite() && (0.0..=MAX_LOAD_NUMBER).contains(&v) {
                 Ok(())
             } else {
                 Err(SimError::invalid(
                     field,
                     v,
-                    format!("must be zero or a positive number of {unit} (at most 1e6)"),
+                    format!(
+                        "must be zero or a positive number of {unit} (at most {MAX_LOAD_NUMBER:.0e})"
+                    ),
                 ))
             }
         };

@@ -261,3 +261,50 @@ fn two_fields_of_the_same_wrong_value_are_both_named() {
         "{msg}"
     );
 }
+
+#[test]
+fn regression_a_callers_inputs_beyond_a_run_are_refused_and_leave_the_state() {
+    // The audit of the Python and FMU fronts (2026-12-25): an external force
+    // of 1e200 N was accepted and the actuator reported slack (force 0: the
+    // load overflowed in the equilibrium); a communication step of 1e308 s
+    // stepped for ever (and from about 1e12 steps on, `time_s + step_s`
+    // rounds to `time_s`); a batch asked for 1e15 scheduled steps too.
+    use smact_sim::{Batch, Inputs, Simulator};
+    let sim = Simulator::new(&ScenarioDoc::parse(BASE).unwrap().scenario().unwrap()).unwrap();
+    let mut s = sim.initial_state().unwrap();
+    let before = format!("{s:?}");
+    let push = |f: f64| Inputs {
+        external_force_n: f,
+        ..Inputs::current(1.0)
+    };
+    let e = sim.step_with_inputs(&mut s, push(1e200)).unwrap_err();
+    assert_eq!(e.field(), Some("external_force_n"), "{e}");
+    assert!(e.to_string().contains("at most 1e6 N"), "{e}");
+    // 1e10 steps of 1e-3 s is 1e7 s: the most a state may reach.
+    let e = sim
+        .advance(&mut s, Inputs::current(1.0), 1e308)
+        .unwrap_err();
+    assert_eq!(e.field(), Some("h_s"), "{e}");
+    assert!(e.to_string().contains("(10000000 s)"), "{e}");
+    assert!(
+        sim.advance(&mut s, Inputs::current(0.0), 1e7 + 1.0)
+            .is_err()
+    );
+    assert_eq!(format!("{s:?}"), before, "a refused input leaves the state");
+    // A force within the bound that the actuator cannot hold names the
+    // external force beside the load's own.
+    let e = sim
+        .step_with_inputs(&mut s, push(1e5))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("(set by load.force_n and external_force_n)"),
+        "{e}"
+    );
+    let mut b = Batch::new(vec![sim.clone(), sim]).unwrap();
+    let e = b
+        .run_scheduled(1_000_000_000_000_000)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("lane 0") && e.contains("h_s"), "{e}");
+}

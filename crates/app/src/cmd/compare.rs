@@ -72,8 +72,8 @@ pub fn study(a: &Args) -> Result<Study> {
 
 /// Reads a solenoid table: CSV with a header and columns stroke_mm, force_n.
 pub fn read_force_table(path: &std::path::Path) -> Result<ForceTable> {
-    let mut rd =
-        csv::Reader::from_path(path).with_context(|| format!("reading {}", path.display()))?;
+    let text = crate::error::read_text(path)?;
+    let mut rd = csv::Reader::from_reader(text.as_bytes());
     let headers = rd.headers()?.clone();
     let col = |name: &str| headers.iter().position(|h| h.trim() == name);
     let (Some(ix), Some(iforce)) = (col("stroke_mm"), col("force_n")) else {

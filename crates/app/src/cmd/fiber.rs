@@ -736,11 +736,11 @@ pub fn strain_fraction(a: &StrainFractionArgs) -> Result<(Study, Figure)> {
 
 /// Reads a temperature record: header `time_s,current_a,temperature_c`.
 fn read_record(path: &std::path::Path) -> Result<Vec<ThermalSample>> {
+    let text = crate::error::read_text(path)?;
     let mut rdr = csv::ReaderBuilder::new()
         .comment(Some(b'#'))
         .trim(csv::Trim::All)
-        .from_path(path)
-        .with_context(|| format!("reading {}", path.display()))?;
+        .from_reader(text.as_bytes());
     let headers = rdr.headers()?.clone();
     let col = |name: &str| {
         headers.iter().position(|h| h == name).with_context(|| {

@@ -526,10 +526,12 @@ fn load_table(scenario: &mut Scenario, base_dir: &Path, cache: &TableCache) -> R
         current_a.extend_from_slice(c);
         return Ok(());
     }
+    // Read whole, within the input size limit (a table named /dev/zero was
+    // one endless record).
+    let text = crate::error::read_text(&p).context("input.file")?;
     let mut rdr = csv::ReaderBuilder::new()
         .trim(csv::Trim::All)
-        .from_path(&p)
-        .with_context(|| format!("input.file: cannot read {}", p.display()))?;
+        .from_reader(text.as_bytes());
     let headers = rdr
         .headers()
         .with_context(|| format!("input.file {}: no header line", p.display()))?

@@ -434,11 +434,18 @@ def test_bad_values_are_fmi_errors_with_a_logged_message(fmus, version):
     with pytest.raises(FMICallException):
         s.set("mass_g", 1.0)
     assert "fixed parameter" in s.messages[-1][1]
-    # A force that would push the load: refused by the step.
-    s.set("external_force_n", -10.0)
+    # A force that would push the load, or beyond the largest load (1e200 N
+    # stepped with the actuator reported slack): refused when set, not stored.
+    for bad in [-10.0, 1e200]:
+        with pytest.raises(FMICallException):
+            s.set("external_force_n", bad)
+        assert "external_force_n" in s.messages[-1][1] and "at most 1e6 N" in s.messages[-1][1]
+        assert s.get(["external_force_n"]) == [0.0]
+    # A communication step beyond the longest run (1e10 steps) is refused
+    # (h = 1e308 stepped for ever).
     with pytest.raises(FMICallException):
-        s.step(0.0, H)
-    assert "external_force_n" in s.messages[-1][1]
+        s.step(0.0, 1e308)
+    assert "h_s = 1e308" in s.messages[-1][1], s.messages[-1]
     # The instance is still usable.
     s.set("external_force_n", 0.0)
     rows = run(s, outputs("single"))

@@ -159,8 +159,15 @@ impl Simulator {
     ) -> Result<(), SimError> {
         let h = &self.hot[0];
         if !smact_actuator::holds_strain(strain, h.max_strain) {
+            // A caller's external force is part of the load it names.
+            let field = match (load, self.load) {
+                (Load::Force { f0: a, .. }, Load::Force { f0: b, .. }) if a != b => {
+                    format!("{} and external_force_n", self.load_field)
+                }
+                _ => self.load_field.to_string(),
+            };
             return Err(SimError::LoadTooLarge {
-                field: self.load_field.to_string(),
+                field,
                 time_s,
                 load_n: load.force(x),
                 strain,

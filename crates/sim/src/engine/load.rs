@@ -134,14 +134,18 @@ impl Load {
                     ));
                 }
                 let ext = inputs.external_force_n;
-                if !(ext.is_finite() && ext >= -f0) {
+                let most = crate::scenario::MAX_LOAD_NUMBER;
+                if !(ext.is_finite() && ext >= -f0 && ext <= most) {
+                    // (Beyond some 1e169 N the load's force overflowed in
+                    // the equilibrium and the actuator was reported slack.)
                     return Err(SimError::invalid(
                         "external_force_n",
                         ext,
                         format!(
                             "must be a finite force of at least {} N (minus the load's constant force: \
-                             the load may pull, never push)",
-                            0.0 - f0
+                             the load may pull, never push) and at most {most:.0e} N (the largest \
+                             load smact takes)",
+                            smact_fiber::range::show(0.0 - f0)
                         ),
                     ));
                 }
