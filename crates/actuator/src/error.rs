@@ -1,5 +1,6 @@
 //! Errors of the tension-actuator model.
 
+use smact_fiber::range::show;
 use thiserror::Error;
 
 /// Everything that can go wrong describing or solving a tension actuator.
@@ -23,8 +24,10 @@ pub enum ActuatorError {
     Parse(String),
     /// A design problem has no solution in the range searched.
     #[error(
-        "no {variable} in [{range_lo}, {range_hi}] gives {force_n} N at {stroke_mm} mm: \
-         the most force reachable there is {best_force_n} N (at {variable} = {best_value})"
+        "no {variable} in [{}, {}] gives {} N at {} mm: the most force reachable there is {} N \
+         (at {variable} = {})",
+        show(*range_lo), show(*range_hi), show(*force_n), show(*stroke_mm),
+        show(*best_force_n), show(*best_value)
     )]
     NoSolution {
         /// The free design variable (`length_mm`, `notches`, ...).

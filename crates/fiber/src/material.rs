@@ -685,7 +685,7 @@ impl Material {
                 self.eps_yield,
                 format!(
                     "must be positive and below eps_detwin ({})",
-                    self.eps_detwin
+                    crate::range::show(self.eps_detwin)
                 ),
             ));
         }

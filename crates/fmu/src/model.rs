@@ -557,7 +557,7 @@ impl FmuModel {
             if x.to_bits() == start.to_bits() {
                 continue;
             }
-            changed.push(format!("{} = {x}", var.name));
+            changed.push(format!("{} = {}", var.name, smact_fiber::range::show(x)));
             let num = toml::Value::Float(x);
             let r = match kind {
                 ParamKind::Ambient => {

@@ -698,6 +698,31 @@ fn sample_values(s: &Sample, mut put: impl FnMut(f64)) {
 
 /// A Python value as a TOML value, for a scenario override at `key`.
 fn toml_value(key: &str, v: &Bound<'_, PyAny>) -> PyResult<toml::Value> {
+    // Numbers directly (numpy scalars too, by `__index__` or `__float__`):
+    // through JSON, NaN was "expected value at line 1 column 1" and
+    // np.float32 "must be a number".
+    if v.is_instance_of::<pyo3::types::PyBool>() {
+        return Ok(toml::Value::Boolean(v.extract()?));
+    }
+    if v.is_instance_of::<pyo3::types::PyInt>() || v.hasattr("__index__")? {
+        return match v.extract::<i64>() {
+            Ok(n) => Ok(toml::Value::Integer(n)),
+            Err(_) => Err(PyValueError::new_err(format!(
+                "{key} = {} is invalid: an integer must be within +-9.2e18",
+                v.str()?
+            ))),
+        };
+    }
+    if !v.is_instance_of::<pyo3::types::PyString>()
+        && let Ok(x) = v.extract::<f64>()
+    {
+        if !x.is_finite() {
+            return Err(PyValueError::new_err(format!(
+                "{key} = {x} is invalid: must be a finite number"
+            )));
+        }
+        return Ok(toml::Value::Float(x));
+    }
     let json: String = v
         .py()
         .import("json")?

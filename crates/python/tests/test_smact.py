@@ -382,6 +382,15 @@ def test_regression_bad_input_audit_of_the_python_front():
     )
     with pytest.raises(ValueError, match="output.every = 1 is invalid"):
         long.run()
+    # Overrides: NaN was "expected value at line 1 column 1", numpy scalars
+    # other than float64 were "not a number".
+    with pytest.raises(ValueError, match="load.force_n = NaN is invalid: must be a finite number"):
+        smact.Simulator.from_toml(ex, {"load.force_n": float("nan")})
+    with pytest.raises(ValueError, match="within"):
+        smact.Simulator.from_toml(ex, {"output.every": 10**400})
+    a = smact.Simulator.from_toml(ex, {"load.force_n": np.float32(2.5), "output.every": np.int64(20)})
+    b = smact.Simulator.from_toml(ex, {"load.force_n": 2.5, "output.every": 20})
+    assert np.array_equal(a.run()["contraction_mm"], b.run()["contraction_mm"])
 
 
 def test_from_dict_equals_the_file_and_bad_fields_are_named():

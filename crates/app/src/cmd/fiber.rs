@@ -351,8 +351,8 @@ pub fn heat(a: &HeatArgs) -> Result<(Study, Figure)> {
 
     let mut r = Study::new(format!(
         "Fiber heating: {} ms pulses, {} um fiber",
-        a.pulse_ms,
-        m.diameter_mm * 1000.0
+        crate::format::quote(a.pulse_ms),
+        crate::format::quote(m.diameter_mm * 1000.0)
     ));
     r.kv("material", m.name.as_str())
         .kv("thermal_c_c_per_a2s", f.thermal.c)
