@@ -209,6 +209,14 @@ impl Fiber {
         let t0 = common::temperature("start_c", start_c.unwrap_or(self.material.ambient_c))
             .map_err(err)?;
         common::count("steps", steps, 1, smact_app::cmd::fiber::MAX_SAMPLES).map_err(err)?;
+        // The sample times k * dt_s must be finite (1e308 s gave inf times).
+        if !(dt * steps as f64).is_finite() {
+            return Err(PyValueError::new_err(format!(
+                "dt_s = {} is invalid: the run's length dt_s x steps ({steps} steps) must be a \
+                 finite time",
+                smact::fiber::range::show(dt)
+            )));
+        }
         let thermal = self.model.thermal;
         let (time, temp) = py.detach(|| {
             let mut time = Vec::with_capacity(steps + 1);

@@ -382,6 +382,9 @@ def test_regression_bad_input_audit_of_the_python_front():
     )
     with pytest.raises(ValueError, match="output.every = 1 is invalid"):
         long.run()
+    # Fiber.heat's sample times were inf for a step of 1e308 s.
+    with pytest.raises(ValueError, match="dt_s = 1e308 is invalid"):
+        smact.Fiber().heat(1.1, 1e308, 3)
     # Overrides: NaN was "expected value at line 1 column 1", numpy scalars
     # other than float64 were "not a number".
     with pytest.raises(ValueError, match="load.force_n = NaN is invalid: must be a finite number"):
