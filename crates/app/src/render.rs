@@ -212,24 +212,17 @@ fn text_line<S: AsRef<str>>(w: &mut dyn Write, row: &[S], widths: &[usize]) -> i
 /// A streamed table as aligned text, as a kept table's: one replay for the
 /// columns' widths, one to write the rows.
 fn stream_text(t: &StreamedTable, w: &mut dyn Write) -> io::Result<()> {
-    let limit: Vec<f64> = t.scale.iter().map(|s| COLUMN_NOISE * s).collect();
-    // As `snapped`: within the noise of its column's scale, a 0.
-    let cell = |x: f64, lim: f64| number(crate::format::snap(x, lim));
     let mut widths: Vec<usize> = t.columns.iter().map(|c| c.chars().count()).collect();
-    t.source.each_row(&mut |row| {
-        for ((wi, &x), &lim) in widths.iter_mut().zip(row).zip(&limit) {
-            *wi = (*wi).max(cell(x, lim).chars().count());
+    each_snapped_row(t, &mut |row| {
+        for (wi, &x) in widths.iter_mut().zip(row) {
+            *wi = (*wi).max(number(x).chars().count());
         }
         Ok(())
     })?;
     write!(w, "\n[{}]\n", t.name)?;
     text_line(w, &t.columns, &widths)?;
-    t.source.each_row(&mut |row| {
-        let cells: Vec<String> = row
-            .iter()
-            .zip(&limit)
-            .map(|(&x, &lim)| cell(x, lim))
-            .collect();
+    each_snapped_row(t, &mut |row| {
+        let cells: Vec<String> = row.iter().map(|&x| number(x)).collect();
         text_line(w, &cells, &widths)
     })
 }
@@ -302,15 +295,31 @@ pub fn table_csv(t: &Table) -> String {
 fn stream_csv(t: &StreamedTable, w: &mut dyn Write) -> io::Result<()> {
     let mut out = csv::Writer::from_writer(w);
     out.write_record(&t.columns).map_err(csv_io)?;
-    let limit: Vec<f64> = t.scale.iter().map(|s| COLUMN_NOISE * s).collect();
-    t.source.each_row(&mut |row| {
-        out.write_record(row.iter().zip(&limit).map(|(&x, &lim)| {
-            // As `snapped`: within the noise of its column's scale, a 0.
-            csv_number(crate::format::snap(x, lim))
-        }))
-        .map_err(csv_io)
+    each_snapped_row(t, &mut |row| {
+        out.write_record(row.iter().map(|&x| csv_number(x)))
+            .map_err(csv_io)
     })?;
     out.flush()
+}
+
+/// One replay of a streamed table's rows with the noise rule of
+/// [`snapped`] applied (within [`COLUMN_NOISE`] of its column's scale, a
+/// 0), every renderer's view of a streamed row; the row's buffer is reused.
+fn each_snapped_row(
+    t: &StreamedTable,
+    f: &mut dyn FnMut(&[f64]) -> io::Result<()>,
+) -> io::Result<()> {
+    let limit: Vec<f64> = t.scale.iter().map(|s| COLUMN_NOISE * s).collect();
+    let mut snapped = Vec::with_capacity(limit.len());
+    t.source.each_row(&mut |row| {
+        snapped.clear();
+        snapped.extend(
+            row.iter()
+                .zip(&limit)
+                .map(|(&x, &lim)| crate::format::snap(x, lim)),
+        );
+        f(&snapped)
+    })
 }
 
 fn csv_io(e: csv::Error) -> io::Error {
@@ -353,14 +362,13 @@ fn marker(k: usize) -> String {
 /// A streamed table's rows as JSON objects, each line after `indent`, the
 /// rows joined by commas: the text of the kept table's array elements.
 fn stream_json(t: &StreamedTable, indent: &str, w: &mut dyn Write) -> io::Result<()> {
-    let limit: Vec<f64> = t.scale.iter().map(|s| COLUMN_NOISE * s).collect();
     let keys: Vec<String> = t
         .columns
         .iter()
         .map(|c| Json::from(c.as_str()).to_string())
         .collect();
     let mut first = true;
-    t.source.each_row(&mut |row| {
+    each_snapped_row(t, &mut |row| {
         let mut s = String::new();
         if !first {
             s += ",\n";
@@ -368,11 +376,10 @@ fn stream_json(t: &StreamedTable, indent: &str, w: &mut dyn Write) -> io::Result
         first = false;
         s += indent;
         s += "{";
-        for (i, ((key, &x), &lim)) in keys.iter().zip(row).zip(&limit).enumerate() {
+        for (i, (key, &x)) in keys.iter().zip(row).enumerate() {
             s += if i == 0 { "\n" } else { ",\n" };
-            // As `snapped`, then `value_json`.
-            let v = num_json(crate::format::snap(x, lim));
-            s += &format!("{indent}  {key}: {v}");
+            // As `value_json` of a kept cell.
+            s += &format!("{indent}  {key}: {}", num_json(x));
         }
         s += &format!("\n{indent}}}");
         w.write_all(s.as_bytes())

@@ -239,21 +239,6 @@ impl std::fmt::Debug for StreamedTable {
     }
 }
 
-impl StreamedTable {
-    /// The rows gathered into a [`Table`] in memory (for the renderers that
-    /// need every row at once: aligned text, JSON). Rows given before a
-    /// failure of the source come back with the error.
-    pub fn to_table(&self) -> (Table, std::io::Result<()>) {
-        let cols: Vec<&str> = self.columns.iter().map(String::as_str).collect();
-        let mut t = Table::new(&self.name, &cols);
-        let r = self.source.each_row(&mut |row| {
-            t.push_nums(row);
-            Ok(())
-        });
-        (t, r)
-    }
-}
-
 /// A warning: something the numbers mean that an engineer must not miss
 /// (a limit exceeded, an optimum on a search bound), with its reason.
 #[derive(Clone, Debug, PartialEq, Eq)]
