@@ -220,22 +220,11 @@ impl Instance {
         Ok(())
     }
 
-    /// An external force may pull, but never push the load below zero, and
-    /// is at most the largest load smact takes (the simulator's own rule,
-    /// `external_force_n` of `Simulator::check_inputs`).
+    /// The external force's rule (`smact_sim::check_external_force`, the
+    /// simulator's own) against the load's constant force.
     fn check_external(&self, ext: f64) -> Result<(), String> {
-        let f0 = self.model.load_force_n(&self.values);
-        let most = smact_sim::MAX_LOAD_NUMBER;
-        if !(ext >= -f0 && ext <= most) {
-            let show = smact_fiber::range::show;
-            return Err(format!(
-                "external_force_n = {} is invalid: must be at least {} N (minus the load's \
-                 constant force: the load may pull, never push) and at most {most:.0e} N",
-                show(ext),
-                show(-f0)
-            ));
-        }
-        Ok(())
+        smact_sim::check_external_force(ext, self.model.load_force_n(&self.values))
+            .map_err(|e| e.to_string())
     }
 
     /// Builds before stepping starts (initialisation, or a get before it).

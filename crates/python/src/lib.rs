@@ -712,7 +712,8 @@ fn toml_value(key: &str, v: &Bound<'_, PyAny>) -> PyResult<toml::Value> {
     if v.is_instance_of::<pyo3::types::PyBool>() {
         return Ok(toml::Value::Boolean(v.extract()?));
     }
-    if v.is_instance_of::<pyo3::types::PyInt>() || v.hasattr("__index__")? {
+    // Python ints and numpy's by `__index__`.
+    if v.hasattr("__index__")? {
         return match v.extract::<i64>() {
             Ok(n) => Ok(toml::Value::Integer(n)),
             Err(_) => Err(PyValueError::new_err(format!(
@@ -809,7 +810,7 @@ impl Simulator {
     /// stress beyond the one-cycle limit, fibers that stay Martensite).
     /// Does not change the stepping state.
     fn run<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let rows = self.sim.steps() / self.sim.every() + 2;
+        let rows = self.sim.series_rows();
         if rows > MAX_RUN_ROWS {
             return Err(PyValueError::new_err(format!(
                 "output.every = {} is invalid: run() would keep {rows} rows (time.duration_s / \

@@ -204,10 +204,7 @@ impl Batch {
     /// over the step ([`Simulator::step_with_inputs`]): `inputs[i]` for lane
     /// `i`. Every lane's inputs are checked first.
     pub fn step(&mut self, inputs: &[Inputs]) -> Result<(), SimError> {
-        for (i, (sim, s)) in self.sims.iter().zip(&self.states).enumerate() {
-            sim.check_reach(s, sim.step_s())
-                .map_err(|e| lane_error(i, e))?;
-        }
+        self.check_reach(|sim| sim.step_s())?;
         self.check_inputs(inputs)?;
         self.each(|i, sim, s| sim.step_with_checked_inputs(s, inputs[i]))
     }
@@ -226,10 +223,7 @@ impl Batch {
     /// step. On an error the lanes are at different times.
     pub fn run_scheduled(&mut self, steps: u64) -> Result<(), SimError> {
         // Bounded as a run is (10^15 steps asked for ran on for ever).
-        for (i, (sim, s)) in self.sims.iter().zip(&self.states).enumerate() {
-            sim.check_reach(s, steps as f64 * sim.step_s())
-                .map_err(|e| lane_error(i, e))?;
-        }
+        self.check_reach(|sim| steps as f64 * sim.step_s())?;
         self.each(|_, sim, s| {
             for _ in 0..steps {
                 sim.step(s)?;
@@ -242,9 +236,7 @@ impl Batch {
     /// held ([`Simulator::advance`]).
     pub fn advance(&mut self, inputs: &[Inputs], h_s: f64) -> Result<(), SimError> {
         check_communication_step(h_s)?;
-        for (i, (sim, s)) in self.sims.iter().zip(&self.states).enumerate() {
-            sim.check_reach(s, h_s).map_err(|e| lane_error(i, e))?;
-        }
+        self.check_reach(|_| h_s)?;
         self.check_inputs(inputs)?;
         self.each(|i, sim, s| sim.advance_checked(s, inputs[i], h_s))
     }
@@ -259,6 +251,15 @@ impl Batch {
                 format!("needs one entry per lane ({})", self.lanes()),
             ))
         }
+    }
+
+    /// [`Simulator::check_reach`] of every lane for a step of `h_s(lane's
+    /// simulator)` seconds, before any lane steps.
+    fn check_reach(&self, h_s: impl Fn(&Simulator) -> f64) -> Result<(), SimError> {
+        for (i, (sim, s)) in self.sims.iter().zip(&self.states).enumerate() {
+            sim.check_reach(s, h_s(sim)).map_err(|e| lane_error(i, e))?;
+        }
+        Ok(())
     }
 
     fn check_inputs(&self, inputs: &[Inputs]) -> Result<(), SimError> {

@@ -258,7 +258,7 @@ impl ControllerConfig {
                          than the limit {:.0e}: a shorter horizon_s, a longer sample_s or a \
                          shorter time.duration_s",
                         show(work),
-                        show((steps / n.round()).ceil()),
+                        show(self.samples(steps, step_s)),
                         show(steps),
                         crate::MAX_STEPS
                     ),
@@ -299,9 +299,14 @@ impl ControllerConfig {
         if self.law != ControlLaw::Predictive {
             return steps;
         }
-        let sample_steps = (self.sample_s / step_s).round().max(1.0);
         let per_sample = (PREDICTIONS_PER_SAMPLE * self.horizon_steps(step_s)) as f64;
-        steps + (steps / sample_steps).ceil() * per_sample
+        steps + self.samples(steps, step_s) * per_sample
+    }
+
+    /// Samples of a run of `steps` steps of `step_s` (at most: every
+    /// `sample_s`, a whole number of steps).
+    fn samples(&self, steps: f64, step_s: f64) -> f64 {
+        (steps / (self.sample_s / step_s).round().max(1.0)).ceil()
     }
 
     /// Steps of the prediction horizon (`horizon_s` rounded up to whole steps).

@@ -71,7 +71,10 @@ pub use batch::{BLOCK_LANES, Batch, MAX_LANES};
 pub use control::{
     ControlLaw, ControllerConfig, MAX_HORIZON_STEPS, PREDICTIONS_PER_SAMPLE, SetPoint,
 };
-pub use engine::{ActuatorState, FORCE_TOL, Inputs, PAIR_TOL, PAIR_X_TOL, SimState, Simulator};
+pub use engine::{
+    ActuatorState, FORCE_TOL, Inputs, PAIR_TOL, PAIR_X_TOL, SimState, Simulator,
+    check_external_force,
+};
 pub use error::SimError;
 pub use input::{
     CurrentInput, GRID_SNAP, MAX_CURRENT_A, MAX_SEGMENTS, Schedule, Segment, ThermalStep,

@@ -100,18 +100,20 @@ pub fn study(
         }
         super::common::set_count(&mut doc, "monte_carlo.runs", n).context("--monte-carlo")?;
     }
-    let mut sets = sets.to_vec();
-    if let Some(n) = runs_override {
-        sets.push(format!("monte_carlo.runs={n}"));
-    }
-    let refused = |e| super::simulate::scenario_error(e, path, &sets);
+    // What the options gave: the --set assignments and --monte-carlo N.
+    let given: Vec<String> = sets
+        .iter()
+        .cloned()
+        .chain(runs_override.map(|n| format!("monte_carlo.runs={n}")))
+        .collect();
+    let refused = |e| super::simulate::scenario_error(e, path, &given);
     let mc = MonteCarlo::from_doc(&doc)
         .map_err(refused)?
         .context("no [monte_carlo] table")?;
     // A --set of a field whose distribution gives its own centre would be
     // replaced in every run, in silence.
-    for s in &sets[..sets.len() - usize::from(runs_override.is_some())] {
-        let key = s.split('=').next().unwrap_or("").trim();
+    for s in sets {
+        let key = super::simulate::set_key(s);
         if let Some(i) = (0..mc.vary.len()).find(|&i| mc.vary[i].0 == key && mc.own_centre[i]) {
             return Err(AppError::Usage(format!(
                 "--set {s}: scenario {} draws {key} in every run from monte_carlo.vary[{i}], whose \

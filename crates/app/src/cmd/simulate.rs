@@ -239,10 +239,7 @@ pub fn study(args: &Args) -> Result<Study> {
         });
     }
     let with_series = args.wants_series();
-    let rows: u64 = prepared
-        .iter()
-        .map(|p| p.sim.steps() / p.sim.every() + 2)
-        .sum();
+    let rows: u64 = prepared.iter().map(|p| p.sim.series_rows()).sum();
     let keep = if !with_series {
         Keep::Summary
     } else if args.output.format == Format::Csv || rows > MAX_ROWS {
@@ -280,6 +277,11 @@ pub fn study(args: &Args) -> Result<Study> {
     Ok(report)
 }
 
+/// The key of a `--set KEY=VALUE` assignment.
+pub(super) fn set_key(assignment: &str) -> &str {
+    assignment.split('=').next().unwrap_or("").trim()
+}
+
 /// A scenario's validation error with its exit code: a usage error (2) when
 /// the field it names was given by `--set` (a bad option value), else an
 /// error of the scenario file (1: an invalid file, as a material's or an
@@ -290,7 +292,7 @@ pub(super) fn scenario_error(e: smact::sim::SimError, path: &Path, sets: &[Strin
         // A value of the wrong type or shape that --set gave.
         smact::sim::SimError::Assignment { .. } => true,
         smact::sim::SimError::InvalidField { field, .. } => sets.iter().any(|s| {
-            let key = s.split('=').next().unwrap_or("").trim();
+            let key = set_key(s);
             // A rule of two fields names both (`time.duration_s / time.step_s`).
             field.split(" / ").any(|f| {
                 f == key || f.starts_with(&format!("{key}.")) || key.starts_with(&format!("{f}."))
@@ -812,7 +814,7 @@ struct Scan {
 
 impl Scan {
     fn new(sim: &Simulator) -> Self {
-        let expected = sim.steps() / sim.every() + 2;
+        let expected = sim.series_rows();
         Scan {
             rows: 0,
             scale: Vec::new(),

@@ -133,22 +133,7 @@ impl Load {
                         "must be 0: the scenario has no bias actuator (its load is not an antagonist)",
                     ));
                 }
-                let ext = inputs.external_force_n;
-                let most = crate::scenario::MAX_LOAD_NUMBER;
-                if !(ext.is_finite() && ext >= -f0 && ext <= most) {
-                    // (Beyond some 1e169 N the load's force overflowed in
-                    // the equilibrium and the actuator was reported slack.)
-                    return Err(SimError::invalid(
-                        "external_force_n",
-                        ext,
-                        format!(
-                            "must be a finite force of at least {} N (minus the load's constant force: \
-                             the load may pull, never push) and at most {most:.0e} N (the largest \
-                             load smact takes)",
-                            smact_fiber::range::show(0.0 - f0)
-                        ),
-                    ));
-                }
+                check_external_force(inputs.external_force_n, f0)?;
             }
             Load::Pair { .. } => {
                 if inputs.external_force_n != 0.0 {
@@ -163,6 +148,34 @@ impl Load {
         }
         Ok(())
     }
+}
+
+/// The rule of an external force `ext` (N, extending) on a load of constant
+/// force `load_force_n`: finite, at least `-load_force_n` (the load may pull,
+/// never push) and at most [`crate::MAX_LOAD_NUMBER`] (beyond some 1e169 N
+/// the load's force overflowed in the equilibrium and the actuator was
+/// reported slack). Every front end's one check (the simulator's inputs,
+/// the FMU's input and its initial value).
+///
+/// ```
+/// assert!(smact_sim::check_external_force(-3.0, 3.0).is_ok());
+/// assert!(smact_sim::check_external_force(-3.5, 3.0).is_err());
+/// assert!(smact_sim::check_external_force(1e200, 3.0).is_err());
+/// ```
+pub fn check_external_force(ext: f64, load_force_n: f64) -> Result<(), SimError> {
+    let most = crate::scenario::MAX_LOAD_NUMBER;
+    if ext.is_finite() && ext >= -load_force_n && ext <= most {
+        return Ok(());
+    }
+    Err(SimError::invalid(
+        "external_force_n",
+        ext,
+        format!(
+            "must be a finite force of at least {} N (minus the load's constant force: the load \
+             may pull, never push) and at most {most:.0e} N (the largest load smact takes)",
+            smact_fiber::range::show(0.0 - load_force_n)
+        ),
+    ))
 }
 
 impl Simulator {

@@ -78,6 +78,7 @@ mod force;
 mod load;
 mod pair;
 mod step;
+pub use load::check_external_force;
 pub(crate) use step::check_communication_step;
 
 use smact_actuator::ActuatorModel;
@@ -371,6 +372,13 @@ impl Simulator {
     /// Decimation of the time series asked for by the scenario.
     pub fn every(&self) -> u64 {
         self.every
+    }
+
+    /// At most the rows a time series of a full run keeps, every `every`-th
+    /// step with the first and the last: `steps / every + 2` (what the
+    /// front ends bound before keeping or streaming a series).
+    pub fn series_rows(&self) -> u64 {
+        self.steps / self.every + 2
     }
 
     /// Sub-steps per step of the mass-damper integration (1 when quasi-static).
