@@ -22,12 +22,15 @@
 //! every lane through every lane's branches; docs/PERFORMANCE.md, "The
 //! batch engine", has the measurements.
 //!
-//! Inputs are checked for every lane before any lane steps, so a bad input
-//! leaves every state unchanged; a lane whose physics fails mid-step
-//! ([`SimError::LoadTooLarge`], ...) stops at its failing step while the
-//! others complete theirs, and the error of the lowest failing lane is
-//! returned as [`SimError::Lane`] (save [`Batch::states`] beforehand to roll
-//! back).
+//! A call is all or nothing: inputs are checked for every lane before any
+//! lane steps, and the lanes step into a second buffer of states that
+//! replaces the first only when every lane succeeded. So a bad input, or a
+//! lane whose physics fails mid-step ([`SimError::LoadTooLarge`], ...),
+//! leaves every lane's state as it was before the call, and the error of the
+//! lowest failing lane is returned as [`SimError::Lane`]. The price is one
+//! copy of each lane's state per call (a few hundred bytes, against a step
+//! of 0.1-0.3 us; once per call of [`Batch::run_scheduled`], whatever its
+//! number of steps).
 
 use rayon::prelude::*;
 
@@ -81,6 +84,9 @@ pub const MAX_LANES: usize = 1_000_000;
 pub struct Batch {
     sims: Vec<Simulator>,
     states: Vec<SimState>,
+    /// The states a call steps (copied from `states` lane by lane, swapped
+    /// in when every lane succeeded): the all-or-nothing buffer.
+    next: Vec<SimState>,
     parallel: bool,
 }
 
@@ -131,8 +137,10 @@ impl Batch {
                 ));
             }
         }
+        let states = initial_states(&sims)?;
         Ok(Batch {
-            states: initial_states(&sims)?,
+            next: states.clone(),
+            states,
             sims,
             parallel: true,
         })
@@ -220,7 +228,7 @@ impl Batch {
     /// its steps before the next block starts (lanes do not interact, so
     /// the states are the same bit for bit): each lane's simulator stays in
     /// cache for the whole run instead of the batch being swept once per
-    /// step. On an error the lanes are at different times.
+    /// step. On an error no lane has moved (all or nothing, as every call).
     pub fn run_scheduled(&mut self, steps: u64) -> Result<(), SimError> {
         // Bounded as a run is (10^15 steps asked for ran on for ever).
         self.check_reach(|sim| steps as f64 * sim.step_s())?;
@@ -270,17 +278,24 @@ impl Batch {
         Ok(())
     }
 
-    /// Runs `f(lane, simulator, state)` on every lane, in parallel blocks;
-    /// the error of the lowest failing lane.
+    /// Runs `f(lane, simulator, state)` on a copy of every lane's state, in
+    /// parallel blocks, and keeps the copies only if every lane succeeded;
+    /// otherwise the states are unchanged and the error is the lowest
+    /// failing lane's.
     fn each<F>(&mut self, f: F) -> Result<(), SimError>
     where
         F: Fn(usize, &Simulator, &mut SimState) -> Result<(), SimError> + Sync,
     {
-        let block = |(b, (sims, states)): (usize, (&[Simulator], &mut [SimState]))| {
+        type Block<'a> = (
+            usize,
+            ((&'a [Simulator], &'a [SimState]), &'a mut [SimState]),
+        );
+        let block = |(b, ((sims, states), next)): Block<'_>| {
             let base = b * BLOCK_LANES;
             let mut first = None;
-            for (j, (sim, s)) in sims.iter().zip(states.iter_mut()).enumerate() {
-                if let Err(e) = f(base + j, sim, s)
+            for (j, ((sim, s), n)) in sims.iter().zip(states).zip(next.iter_mut()).enumerate() {
+                *n = *s;
+                if let Err(e) = f(base + j, sim, n)
                     && first.is_none()
                 {
                     first = Some((base + j, e));
@@ -291,20 +306,25 @@ impl Batch {
         let failed = if self.parallel && self.sims.len() > BLOCK_LANES {
             self.sims
                 .par_chunks(BLOCK_LANES)
-                .zip(self.states.par_chunks_mut(BLOCK_LANES))
+                .zip(self.states.par_chunks(BLOCK_LANES))
+                .zip(self.next.par_chunks_mut(BLOCK_LANES))
                 .enumerate()
                 .filter_map(block)
                 .min_by_key(|(i, _)| *i)
         } else {
             self.sims
                 .chunks(BLOCK_LANES)
-                .zip(self.states.chunks_mut(BLOCK_LANES))
+                .zip(self.states.chunks(BLOCK_LANES))
+                .zip(self.next.chunks_mut(BLOCK_LANES))
                 .enumerate()
                 .filter_map(block)
                 .min_by_key(|(i, _)| *i)
         };
         match failed {
-            None => Ok(()),
+            None => {
+                std::mem::swap(&mut self.states, &mut self.next);
+                Ok(())
+            }
             Some((i, e)) => Err(lane_error(i, e)),
         }
     }

@@ -269,23 +269,36 @@ fn lanes_on_other_time_grids_or_shapes_are_refused() {
 }
 
 #[test]
-fn a_lane_that_cannot_hold_its_load_is_reported_by_its_index() {
-    // Lane 1 gets an external force far beyond what the fibers can hold.
+fn regression_a_lane_that_fails_mid_step_leaves_every_lane_unchanged() {
+    // Lane 1 gets an external force far beyond what the fibers can hold
+    // (500 N on two 0.15 mm fibers is some 14 GPa): its equilibrium fails
+    // inside the step, after the other lanes' steps ran. The call is all or
+    // nothing: it used to leave lanes 0 and 2 one step on, lane 1 not.
     let sims: Vec<Simulator> = (0..3).map(|_| sim(SINGLE, &[])).collect();
-    let mut batch = Batch::new(sims.clone()).unwrap();
-    let mut inputs = vec![Inputs::current(0.0); 3];
-    inputs[1].external_force_n = 500.0;
-    let e = batch.step(&inputs).unwrap_err();
-    assert!(matches!(e, SimError::Lane { lane: 1, .. }), "{e:?}");
-    assert!(
-        matches!(e.innermost(), SimError::LoadTooLarge { .. }),
-        "{e:?}"
-    );
-    // The other lanes took their step.
-    let mut alone = sims[0].initial_state().unwrap();
-    sims[0].step_with_inputs(&mut alone, inputs[0]).unwrap();
-    assert_eq!(batch.states()[0], alone);
-    assert_eq!(batch.states()[2], alone);
+    for parallel in [false, true] {
+        let mut batch = Batch::new(sims.clone()).unwrap().with_parallel(parallel);
+        batch.step(&[Inputs::current(6.0); 3]).unwrap();
+        let before = batch.states().to_vec();
+        let mut inputs = vec![Inputs::current(0.0); 3];
+        inputs[1].external_force_n = 500.0;
+        let e = batch.step(&inputs).unwrap_err();
+        assert!(matches!(e, SimError::Lane { lane: 1, .. }), "{e:?}");
+        assert!(
+            matches!(e.innermost(), SimError::LoadTooLarge { .. }),
+            "{e:?}"
+        );
+        assert_eq!(batch.states(), &before[..]);
+        let e = batch.advance(&inputs, 0.01).unwrap_err();
+        assert!(matches!(e, SimError::Lane { lane: 1, .. }), "{e:?}");
+        assert_eq!(batch.states(), &before[..]);
+        // The batch goes on from there: the good inputs step every lane as
+        // each would step alone.
+        inputs[1].external_force_n = 0.0;
+        batch.step(&inputs).unwrap();
+        let mut alone = before[0];
+        sims[0].step_with_inputs(&mut alone, inputs[0]).unwrap();
+        assert_eq!(batch.states(), &[alone; 3][..]);
+    }
 }
 
 #[test]
