@@ -208,7 +208,14 @@ impl Instance {
         if self.sim.is_some() && self.built_with == key {
             return Ok(());
         }
-        self.check_external(external0_n)?;
+        if let Err(e) = self.check_external(external0_n) {
+            // The external force is judged against the load's parameter; a
+            // parameter the build refuses (`load_force_n = -1`) is the
+            // error to name, not the force measured against it (that said
+            // `external_force_n = 0 is invalid`).
+            self.model.build(&self.values, 0.0)?;
+            return Err(e);
+        }
         let sim = self.model.build(&self.values, external0_n)?;
         let state = sim
             .initial_state()
@@ -568,5 +575,27 @@ mod tests {
         );
 
         i.do_step(0.0, 0.01).unwrap();
+    }
+
+    #[test]
+    fn regression_a_bad_load_parameter_is_named_not_the_external_force() {
+        // load_force_n = -1 at initialisation was reported as
+        // "external_force_n = 0 is invalid: must be ... at least 1 N": the
+        // external force's lower bound is minus the load, so the bad load
+        // made the (good) default force look bad.
+        let mut i = instance();
+        let load = vr(&i, "load_force_n");
+        i.set(load, -1.0).unwrap();
+        i.enter_initialization(0.0).unwrap();
+        let e = i.exit_initialization().unwrap_err();
+        assert!(e.contains("load_force_n") && e.contains("-1"), "{e}");
+        assert!(!e.contains("external_force_n"), "{e}");
+        // A good load with a pushing external force still names the force:
+        // -5 N against the 3 N load is below -3 N.
+        let mut i = instance();
+        i.set(vr(&i, "external_force_n"), -5.0).unwrap();
+        i.enter_initialization(0.0).unwrap();
+        let e = i.exit_initialization().unwrap_err();
+        assert!(e.starts_with("external_force_n = -5 is invalid"), "{e}");
     }
 }

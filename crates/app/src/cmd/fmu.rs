@@ -65,9 +65,9 @@ fn library_names() -> (String, String) {
 /// executable. The error says how to build it.
 fn find_library(args: &Args) -> Result<PathBuf> {
     if let Some(p) = &args.lib {
-        if !p.is_file() {
+        if let Some(why) = not_a_file(p) {
             bail!(
-                "--lib {}: no such file (give the smact-fmu shared library, built by `cargo build \
+                "--lib {}: {why} (give the smact-fmu shared library, built by `cargo build \
                  --release -p smact-fmu-ffi`)",
                 p.display()
             );
@@ -76,9 +76,9 @@ fn find_library(args: &Args) -> Result<PathBuf> {
     }
     if let Some(p) = std::env::var_os(LIB_ENV).filter(|p| !p.is_empty()) {
         let p = PathBuf::from(p);
-        if !p.is_file() {
+        if let Some(why) = not_a_file(&p) {
             bail!(
-                "{LIB_ENV}={}: no such file (it must name the smact-fmu shared library)",
+                "{LIB_ENV}={}: {why} (it must name the smact-fmu shared library)",
                 p.display()
             );
         }
@@ -117,6 +117,17 @@ fn find_library(args: &Args) -> Result<PathBuf> {
             looked.join(", ")
         }
     )))
+}
+
+/// Why `p` cannot be the library file, if it cannot: missing, or not a
+/// regular file (`--lib /dev/null` said "no such file").
+fn not_a_file(p: &Path) -> Option<&'static str> {
+    match std::fs::metadata(p) {
+        Err(_) => Some("no such file"),
+        Ok(m) if m.is_dir() => Some("a folder, not a file"),
+        Ok(m) if !m.is_file() => Some("not a regular file (a device, a pipe or a socket)"),
+        Ok(_) => None,
+    }
 }
 
 /// The FMU's bytes: a zip of the model description, the library and the scenario.

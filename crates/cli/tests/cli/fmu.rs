@@ -148,6 +148,16 @@ fn bad_requests_say_what_is_wrong() {
         &["fmu", s, "--out", o, "--lib", s],
         "not the smact-fmu shared library",
     );
+    // A device or a folder is no library, and exists (both said "no such file").
+    fails_with(
+        &["fmu", s, "--out", o, "--lib", "/dev/null"],
+        "--lib /dev/null: not a regular file",
+    );
+    let d = dir.path().to_str().unwrap();
+    fails_with(
+        &["fmu", s, "--out", o, "--lib", d],
+        &format!("--lib {d}: a folder, not a file"),
+    );
     fails_with(
         &["fmu", s, "--out", o, "--set", "load.force_n=-1"],
         "load.force_n",
