@@ -124,13 +124,23 @@ pub struct MonteCarlo {
     pub runs: u64,
     /// Seed of every run's stream.
     pub seed: u64,
-    /// The varied fields (dotted keys) and their distributions, in order.
-    pub vary: Vec<(String, Distribution)>,
-    /// For each varied field, whether its distribution gives its own centre
-    /// (`mean`, `median`, or `low` and `high`), so that the scenario's value
-    /// of the field is not used by any run (a front end refuses to change
-    /// it: the change would be ignored).
-    pub own_centre: Vec<bool>,
+    /// The varied fields and their distributions, in the table's order.
+    pub vary: Vec<Varied>,
+}
+
+/// One `[[monte_carlo.vary]]` entry, validated.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Varied {
+    /// The field's dotted scenario key (`load.force_n`).
+    pub key: String,
+    /// Its distribution, with the scenario's value filled in where the
+    /// entry centres on it (`sd_rel`, `half_width`, ...).
+    pub dist: Distribution,
+    /// Whether the distribution gives its own centre (`mean`, `median`, or
+    /// `low` and `high`), so that the scenario's value of the field is used
+    /// by no run (a front end refuses to change it: the change would be
+    /// ignored).
+    pub own_centre: bool,
 }
 
 const NORMAL_KEYS: &[&str] = &["mean", "sd", "sd_rel"];
@@ -199,7 +209,7 @@ impl MonteCarlo {
                 ));
             }
         };
-        let (mut vary, mut own_centre) = (Vec::new(), Vec::new());
+        let mut vary: Vec<Varied> = Vec::new();
         for (i, item) in list.iter().enumerate() {
             let path = format!("monte_carlo.vary[{i}]");
             let toml::Value::Table(e) = item else {
@@ -209,12 +219,10 @@ impl MonteCarlo {
                     "must be a table with key, dist and its parameters",
                 ));
             };
-            let (key, dist, own) = parse_vary(doc, &path, e)?;
-            vary.push((key, dist));
-            own_centre.push(own);
+            vary.push(parse_vary(doc, &path, e)?);
         }
-        for (i, (k, _)) in vary.iter().enumerate() {
-            if vary[..i].iter().any(|(k2, _)| k2 == k) {
+        for (i, Varied { key: k, .. }) in vary.iter().enumerate() {
+            if vary[..i].iter().any(|v| v.key == *k) {
                 return Err(SimError::invalid(
                     format!("monte_carlo.vary[{i}].key"),
                     k,
@@ -222,12 +230,7 @@ impl MonteCarlo {
                 ));
             }
         }
-        Ok(Some(MonteCarlo {
-            runs,
-            seed,
-            vary,
-            own_centre,
-        }))
+        Ok(Some(MonteCarlo { runs, seed, vary }))
     }
 
     /// Refuses an analysis whose runs together take more than
@@ -260,7 +263,7 @@ impl MonteCarlo {
     pub fn values(&self, index: u64) -> Vec<f64> {
         let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
         rng.set_stream(index);
-        self.vary.iter().map(|(_, d)| d.sample(&mut rng)).collect()
+        self.vary.iter().map(|v| v.dist.sample(&mut rng)).collect()
     }
 
     /// The document of run `index`: `base` with the run's values set and
@@ -273,18 +276,14 @@ impl MonteCarlo {
         let values = self.values(index);
         let mut doc = base.clone();
         doc.remove("monte_carlo");
-        for ((k, _), v) in self.vary.iter().zip(&values) {
-            doc.set(k, toml::Value::Float(*v))?;
+        for (v, x) in self.vary.iter().zip(&values) {
+            doc.set(&v.key, toml::Value::Float(*x))?;
         }
         Ok((values, doc))
     }
 }
 
-fn parse_vary(
-    doc: &ScenarioDoc,
-    path: &str,
-    e: &toml::Table,
-) -> Result<(String, Distribution, bool), SimError> {
+fn parse_vary(doc: &ScenarioDoc, path: &str, e: &toml::Table) -> Result<Varied, SimError> {
     let key = match e.get("key") {
         Some(toml::Value::String(s)) => s.trim().to_string(),
         other => {
@@ -504,7 +503,11 @@ fn parse_vary(
             ),
         ));
     }
-    Ok((key, d, !used_nominal.get()))
+    Ok(Varied {
+        key,
+        dist: d,
+        own_centre: !used_nominal.get(),
+    })
 }
 
 /// The `p`-quantile (`0 <= p <= 1`) of `sorted` (ascending, not empty) by
@@ -652,24 +655,25 @@ mod tests {
         assert_eq!((m.runs, m.seed), (10, 3));
         // The uniform gives its own ends; the others are centred on the
         // scenario's values.
-        assert_eq!(m.own_centre, [false, true, false]);
+        let own: Vec<bool> = m.vary.iter().map(|v| v.own_centre).collect();
+        assert_eq!(own, [false, true, false]);
         // sd_rel 0.1 of the nominal 3 N: sd = 0.3 N.
         assert_eq!(
-            m.vary[0].1,
+            m.vary[0].dist,
             Distribution::Normal {
                 mean: 3.0,
                 sd: 0.1 * 3.0
             }
         );
         assert_eq!(
-            m.vary[1].1,
+            m.vary[1].dist,
             Distribution::Uniform {
                 low: 15.0,
                 high: 35.0
             }
         );
         assert_eq!(
-            m.vary[2].1,
+            m.vary[2].dist,
             Distribution::LogNormal {
                 median: 6.0,
                 sigma_log: 0.05
@@ -746,24 +750,29 @@ mod tests {
         MonteCarlo {
             runs,
             seed,
-            vary: vec![
-                ("a".into(), Distribution::Normal { mean: 2.0, sd: 0.5 }),
+            vary: [
+                ("a", Distribution::Normal { mean: 2.0, sd: 0.5 }),
                 (
-                    "b".into(),
+                    "b",
                     Distribution::Uniform {
                         low: 15.0,
                         high: 35.0,
                     },
                 ),
                 (
-                    "c".into(),
+                    "c",
                     Distribution::LogNormal {
                         median: 6.0,
                         sigma_log: 0.05,
                     },
                 ),
-            ],
-            own_centre: vec![true; 3],
+            ]
+            .map(|(key, dist)| Varied {
+                key: key.into(),
+                dist,
+                own_centre: true,
+            })
+            .to_vec(),
         }
     }
 
@@ -828,8 +837,11 @@ mod tests {
         // A field appended to the list leaves the earlier fields' draws as
         // they were (each field takes a fixed number of uniforms, in order).
         let mut more = three_fields(4000, 11);
-        more.vary
-            .push(("d".into(), Distribution::Normal { mean: 0.0, sd: 1.0 }));
+        more.vary.push(Varied {
+            key: "d".into(),
+            dist: Distribution::Normal { mean: 0.0, sd: 1.0 },
+            own_centre: true,
+        });
         for i in [0u64, 5, 3999] {
             assert_eq!(more.values(i)[..3], forward[i as usize][..], "run {i}");
         }

@@ -114,7 +114,7 @@ pub fn study(
     // replaced in every run, in silence.
     for s in sets {
         let key = super::simulate::set_key(s);
-        if let Some(i) = (0..mc.vary.len()).find(|&i| mc.vary[i].0 == key && mc.own_centre[i]) {
+        if let Some(i) = mc.vary.iter().position(|v| v.key == key && v.own_centre) {
             return Err(AppError::Usage(format!(
                 "--set {s}: scenario {} draws {key} in every run from monte_carlo.vary[{i}], whose \
                  distribution gives its own centre (mean, median, or low and high), so the value \
@@ -204,7 +204,7 @@ pub fn study(
             "varied",
             mc.vary
                 .iter()
-                .map(|(k, _)| k.as_str())
+                .map(|v| v.key.as_str())
                 .collect::<Vec<_>>()
                 .join(", "),
         );
@@ -277,7 +277,7 @@ pub fn study(
         }
         r.tables.push(b);
         let mut cols: Vec<String> = vec!["run".into()];
-        cols.extend(mc.vary.iter().map(|(k, _)| k.clone()));
+        cols.extend(mc.vary.iter().map(|v| v.key.clone()));
         cols.extend(FIGURES.iter().map(|(f, _)| f.to_string()));
         let refs: Vec<&str> = cols.iter().map(String::as_str).collect();
         let mut runs = Table::new("monte_carlo_runs", &refs);
