@@ -35,7 +35,7 @@ pub mod study;
 pub mod warn;
 
 pub use error::{AppError, Result};
-pub use output::OutputArgs;
+pub use output::{OutputArgs, ReportArgs};
 pub use study::{Artifact, Chart, Study, Table, Value, Warning};
 
 use clap::{FromArgMatches, Subcommand};
@@ -106,7 +106,7 @@ impl Command {
             Command::Compare(a) => Some(a.out.clone()),
             Command::Simulate(a) => Some(a.output.clone()),
             Command::Bend(a) => Some(a.out.clone()),
-            Command::Merge(a) => Some(a.out.clone()),
+            Command::Merge(a) => Some(a.out.output()),
         }
     }
 }

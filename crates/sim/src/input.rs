@@ -8,8 +8,8 @@
 //! Eq. 3.2 exactly for constant pieces,
 //! `T(tb) = T_ss + (T(ta) - T_ss)*exp(-a*h)`, and for linear pieces
 //! `T(tb) = T_inf + (T(ta) - T_inf)*exp(-a*h) + C*int exp(-a*(tb-s)) i(s)^2 ds`,
-//! whose integral is taken by 3-point Gauss-Legendre on sub-intervals with
-//! `a*h <= 0.1` (relative error below 1e-10). A step that spans a switch is
+//! whose integral is taken by 4-point Gauss-Legendre on sub-intervals with
+//! `a*h <= 0.1` (relative error below 1e-10; `ThermalModel::step_ramp`). A step that spans a switch is
 //! split at it, so the result does not depend on where the switch falls
 //! inside the step: any step size is exact for piecewise-constant current.
 

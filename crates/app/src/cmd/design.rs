@@ -242,7 +242,10 @@ fn design_study(
         (None, Some(var)) => {
             let s = match p.solve(var, range) {
                 Ok(s) => s,
-                Err(e @ ActuatorError::NoSolution { .. }) => bail!("{e}"),
+                // Infeasible: a failure (exit 1), not a usage error.
+                Err(e @ ActuatorError::NoSolution { .. }) => {
+                    return Err(crate::error::AppError::Failure(e.to_string()));
+                }
                 Err(e) => {
                     return Err(crate::error::AppError::from(e)).with_context(|| match range {
                         Some((lo, hi)) => format!(

@@ -130,6 +130,12 @@ pub struct HeatArgs {
     /// Material: preset name or TOML file.
     #[arg(long, default_value = "thesis-niti")]
     pub material: String,
+    /// Wire diameter, mm: the material redrawn to it (Material::with_diameter:
+    /// resistance per metre ~ 1/d^2, natural convection from the new diameter,
+    /// fitted thermal constants carried by Eq. 3.3's trend). Default: the
+    /// material's own.
+    #[arg(long = "diameter-mm", value_name = "D")]
+    pub diameter_mm: Option<f64>,
     /// Pulse amplitudes in one fiber, A, 0 to 1000 (comma-separated).
     #[arg(long = "current-a", value_delimiter = ',', default_values_t = vec![0.6, 0.7, 0.8, 0.9, 1.0, 1.1])]
     pub current_a: Vec<f64>,
@@ -292,7 +298,21 @@ fn amp_label(i: f64) -> String {
 
 /// Temperature of a fiber under one current pulse for each amplitude.
 pub fn heat(a: &HeatArgs) -> Result<(Study, Figure)> {
-    let (m, f) = model(&a.material)?;
+    let (m, f) = match a.diameter_mm {
+        None => model(&a.material)?,
+        Some(d) => {
+            let flag = || {
+                format!(
+                    "--material {} --diameter-mm {}",
+                    a.material,
+                    crate::format::quote(d)
+                )
+            };
+            let m = load_material(&a.material)?.with_diameter(positive("--diameter-mm", d)?);
+            let f = FiberModel::new(&m).with_context(flag)?;
+            (m, f)
+        }
+    };
     if a.current_a.is_empty() {
         bail!("--current-a: give at least one current");
     }
@@ -355,6 +375,7 @@ pub fn heat(a: &HeatArgs) -> Result<(Study, Figure)> {
         crate::format::quote(m.diameter_mm * 1000.0)
     ));
     r.kv("material", m.name.as_str())
+        .kv("diameter_mm", m.diameter_mm)
         .kv("thermal_c_c_per_a2s", f.thermal.c)
         .kv("thermal_a_per_s", f.thermal.a)
         .kv("time_constant_s", f.thermal.time_constant_s())

@@ -28,7 +28,7 @@ use std::path::PathBuf;
 use crate::prelude::*;
 use serde_json::Value as Json;
 
-use crate::output::OutputArgs;
+use crate::output::ReportArgs;
 use crate::study::{Study, Table, Value, Warning};
 
 /// Most shards one sweep may be split into.
@@ -122,9 +122,9 @@ pub struct Args {
     /// The shards' studies, as written by `--format json` (any order).
     #[arg(required = true, value_name = "SHARD.json")]
     pub files: Vec<PathBuf>,
-    /// Output format and files.
+    /// Output format and file (no --plot: the shards carry no figure data).
     #[command(flatten)]
-    pub out: OutputArgs,
+    pub out: ReportArgs,
 }
 
 /// Summary keys that describe a shard, not the sweep.
@@ -248,6 +248,19 @@ pub fn study(a: &Args) -> Result<Study> {
             );
         }
         let s = object(p, "summary")?;
+        // A figure in a later shard only (its --set overrides, say) differs
+        // too: the keys of both are compared.
+        if let Some(k) = s
+            .keys()
+            .find(|k| !base.contains_key(*k) && !SHARD_KEYS.contains(&k.as_str()) && *k != "runs")
+        {
+            bail!(
+                "{} and {} differ in summary.{k} (nothing against {}): not shards of one sweep",
+                first.file,
+                p.file,
+                s[k]
+            );
+        }
         for (k, v) in base {
             if SHARD_KEYS.contains(&k.as_str()) || k == "runs" {
                 continue;

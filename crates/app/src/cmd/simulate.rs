@@ -65,7 +65,8 @@ pub struct Args {
     /// Include the time series in the printed report (it is included anyway
     /// when the report goes to a file with --out). Default: the summary only.
     /// As CSV the series is streamed, row by row, in memory independent of
-    /// its length (up to 1e9 rows); as text or JSON it is kept, up to 5e5 rows.
+    /// its length (up to 1e9 rows); as text or JSON it is kept in memory up
+    /// to 5e5 rows and streamed beyond.
     #[arg(long)]
     pub series: bool,
     /// Never show a progress bar.

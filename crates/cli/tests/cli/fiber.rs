@@ -38,6 +38,51 @@ fn heat_matches_the_closed_form_at_the_end_of_the_pulse() {
 }
 
 #[test]
+fn heat_redraws_the_wire_to_the_diameter_given() {
+    let steady = |d: Option<&str>| {
+        let mut args = vec![
+            "fiber",
+            "heat",
+            "--material",
+            "flexinol-lt",
+            "--current-a",
+            "0.2",
+        ];
+        if let Some(d) = d {
+            args.extend(["--diameter-mm", d]);
+        }
+        let v = json(&args);
+        (
+            v["summary"]["diameter_mm"].as_f64().unwrap(),
+            v["tables"]["pulse_summary"][0]["steady_state_c"]
+                .as_f64()
+                .unwrap(),
+        )
+    };
+    // flexinol-lt is Dynalloy's 0.004 in (0.1016 mm) wire: redrawn to its own
+    // diameter it is itself (Material::with_diameter returns the same
+    // material).
+    let own = steady(None);
+    assert_eq!(own.0, 0.1016);
+    assert_eq!(steady(Some("0.1016")), own);
+    // At the same current a thicker wire runs cooler: its resistance per
+    // metre falls as 1/d^2 while its cooled surface grows with d.
+    let thick = steady(Some("0.25"));
+    assert_eq!(thick.0, 0.25);
+    assert!(thick.1 < own.1 && thick.1 > 25.0, "{thick:?} vs {own:?}");
+    // The diameter is held to the material's range, by the flag's name.
+    let (code, err) = refusal(&["fiber", "heat", "--diameter-mm", "100"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains("--diameter-mm 100: diameter_mm = 100 is invalid"),
+        "{err}"
+    );
+    let (code, err) = refusal(&["fiber", "heat", "--diameter-mm", "-1"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("--diameter-mm = -1 is invalid"), "{err}");
+}
+
+#[test]
 fn material_toml_round_trips_through_a_file() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("m.toml");

@@ -221,3 +221,32 @@ fn regression_shards_of_different_overrides_are_not_merged() {
         "differ in summary.overrides",
     );
 }
+
+/// Regression (the docs audit of 2026-12-25): a plain first shard and a
+/// second with `--set` merged (exit 0, no `overrides` in the result), since
+/// only the first shard's summary keys were compared.
+#[test]
+fn regression_overrides_of_a_later_shard_only_are_not_merged() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = examples().join("prototype-pulse-amplitude.toml");
+    let shard = |k: usize, set: &[&str]| {
+        let p = dir.path().join(format!("shard{k}.json"));
+        smact()
+            .arg("simulate")
+            .arg(&scenario)
+            .args(["--shard", &format!("{k}/2"), "--quiet", "--format", "json"])
+            .args(set)
+            .arg("--out")
+            .arg(&p)
+            .assert()
+            .success();
+        p.to_str().unwrap().to_string()
+    };
+    let (plain, set) = (shard(1, &[]), shard(2, &["--set", "actuator.ambient_c=30"]));
+    for files in [[&plain, &set], [&set, &plain]] {
+        fails_with(
+            &["merge", files[0], files[1]],
+            "differ in summary.overrides",
+        );
+    }
+}

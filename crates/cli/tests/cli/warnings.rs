@@ -153,6 +153,27 @@ fn deny_warnings_fails_after_writing_and_exit_codes_tell_usage_from_failure() {
         "{}",
         String::from_utf8_lossy(&o.stderr)
     );
+    // Failure: no length gives the force (1). Regression (the docs audit of
+    // 2026-12-25): design exited 2 here. 1000 N is far beyond the
+    // prototype at any length (thesis Fig. 4.4: its force at 2.5 mm over the
+    // length is tens of newtons at most).
+    let o = smact()
+        .args([
+            "design",
+            "--preset",
+            "thesis-prototype",
+            "--force-n",
+            "1000",
+            "--stroke-mm",
+            "2.5",
+            "--solve",
+            "la",
+        ])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("no length_mm in"), "{err}");
 }
 
 #[test]
