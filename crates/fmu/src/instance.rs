@@ -353,23 +353,17 @@ impl Instance {
         *state = next;
         // The model's temperature limit, at the communication points: the
         // first crossing is warned of, once until a reset.
-        if !self.hot_warned {
-            let hottest = state
-                .actuators
-                .iter()
-                .take(sim.actuator_count())
-                .map(|a| a.fiber.temperature_c)
-                .fold(f64::NEG_INFINITY, f64::max);
-            if hottest > smact_fiber::range::MODEL_MAX_C {
-                self.hot_warned = true;
-                self.warning = Some(format!(
-                    "at t = {} s a fiber temperature of {hottest:.1} C is above {} C, {} \
-                     (warned once until a reset)",
-                    t_s + h_s,
-                    smact_fiber::range::MODEL_MAX_C,
-                    smact_fiber::range::MODEL_MAX_WHY
-                ));
-            }
+        if !self.hot_warned
+            && let Some(hottest) = sim.fiber_beyond_model_c(state)
+        {
+            self.hot_warned = true;
+            self.warning = Some(format!(
+                "at t = {} s a fiber temperature of {hottest:.1} C is above {} C, {} \
+                 (warned once until a reset)",
+                t_s + h_s,
+                smact_fiber::range::MODEL_MAX_C,
+                smact_fiber::range::MODEL_MAX_WHY
+            ));
         }
         Ok(())
     }

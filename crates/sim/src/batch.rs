@@ -43,6 +43,40 @@ pub const BLOCK_LANES: usize = 256;
 /// kilobytes).
 pub const MAX_LANES: usize = 1_000_000;
 
+/// The lane-count rule, 1 to [`MAX_LANES`] lanes ([`Batch::new`], and a
+/// front end before it builds the lanes' simulators): `n` is the count,
+/// `None` when the caller's number is no `usize` at all (a negative or
+/// huge Python int), `shown` the number as the caller gave it.
+pub fn check_lane_count(n: Option<usize>, shown: impl ToString) -> Result<usize, SimError> {
+    match n {
+        Some(n) if (1..=MAX_LANES).contains(&n) => Ok(n),
+        _ => Err(SimError::invalid(
+            "lanes",
+            shown,
+            format!("a batch has 1 to {MAX_LANES} lanes"),
+        )),
+    }
+}
+
+/// The lane-index rule of a batch of `lanes` lanes ([`Batch::reset_lanes`]):
+/// `i` the index, `None` when the caller's number is no `usize` at all (a
+/// negative Python int: lanes are not counted from the end), `shown` the
+/// number as the caller gave it.
+pub fn check_lane_index(
+    i: Option<usize>,
+    shown: impl ToString,
+    lanes: usize,
+) -> Result<usize, SimError> {
+    match i {
+        Some(i) if i < lanes => Ok(i),
+        _ => Err(SimError::invalid(
+            "lanes",
+            shown,
+            format!("lane indices run from 0 to {}", lanes.saturating_sub(1)),
+        )),
+    }
+}
+
 /// Lanes stepped in lockstep. See the module docs.
 ///
 /// ```
@@ -90,13 +124,7 @@ impl Batch {
     /// and the time grid (`time.step_s`, `time.duration_s`): lanes step
     /// together. 1 to [`MAX_LANES`] lanes.
     pub fn new(sims: Vec<Simulator>) -> Result<Self, SimError> {
-        if sims.is_empty() || sims.len() > MAX_LANES {
-            return Err(SimError::invalid(
-                "lanes",
-                sims.len(),
-                format!("a batch has 1 to {MAX_LANES} lanes"),
-            ));
-        }
+        check_lane_count(Some(sims.len()), sims.len())?;
         let first = &sims[0];
         for (i, s) in sims.iter().enumerate().skip(1) {
             let same = |field: &str, a: f64, b: f64| {
@@ -183,13 +211,7 @@ impl Batch {
     /// in time, which lockstep allows: each steps from its own time.
     pub fn reset_lanes(&mut self, lanes: &[usize]) -> Result<(), SimError> {
         for &i in lanes {
-            if i >= self.lanes() {
-                return Err(SimError::invalid(
-                    "lanes",
-                    i,
-                    format!("lane indices run from 0 to {}", self.lanes() - 1),
-                ));
-            }
+            check_lane_index(Some(i), i, self.lanes())?;
         }
         lanes.iter().try_for_each(|&i| self.reset_lane(i))
     }

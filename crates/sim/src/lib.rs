@@ -67,7 +67,7 @@ mod record;
 mod scenario;
 pub mod thesis;
 
-pub use batch::{BLOCK_LANES, Batch, MAX_LANES};
+pub use batch::{BLOCK_LANES, Batch, MAX_LANES, check_lane_count, check_lane_index};
 pub use control::{
     ControlLaw, ControllerConfig, MAX_HORIZON_STEPS, PREDICTIONS_PER_SAMPLE, SetPoint,
 };

@@ -255,10 +255,21 @@ pub fn temperature(flag: &str, value: f64) -> Result<f64> {
 /// A count flag: within `lo..=hi`; the refusal names `flag`, the count and
 /// the bounds.
 pub fn count(flag: &str, n: usize, lo: usize, hi: usize) -> Result<usize> {
-    if (lo..=hi).contains(&n) {
-        Ok(n)
-    } else {
-        refused_as(flag, n, &format!("must be between {lo} and {hi}"))
+    count_shown(flag, Some(n), n, lo, hi)
+}
+
+/// [`count`] of a number that may be no `usize` at all (`n` is `None`: a
+/// negative or huge Python int), shown in the refusal as `shown`.
+pub fn count_shown(
+    flag: &str,
+    n: Option<usize>,
+    shown: impl std::fmt::Display,
+    lo: usize,
+    hi: usize,
+) -> Result<usize> {
+    match n {
+        Some(n) if (lo..=hi).contains(&n) => Ok(n),
+        _ => refused_as(flag, shown, &format!("must be between {lo} and {hi}")),
     }
 }
 

@@ -438,6 +438,22 @@ impl Simulator {
         Ok(s)
     }
 
+    /// The temperature of the hottest fiber of a state beyond the fiber
+    /// model's range (above [`smact_fiber::range::MODEL_MAX_C`], over the
+    /// scenario's actuators: a pair's both), degC, or `None` within it: the
+    /// rule of the stepping front ends' warning (the FMU's `doStep`,
+    /// Python's `step` and `advance`), as `smact simulate` warns of a run's
+    /// peak.
+    pub fn fiber_beyond_model_c(&self, s: &SimState) -> Option<f64> {
+        let hottest = s
+            .actuators
+            .iter()
+            .take(self.actuators.len())
+            .map(|a| a.fiber.temperature_c)
+            .fold(f64::NEG_INFINITY, f64::max);
+        (hottest > smact_fiber::range::MODEL_MAX_C).then_some(hottest)
+    }
+
     /// The observable quantities of a state.
     pub fn sample(&self, s: &SimState) -> Sample {
         let mut out = Sample {
