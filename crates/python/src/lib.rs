@@ -18,7 +18,9 @@
 //!   one JSON schema the CLI prints with `--format json`.
 //!
 //! Errors are `ValueError` with the CLI's message (`AppError::message`:
-//! the field, the value and what is allowed).
+//! the field, the value and what is allowed), or `TypeError` in the same
+//! form for an argument of the wrong type (see "arguments" below). Results
+//! beyond the model raise `UserWarning`s with the CLI's warnings.
 //!
 //! Units are in every argument and key name; inside, the units of the
 //! physics crates (mm, N, MPa, s, A, degC).
@@ -27,10 +29,13 @@
 
 use std::path::{Path, PathBuf};
 
-use numpy::{AllowTypeChange, IntoPyArray, PyArray1, PyArrayDyn, PyArrayLikeDyn};
-use pyo3::exceptions::PyValueError;
+use numpy::{
+    AllowTypeChange, IntoPyArray, PyArrayDescrMethods, PyArrayDyn, PyArrayLikeDyn, PyUntypedArray,
+    PyUntypedArrayMethods,
+};
+use pyo3::exceptions::{PyOverflowError, PyTypeError, PyUserWarning, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList};
+use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 
 use smact::actuator::design::{Constraints, DesignProblem, DesignVariable, Requirement};
 use smact::actuator::{ActuatorModel, ActuatorSpec, Drive, StrainModel};
@@ -59,6 +64,281 @@ fn to_py<'py>(py: Python<'py>, v: &impl serde::Serialize) -> PyResult<Bound<'py,
 
 fn read_text(path: &Path) -> PyResult<String> {
     smact_app::error::read_text(path).map_err(err)
+}
+
+// ---------------------------------------------------------------- arguments
+//
+// pyo3 0.30 names an argument whose conversion failed only in a note of the
+// exception (`while processing 'steps'`), which `str(e)` leaves out, and a
+// negative count was an `OverflowError`, a bool a number, None in an array
+// NaN. So every number, count and array a caller passes is taken as it is
+// ([`Num`], [`Count`], [`Floats`]: their conversion cannot fail) and
+// converted in the method under its own name, in the one message form:
+// `TypeError` for a value of the wrong type (None, a bool, a str, a float
+// where a count belongs), `ValueError` for one of the right type out of its
+// range (docs/PYTHON.md, "Errors").
+
+/// Why a caller's argument is refused, before its name is known.
+struct Refusal {
+    /// The value as the caller gave it (its `repr`, shortened).
+    shown: String,
+    /// What is allowed instead.
+    allowed: String,
+    /// A wrong type (`TypeError`), else a value out of range (`ValueError`).
+    wrong_type: bool,
+}
+
+impl Refusal {
+    fn wrong_type(ob: &Borrowed<'_, '_, PyAny>, allowed: &str) -> Self {
+        let kind = if is_bool(ob) {
+            "bool".to_string()
+        } else {
+            ob.get_type()
+                .name()
+                .map_or_else(|_| "?".into(), |n| n.to_string())
+        };
+        Refusal {
+            shown: repr_short(ob),
+            allowed: format!("{allowed}, not {kind}"),
+            wrong_type: true,
+        }
+    }
+
+    /// The exception, naming the argument `name`.
+    fn error(self, name: &str) -> PyErr {
+        let msg = format!("{name} = {} is invalid: {}", self.shown, self.allowed);
+        if self.wrong_type {
+            PyTypeError::new_err(msg)
+        } else {
+            PyValueError::new_err(msg)
+        }
+    }
+}
+
+/// The `repr` of a caller's value, at most 60 characters.
+fn repr_short(ob: &Borrowed<'_, '_, PyAny>) -> String {
+    let r = ob.repr().map_or_else(|_| "?".into(), |r| r.to_string());
+    match r.char_indices().nth(60) {
+        Some((cut, _)) => format!("{}...", &r[..cut]),
+        None => r,
+    }
+}
+
+/// A Python bool or numpy bool (a number to Python, never one to smact).
+fn is_bool(ob: &Borrowed<'_, '_, PyAny>) -> bool {
+    ob.is_instance_of::<PyBool>()
+        || ob
+            .get_type()
+            .name()
+            .is_ok_and(|n| n == "bool" || n == "bool_")
+}
+
+/// An integer written in decimal (`str` of a Python int) as messages show
+/// numbers: in full up to nine digits, else in exponent form with at most
+/// 17 significant digits (`1e400`, not its 401 digits).
+fn show_digits(text: &str) -> String {
+    let (sign, digits) = text.strip_prefix('-').map_or(("", text), |d| ("-", d));
+    if digits.len() <= 9 || !digits.bytes().all(|b| b.is_ascii_digit()) {
+        return text.to_string();
+    }
+    let cut = digits.len().min(17);
+    let mantissa: f64 = format!("{}.{}", &digits[..1], &digits[1..cut])
+        .parse()
+        .unwrap_or(f64::NAN);
+    format!("{sign}{mantissa}e{}", digits.len() - 1)
+}
+
+/// A Python int as messages show it ([`show_digits`]).
+fn show_int(ob: &Borrowed<'_, '_, PyAny>) -> String {
+    ob.str()
+        .map_or_else(|_| repr_short(ob), |s| show_digits(&s.to_string()))
+}
+
+/// A number argument as the caller gave it: a float, an int or a numpy
+/// scalar (anything with `__float__`), not a bool, None or a str.
+/// [`Num::get`] names it.
+struct Num(Result<f64, Refusal>);
+
+impl Num {
+    /// The default 0 of an optional input.
+    const ZERO: Num = Num(Ok(0.0));
+
+    /// The number, or the refusal naming the argument `name`. Its range is
+    /// the caller's check (a NaN passes here).
+    fn get(self, name: &str) -> PyResult<f64> {
+        self.0.map_err(|r| r.error(name))
+    }
+
+    fn of(ob: &Borrowed<'_, '_, PyAny>) -> Result<f64, Refusal> {
+        if let Ok(f) = ob.cast_exact::<PyFloat>() {
+            return Ok(f.value());
+        }
+        if is_bool(ob) {
+            return Err(Refusal::wrong_type(ob, "must be a number"));
+        }
+        match ob.extract::<f64>() {
+            Ok(x) => Ok(x),
+            // An int beyond the floats (10**400).
+            Err(e) if e.is_instance_of::<PyOverflowError>(ob.py()) => Err(Refusal {
+                shown: show_int(ob),
+                allowed: "must be a number within +-1.8e308".into(),
+                wrong_type: false,
+            }),
+            Err(_) => Err(Refusal::wrong_type(ob, "must be a number")),
+        }
+    }
+}
+
+impl<'a, 'py> FromPyObject<'a, 'py> for Num {
+    type Error = PyErr;
+    fn extract(ob: Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
+        Ok(Num(Num::of(&ob)))
+    }
+}
+
+/// The Python front's number rule ([`Num`]) for the pure-Python parts of
+/// the package (`Bend`): `value` as a float, or the refusal naming `name`.
+#[pyfunction]
+fn _number(name: &str, value: Num) -> PyResult<f64> {
+    value.get(name)
+}
+
+/// A count argument as the caller gave it: a Python or numpy int, not a
+/// bool or a float. [`Count::get`] names it and holds it to its range.
+enum Count {
+    Int(i64),
+    /// An int beyond 64 bits, as messages show it.
+    Huge(String),
+    Bad(Refusal),
+}
+
+impl Count {
+    /// The count within `lo..=hi` (the CLI's count rule, `common::count`),
+    /// or the refusal naming the argument `name`.
+    fn get(self, name: &str, lo: usize, hi: usize) -> PyResult<usize> {
+        let (n, shown) = match self {
+            Count::Int(n) => (usize::try_from(n).ok(), show_digits(&n.to_string())),
+            Count::Huge(shown) => (None, shown),
+            Count::Bad(r) => return Err(r.error(name)),
+        };
+        common::count_shown(name, n, shown, lo, hi).map_err(err)
+    }
+
+    /// The count as `(usize if it is one, as messages show it)`, for a rule
+    /// of the library's own (`None`: negative or beyond 64 bits).
+    fn parts(self, name: &str) -> PyResult<(Option<usize>, String)> {
+        match self {
+            Count::Int(n) => Ok((usize::try_from(n).ok(), show_digits(&n.to_string()))),
+            Count::Huge(shown) => Ok((None, shown)),
+            Count::Bad(r) => Err(r.error(name)),
+        }
+    }
+}
+
+impl<'a, 'py> FromPyObject<'a, 'py> for Count {
+    type Error = PyErr;
+    fn extract(ob: Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
+        const WHOLE: &str = "must be a whole number (an int)";
+        if is_bool(&ob) {
+            return Ok(Count::Bad(Refusal::wrong_type(&ob, WHOLE)));
+        }
+        Ok(match ob.extract::<i64>() {
+            Ok(n) => Count::Int(n),
+            Err(e) if e.is_instance_of::<PyOverflowError>(ob.py()) => Count::Huge(show_int(&ob)),
+            Err(_) => Count::Bad(Refusal::wrong_type(&ob, WHOLE)),
+        })
+    }
+}
+
+/// An array argument as the caller gave it: a number or anything
+/// `numpy.asarray` makes an array of numbers of (a list, a tuple, an
+/// ndarray of floats or ints), as float64; not None, bools, strs, or a
+/// list with None in it (numpy reads None as NaN). [`Floats::get`] names it.
+struct Floats<'py>(Result<PyArrayLikeDyn<'py, f64, AllowTypeChange>, Refusal>);
+
+impl<'py> Floats<'py> {
+    /// The array, or the refusal naming the argument `name`.
+    fn get(self, name: &str) -> PyResult<PyArrayLikeDyn<'py, f64, AllowTypeChange>> {
+        self.0.map_err(|r| r.error(name))
+    }
+}
+
+impl<'a, 'py> FromPyObject<'a, 'py> for Floats<'py> {
+    type Error = PyErr;
+    fn extract(ob: Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
+        const NUMBERS: &str = "must be a number or an array of numbers";
+        // The common cases at once: a float64 array, a float or an int.
+        if ob.cast::<PyArrayDyn<f64>>().is_ok()
+            || ob.cast_exact::<PyFloat>().is_ok()
+            || ob.cast_exact::<PyInt>().is_ok()
+        {
+            return Ok(Floats(Ok(ob.extract()?)));
+        }
+        if ob.is_none() || is_bool(&ob) {
+            return Ok(Floats(Err(Refusal::wrong_type(&ob, NUMBERS))));
+        }
+        let array = match ob.cast::<PyUntypedArray>() {
+            Ok(a) => a.to_owned(),
+            Err(_) => match ob
+                .py()
+                .import("numpy")?
+                .call_method1("asarray", (ob,))
+                .and_then(|a| Ok(a.cast_into::<PyUntypedArray>()?))
+            {
+                Ok(a) => a,
+                // A ragged list, an object numpy cannot take.
+                Err(_) => return Ok(Floats(Err(Refusal::wrong_type(&ob, NUMBERS)))),
+            },
+        };
+        match array.dtype().kind() {
+            b'f' | b'i' | b'u' => {}
+            // A list of Python objects: every element a number (None was
+            // read as NaN, a bool as 1).
+            b'O' => {
+                let flat = array.call_method0("ravel")?;
+                for (i, x) in flat.try_iter()?.enumerate() {
+                    let x = x?;
+                    if let Err(r) = Num::of(&x.as_borrowed()) {
+                        return Ok(Floats(Err(Refusal {
+                            shown: repr_short(&ob),
+                            allowed: format!("must be numbers; element {i} is {}", r.shown),
+                            wrong_type: r.wrong_type,
+                        })));
+                    }
+                }
+            }
+            kind => {
+                let of = match kind {
+                    b'b' => "bool".to_string(),
+                    b'U' | b'S' => "str".to_string(),
+                    b'c' => "complex".to_string(),
+                    _ => array
+                        .dtype()
+                        .str()
+                        .map_or_else(|_| "?".into(), |d| d.to_string()),
+                };
+                return Ok(Floats(Err(Refusal {
+                    shown: repr_short(&ob),
+                    allowed: format!("{NUMBERS}, not {of}"),
+                    wrong_type: true,
+                })));
+            }
+        }
+        Ok(Floats(Ok(array.as_any().extract()?)))
+    }
+}
+
+/// The warnings of a study as Python `UserWarning`s, `code: message` (so
+/// that `warnings.filterwarnings(..., message="temperature-beyond-model")`
+/// picks one), at the caller's line.
+fn warn_all(py: Python<'_>, s: &smact_app::Study) -> PyResult<()> {
+    let category = py.get_type::<PyUserWarning>();
+    for w in &s.warnings {
+        let text = std::ffi::CString::new(format!("{}: {}", w.code, w.message))
+            .map_err(|e| PyValueError::new_err(e.to_string()))?;
+        PyErr::warn(py, category.as_any(), &text, 1)?;
+    }
+    Ok(())
 }
 
 // ---------------------------------------------------------------- materials
@@ -101,7 +381,8 @@ impl Material {
 
     /// The same material drawn to another wire diameter, mm (resistance per
     /// metre and cooling scale with it, docs/MODEL-wire.md).
-    fn with_diameter(&self, diameter_mm: f64) -> PyResult<Self> {
+    fn with_diameter(&self, diameter_mm: Num) -> PyResult<Self> {
+        let diameter_mm = diameter_mm.get("diameter_mm")?;
         common::positive("diameter_mm", diameter_mm).map_err(err)?;
         let inner = self.inner.with_diameter(diameter_mm);
         inner.validate().map_err(err)?;
@@ -194,21 +475,25 @@ impl Fiber {
     /// Temperature under a constant current from `start_c` (default: the
     /// material's ambient), the exact solution of the thermal model
     /// (thesis Eq. 3.2) at every step, with no phase change (as `smact fiber
-    /// heat`). Returns {"time_s", "temperature_c"}, arrays of `steps + 1`.
+    /// heat`). Returns {"time_s", "temperature_c"}, arrays of `steps + 1`;
+    /// warns (`UserWarning`) when the samples go above the model's 400 C.
     #[pyo3(signature = (current_a, dt_s, steps, start_c = None))]
     fn heat<'py>(
         &self,
         py: Python<'py>,
-        current_a: f64,
-        dt_s: f64,
-        steps: usize,
-        start_c: Option<f64>,
+        current_a: Num,
+        dt_s: Num,
+        steps: Count,
+        start_c: Option<Num>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let i = common::current("current_a", current_a).map_err(err)?;
-        let dt = common::positive("dt_s", dt_s).map_err(err)?;
-        let t0 = common::temperature("start_c", start_c.unwrap_or(self.material.ambient_c))
-            .map_err(err)?;
-        common::count("steps", steps, 1, smact_app::cmd::fiber::MAX_SAMPLES).map_err(err)?;
+        let i = common::current("current_a", current_a.get("current_a")?).map_err(err)?;
+        let dt = common::positive("dt_s", dt_s.get("dt_s")?).map_err(err)?;
+        let start_c = match start_c {
+            Some(t) => t.get("start_c")?,
+            None => self.material.ambient_c,
+        };
+        let t0 = common::temperature("start_c", start_c).map_err(err)?;
+        let steps = steps.get("steps", 1, smact_app::cmd::fiber::MAX_SAMPLES)?;
         // The sample times k * dt_s must be finite (1e308 s gave inf times).
         if !(dt * steps as f64).is_finite() {
             return Err(PyValueError::new_err(format!(
@@ -231,33 +516,53 @@ impl Fiber {
             }
             (time, temp)
         });
+        // The model's temperature limit, as `smact fiber heat` warns of a
+        // pulse's peak (the temperature moves monotonically, but take the
+        // samples' largest: the one rule is `warn::temperature`).
+        let peak = temp.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let mut w = smact_app::Study::new("heat");
+        smact_app::warn::temperature(
+            &mut w,
+            &format!(
+                "Fiber.heat: {} A for {} s, peak",
+                smact::fiber::range::show(i),
+                smact::fiber::range::show(dt * steps as f64)
+            ),
+            peak,
+        );
         let d = PyDict::new(py);
         d.set_item("time_s", time.into_pyarray(py))?;
         d.set_item("temperature_c", temp.into_pyarray(py))?;
+        warn_all(py, &w)?;
         Ok(d)
     }
 
     /// Martensite fraction along a temperature path (degC, any number of
     /// points, with hysteresis and minor loops: thesis Fig. 3.4-3.6) under a
     /// constant stress, MPa. Starts on the major loop of the first move's
-    /// direction (or at `start_rm`). Returns the fraction at each point.
-    #[pyo3(signature = (temperature_c, stress_mpa = 0.0, start_rm = None))]
+    /// direction (or at `start_rm`). Returns the fraction at each point, in
+    /// the input's shape (the points taken in C order, row after row).
+    #[pyo3(signature = (temperature_c, stress_mpa = Num::ZERO, start_rm = None))]
     fn phase<'py>(
         &self,
         py: Python<'py>,
-        temperature_c: PyArrayLikeDyn<'py, f64, AllowTypeChange>,
-        stress_mpa: f64,
-        start_rm: Option<f64>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let path = temperature_c.as_array();
-        let path: Vec<f64> = path.iter().copied().collect();
+        temperature_c: Floats<'py>,
+        stress_mpa: Num,
+        start_rm: Option<Num>,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let temperature_c = temperature_c.get("temperature_c")?;
+        let input = temperature_c.as_array();
+        let shape = input.raw_dim();
+        // In the input's logical (C) order, whatever its memory layout.
+        let path: Vec<f64> = input.iter().copied().collect();
         for &t in &path {
             common::temperature("temperature_c", t).map_err(err)?;
         }
-        let stress = common::stress("stress_mpa", stress_mpa).map_err(err)?;
-        if let Some(rm) = start_rm {
-            common::fraction("start_rm", rm).map_err(err)?;
-        }
+        let stress = common::stress("stress_mpa", stress_mpa.get("stress_mpa")?).map_err(err)?;
+        let start_rm = match start_rm {
+            Some(rm) => Some(common::fraction("start_rm", rm.get("start_rm")?).map_err(err)?),
+            None => None,
+        };
         let p = self.model.phase;
         let out = py.detach(|| {
             let mut out = Vec::with_capacity(path.len());
@@ -276,19 +581,24 @@ impl Fiber {
             }
             out
         });
+        // The input's shape (a path given as a 2-D array walks its rows in turn).
+        let out = numpy::ndarray::ArrayD::from_shape_vec(shape, out)
+            .map_err(|e| PyValueError::new_err(e.to_string()))?;
         Ok(out.into_pyarray(py))
     }
 
     /// Stress, MPa, at each strain (fraction, not %) of a fiber held at a
     /// Martensite fraction `rm` (thesis Fig. 3.10; loading from the
-    /// memorised length). Same shape as `strain`.
+    /// memorised length). Same shape as `strain`. Warns (`UserWarning`) of
+    /// a stress beyond the material's one-cycle limit.
     fn stress_strain<'py>(
         &self,
         py: Python<'py>,
-        strain: PyArrayLikeDyn<'py, f64, AllowTypeChange>,
-        rm: f64,
+        strain: Floats<'py>,
+        rm: Num,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-        let rm = common::fraction("rm", rm).map_err(err)?;
+        let strain = strain.get("strain")?;
+        let rm = common::fraction("rm", rm.get("rm")?).map_err(err)?;
         let e = strain.as_array();
         if let Some(&bad) = e.iter().find(|x| !x.is_finite() || x.abs() > 1.0) {
             return common::refused(
@@ -300,7 +610,20 @@ impl Fiber {
         }
         let mech = self.model.mech;
         let out = e.map(|&x| mech.stress(x, rm));
-        Ok(out.into_pyarray(py))
+        // A stress beyond the material's one-cycle limit, as `smact
+        // simulate` and `actuator force-stroke` warn of one (the largest
+        // tension; the model says nothing of a wire in compression).
+        let largest = out
+            .iter()
+            .copied()
+            .filter(|v| v.is_finite())
+            .fold(f64::NEG_INFINITY, f64::max);
+        let (limit, why) = smact_app::warn::one_cycle_limit(self.material.fatigue.as_ref());
+        let mut w = smact_app::Study::new("stress_strain");
+        smact_app::warn::stress(&mut w, "Fiber.stress_strain, largest", largest, limit, why);
+        let out = out.into_pyarray(py);
+        warn_all(py, &w)?;
+        Ok(out)
     }
 
     /// Strain (fraction) of a fiber at Martensite fraction `rm` under each
@@ -308,10 +631,11 @@ impl Fiber {
     fn strain<'py>(
         &self,
         py: Python<'py>,
-        stress_mpa: PyArrayLikeDyn<'py, f64, AllowTypeChange>,
-        rm: f64,
+        stress_mpa: Floats<'py>,
+        rm: Num,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-        let rm = common::fraction("rm", rm).map_err(err)?;
+        let stress_mpa = stress_mpa.get("stress_mpa")?;
+        let rm = common::fraction("rm", rm.get("rm")?).map_err(err)?;
         let s = stress_mpa.as_array();
         for &x in s.iter() {
             common::stress("stress_mpa", x).map_err(err)?;
@@ -398,13 +722,20 @@ impl Actuator {
     fn force<'py>(
         &self,
         py: Python<'py>,
-        stroke_mm: PyArrayLikeDyn<'py, f64, AllowTypeChange>,
-        rm: Option<f64>,
-        temperature_c: Option<f64>,
-        current_a: Option<f64>,
+        stroke_mm: Floats<'py>,
+        rm: Option<Num>,
+        temperature_c: Option<Num>,
+        current_a: Option<Num>,
         branch: &str,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-        let drive = drive_of(rm, temperature_c, current_a, branch)?;
+        let stroke_mm = stroke_mm.get("stroke_mm")?;
+        let given = |v: Option<Num>, name: &str| v.map(|v| v.get(name)).transpose();
+        let drive = drive_of(
+            given(rm, "rm")?,
+            given(temperature_c, "temperature_c")?,
+            given(current_a, "current_a")?,
+            branch,
+        )?;
         let phase = self.model.phase(&drive).map_err(err)?;
         let x = stroke_mm.as_array();
         // The CLI's rule for a stroke (zero up to the stroke that stretches
@@ -415,7 +746,13 @@ impl Actuator {
         }
         let model = &self.model;
         let out = py.detach(|| x.map(|&s| model.force_at(s, &phase)));
-        Ok(out.into_pyarray(py))
+        // A drive's fiber temperature beyond the model, as `smact actuator
+        // force-stroke` warns of it.
+        let mut w = smact_app::Study::new("force");
+        smact_app::warn::phase_temperature(&mut w, &drive.label(), &phase);
+        let out = out.into_pyarray(py);
+        warn_all(py, &w)?;
+        Ok(out)
     }
 
     /// The actuator's geometry, wiring, resistance, masses and heating
@@ -435,13 +772,13 @@ impl Actuator {
         &self,
         py: Python<'py>,
         variable: &str,
-        force_n: f64,
-        stroke_mm: f64,
+        force_n: Num,
+        stroke_mm: Num,
     ) -> PyResult<Bound<'py, PyList>> {
         let var = DesignVariable::parse(variable).map_err(err)?;
         let req = Requirement {
-            force_n,
-            stroke_mm,
+            force_n: force_n.get("force_n")?,
+            stroke_mm: stroke_mm.get("stroke_mm")?,
             drive: Drive::AUSTENITE,
         };
         let p = DesignProblem::new(&self.spec, StrainModel::Exact, req, Constraints::default())
@@ -469,17 +806,14 @@ impl Actuator {
     fn _force_rust_loop(
         &self,
         py: Python<'_>,
-        n: usize,
-        max_stroke_mm: f64,
-        rm: f64,
+        n: Count,
+        max_stroke_mm: Num,
+        rm: Num,
     ) -> PyResult<f64> {
-        if n > MAX_BENCH_POINTS {
-            return Err(PyValueError::new_err(format!(
-                "n = {n} is invalid: must be at most {MAX_BENCH_POINTS:.0e} strokes"
-            )));
-        }
-        let max_stroke_mm = common::finite("max_stroke_mm", max_stroke_mm).map_err(err)?;
-        let rm = common::fraction("rm", rm).map_err(err)?;
+        let n = n.get("n", 0, MAX_BENCH_POINTS)?;
+        let max_stroke_mm =
+            common::finite("max_stroke_mm", max_stroke_mm.get("max_stroke_mm")?).map_err(err)?;
+        let rm = common::fraction("rm", rm.get("rm")?).map_err(err)?;
         let phase = self.model.phase(&Drive::Fraction(rm)).map_err(err)?;
         let model = &self.model;
         Ok(py.detach(|| {
@@ -498,9 +832,9 @@ impl Actuator {
     }
 
     /// Resistance between the terminals at a Martensite fraction, ohm.
-    #[pyo3(signature = (rm = 0.0))]
-    fn resistance_ohm(&self, rm: f64) -> PyResult<f64> {
-        let rm = common::fraction("rm", rm).map_err(err)?;
+    #[pyo3(signature = (rm = Num::ZERO))]
+    fn resistance_ohm(&self, rm: Num) -> PyResult<f64> {
+        let rm = common::fraction("rm", rm.get("rm")?).map_err(err)?;
         Ok(self.model.resistance_at_ohm(rm))
     }
 
@@ -614,6 +948,9 @@ pub struct Simulator {
     keys: Vec<Py<pyo3::types::PyString>>,
     /// This simulator's id (the owner of the states it saves).
     id: u64,
+    /// Whether a step took a fiber beyond the model's temperature and was
+    /// warned of (once per simulator until `reset()`, as the FMU warns).
+    hot_warned: bool,
 }
 
 impl Simulator {
@@ -635,7 +972,23 @@ impl Simulator {
             state,
             keys,
             id: NEXT_SIMULATOR_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
+            hot_warned: false,
         })
+    }
+
+    /// After a step or communication step: a fiber beyond the model's
+    /// temperature ([`smact::sim::Simulator::fiber_beyond_model_c`], the
+    /// FMU's rule, worded by `smact_app::warn::temperature` as `run()`'s
+    /// warning) is warned of once, until `reset()`.
+    fn warn_if_hot(&mut self, py: Python<'_>) -> PyResult<()> {
+        if self.hot_warned {
+            return Ok(());
+        }
+        let Some(hottest) = self.sim.fiber_beyond_model_c(&self.state) else {
+            return Ok(());
+        };
+        self.hot_warned = true;
+        warn_hot(py, "Simulator", self.state.time_s, hottest, None)
     }
 
     /// The sample now as a dict of floats (keys interned once per process:
@@ -654,12 +1007,34 @@ impl Simulator {
     }
 }
 
+/// The warning of a stepped simulator (or a batch's lane) whose fiber is
+/// beyond the model's temperature.
+fn warn_hot(
+    py: Python<'_>,
+    who: &str,
+    time_s: f64,
+    hottest_c: f64,
+    lane: Option<usize>,
+) -> PyResult<()> {
+    let lane = lane.map_or_else(String::new, |i| format!(" lane {i}"));
+    let mut w = smact_app::Study::new("step");
+    smact_app::warn::temperature(
+        &mut w,
+        &format!(
+            "{who}{lane} at t = {} s, hottest fiber (warned once until reset())",
+            smact::fiber::range::show(time_s)
+        ),
+        hottest_c,
+    );
+    warn_all(py, &w)
+}
+
 /// The `--set`-style overrides of a dict, as (key, TOML value) pairs.
 fn override_list(overrides: Option<&Bound<'_, PyDict>>) -> PyResult<Vec<(String, toml::Value)>> {
     let mut sets = Vec::new();
     if let Some(o) = overrides {
         for (k, v) in o.iter() {
-            let key: String = k.extract()?;
+            let key = dict_key("overrides", &k)?;
             sets.push((key.clone(), toml_value(&key, &v)?));
         }
     }
@@ -704,50 +1079,100 @@ fn sample_values(s: &Sample, mut put: impl FnMut(f64)) {
     }
 }
 
-/// A Python value as a TOML value, for a scenario override at `key`.
+/// A dict's key as a str (`what` names the dict in the refusal).
+fn dict_key(what: &str, k: &Bound<'_, PyAny>) -> PyResult<String> {
+    k.extract().map_err(|_| {
+        PyTypeError::new_err(format!(
+            "{what}: the key {} is invalid: a key must be a str",
+            repr_short(&k.as_borrowed())
+        ))
+    })
+}
+
+/// A Python value as a TOML value at the key path `key` (an override's key,
+/// a per-lane key, or within a scenario dict: "" at its root). Numbers
+/// directly (numpy scalars too, by `__index__` or `__float__`), strings,
+/// bools, and lists, tuples, arrays and dicts of them element by element,
+/// each under its own path (`input.points.1.0`, `load.force_n`): the one
+/// rule for a value from Python, so a NaN is refused by its key wherever it
+/// is (through JSON text, NaN was "expected value at line 1 column 92").
 fn toml_value(key: &str, v: &Bound<'_, PyAny>) -> PyResult<toml::Value> {
-    // Numbers directly (numpy scalars too, by `__index__` or `__float__`):
-    // through JSON, NaN was "expected value at line 1 column 1" and
-    // np.float32 "must be a number".
-    if v.is_instance_of::<pyo3::types::PyBool>() {
+    let at = |k: &str| {
+        if key.is_empty() {
+            k.to_string()
+        } else {
+            format!("{key}.{k}")
+        }
+    };
+    let named = || if key.is_empty() { "scenario" } else { key };
+    if v.is_instance_of::<PyBool>() {
         return Ok(toml::Value::Boolean(v.extract()?));
+    }
+    if let Ok(text) = v.cast::<PyString>() {
+        return Ok(toml::Value::String(text.to_cow()?.into_owned()));
+    }
+    if let Ok(d) = v.cast::<PyDict>() {
+        let mut table = toml::Table::new();
+        for (k, x) in d.iter() {
+            let k = dict_key(named(), &k)?;
+            let value = toml_value(&at(&k), &x)?;
+            table.insert(k, value);
+        }
+        return Ok(toml::Value::Table(table));
+    }
+    if v.is_instance_of::<PyList>() || v.is_instance_of::<PyTuple>() {
+        let items = v
+            .try_iter()?
+            .enumerate()
+            .map(|(i, x)| toml_value(&at(&i.to_string()), &x?))
+            .collect::<PyResult<_>>()?;
+        return Ok(toml::Value::Array(items));
+    }
+    // An ndarray as the list of its values (a 0-d one as its one value).
+    if v.cast::<PyUntypedArray>().is_ok() {
+        return toml_value(key, &v.call_method0("tolist")?);
     }
     // Python ints and numpy's by `__index__`.
     if v.hasattr("__index__")? {
         return match v.extract::<i64>() {
             Ok(n) => Ok(toml::Value::Integer(n)),
             Err(_) => Err(PyValueError::new_err(format!(
-                "{key} = {} is invalid: an integer must be within +-9.2e18",
-                v.str()?
+                "{} = {} is invalid: an integer must be within +-9.2e18",
+                named(),
+                show_int(&v.as_borrowed())
             ))),
         };
     }
-    if !v.is_instance_of::<pyo3::types::PyString>()
-        && let Ok(x) = v.extract::<f64>()
-    {
+    if let Ok(x) = v.extract::<f64>() {
         if !x.is_finite() {
             return Err(PyValueError::new_err(format!(
-                "{key} = {x} is invalid: must be a finite number"
+                "{} = {} is invalid: must be a finite number",
+                named(),
+                smact::fiber::range::show(x)
             )));
         }
         return Ok(toml::Value::Float(x));
     }
-    let json: String = v
-        .py()
-        .import("json")?
-        .call_method1("dumps", (v,))
-        .and_then(|s| s.extract())
-        .map_err(|_| {
-            PyValueError::new_err(format!(
-                "{key}: the override must be a number, a string, a bool, or a list or dict of them"
-            ))
-        })?;
-    let value: serde_json::Value =
-        serde_json::from_str(&json).map_err(|e| PyValueError::new_err(format!("{key}: {e}")))?;
-    toml::Value::try_from(value).map_err(|e| {
-        PyValueError::new_err(format!(
-            "{key}: {json} cannot be a TOML value ({e}; None has no TOML form)"
-        ))
+    let none = if v.is_none() {
+        " (None has no TOML form: leave the key out for its default)"
+    } else {
+        ""
+    };
+    Err(PyValueError::new_err(format!(
+        "{} = {} is invalid: must be a number, a string, a bool, or a list or dict of them{none}",
+        named(),
+        repr_short(&v.as_borrowed())
+    )))
+}
+
+/// A caller's inputs of a step (`current_a`, `bias_current_a`,
+/// `external_force_n`), each named if it is no number; their ranges are the
+/// simulator's (`Simulator::check_inputs`).
+fn inputs_of(current_a: Num, bias_current_a: Num, external_force_n: Num) -> PyResult<Inputs> {
+    Ok(Inputs {
+        supply_current_a: current_a.get("current_a")?,
+        bias_current_a: bias_current_a.get("bias_current_a")?,
+        external_force_n: external_force_n.get("external_force_n")?,
     })
 }
 
@@ -854,9 +1279,10 @@ impl Simulator {
         Ok(d)
     }
 
-    /// Back to the initial state.
+    /// Back to the initial state (and the temperature warning re-armed).
     fn reset(&mut self) -> PyResult<()> {
         self.state = self.sim.initial_state().map_err(err)?;
+        self.hot_warned = false;
         Ok(())
     }
 
@@ -866,58 +1292,56 @@ impl Simulator {
     /// extending the actuator; single actuator) held over the step; the
     /// scenario's own input is ignored. The same physics as a scheduled run
     /// (bit-identical when fed the schedule's currents). Returns the sample
-    /// after the step as a dict of floats.
-    #[pyo3(signature = (current_a, bias_current_a = 0.0, external_force_n = 0.0))]
+    /// after the step as a dict of floats. The first step that takes a fiber
+    /// above the model's 400 C warns (`UserWarning`), once until `reset()`.
+    #[pyo3(signature = (current_a, bias_current_a = Num::ZERO, external_force_n = Num::ZERO))]
     fn step<'py>(
         &mut self,
         py: Python<'py>,
-        current_a: f64,
-        bias_current_a: f64,
-        external_force_n: f64,
+        current_a: Num,
+        bias_current_a: Num,
+        external_force_n: Num,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let inputs = Inputs {
-            supply_current_a: current_a,
-            bias_current_a,
-            external_force_n,
-        };
+        let inputs = inputs_of(current_a, bias_current_a, external_force_n)?;
         // On a copy, kept only if the step succeeds: a failed step (a load
         // the actuator cannot hold) leaves the state as it was.
         let mut s = self.state;
         self.sim.step_with_inputs(&mut s, inputs).map_err(err)?;
         self.state = s;
-        self.sample_dict(py)
+        let out = self.sample_dict(py)?;
+        self.warn_if_hot(py)?;
+        Ok(out)
     }
 
     /// Advances `h_s` seconds with the inputs held (steps of `time.step_s`,
     /// the last one shortened): a co-simulation communication step.
-    #[pyo3(signature = (h_s, current_a, bias_current_a = 0.0, external_force_n = 0.0))]
+    #[pyo3(signature = (h_s, current_a, bias_current_a = Num::ZERO, external_force_n = Num::ZERO))]
     fn advance<'py>(
         &mut self,
         py: Python<'py>,
-        h_s: f64,
-        current_a: f64,
-        bias_current_a: f64,
-        external_force_n: f64,
+        h_s: Num,
+        current_a: Num,
+        bias_current_a: Num,
+        external_force_n: Num,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let inputs = Inputs {
-            supply_current_a: current_a,
-            bias_current_a,
-            external_force_n,
-        };
+        let h_s = h_s.get("h_s")?;
+        let inputs = inputs_of(current_a, bias_current_a, external_force_n)?;
         let sim = &self.sim;
         let mut s = self.state;
         // The state moves only if the whole communication step succeeds.
         py.detach(|| sim.advance(&mut s, inputs, h_s))
             .map_err(err)?;
         self.state = s;
-        self.sample_dict(py)
+        let out = self.sample_dict(py)?;
+        self.warn_if_hot(py)?;
+        Ok(out)
     }
 
     /// The supply current the scenario's own schedule gives at time `time_s`
     /// (A; what `run()` feeds each step that starts then). Open-loop
     /// scenarios only.
-    fn scheduled_current_a(&self, time_s: f64) -> PyResult<f64> {
-        common::finite("time_s", time_s).map_err(err)?;
+    fn scheduled_current_a(&self, time_s: Num) -> PyResult<f64> {
+        let time_s = common::finite("time_s", time_s.get("time_s")?).map_err(err)?;
         if self.sim.control_law().is_some() {
             return Err(PyValueError::new_err(
                 "the scenario's input is a controller, not a schedule",
@@ -997,6 +1421,9 @@ pub struct Batch {
     inputs: Vec<Inputs>,
     /// The sample's keys, as `Simulator.sample`'s, interned once.
     keys: Vec<Py<pyo3::types::PyString>>,
+    /// Whether a lane's fiber went beyond the model's temperature and was
+    /// warned of (once per batch until a `reset()` of every lane).
+    hot_warned: bool,
 }
 
 /// Sets one input of every lane (`set`) from a float, an array of one
@@ -1040,34 +1467,64 @@ impl Batch {
         text: &str,
         origin: &str,
         base_dir: &Path,
-        lanes: Option<usize>,
+        lanes: Option<Count>,
         per_lane_sets: Option<&Bound<'_, PyDict>>,
         overrides: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
+        let mut n = match lanes {
+            Some(l) => {
+                let (n, shown) = l.parts("lanes")?;
+                Some(smact::sim::check_lane_count(n, shown).map_err(err)?)
+            }
+            None => None,
+        };
         let common_sets = override_list(overrides)?;
         // Per-lane values: every sequence as long as the others (and `lanes`).
         let mut columns: Vec<(String, Vec<toml::Value>)> = Vec::new();
-        let mut n = lanes;
         if let Some(p) = per_lane_sets {
             for (k, v) in p.iter() {
-                let key: String = k.extract()?;
-                let items: Vec<Bound<'_, PyAny>> = v
-                    .try_iter()
-                    .map_err(|_| {
-                        PyValueError::new_err(format!(
-                            "per_lane[{key:?}]: give a sequence of one value per lane"
-                        ))
-                    })?
-                    .collect::<PyResult<_>>()?;
-                match n {
-                    Some(m) if m != items.len() => {
+                let key = dict_key("per_lane", &k)?;
+                let not_a_sequence = || {
+                    PyValueError::new_err(format!(
+                        "per_lane[{key:?}]: give a sequence of one value per lane"
+                    ))
+                };
+                if v.is_instance_of::<PyString>() {
+                    return Err(not_a_sequence());
+                }
+                // The length before the values: 1e7 of them took 18.7 s to
+                // convert before the lane count was refused. A sequence of
+                // no length (a generator) is read up to one beyond the limit.
+                let known = v.len().ok();
+                let check_len = |len: usize| -> PyResult<()> {
+                    if len > MAX_BATCH_LANES {
+                        let shown = match known {
+                            Some(len) => len.to_string(),
+                            None => format!("more than {MAX_BATCH_LANES}"),
+                        };
+                        let why = smact::sim::check_lane_count(None, &shown)
+                            .map_or_else(|e| AppError::from(e).message(), |_| String::new());
                         return Err(PyValueError::new_err(format!(
-                            "per_lane[{key:?}] has {} values, but the batch has {m} lanes",
-                            items.len()
+                            "per_lane[{key:?}] has {shown} values: {why}"
                         )));
                     }
-                    _ => n = Some(items.len()),
+                    match n {
+                        Some(m) if m != len => Err(PyValueError::new_err(format!(
+                            "per_lane[{key:?}] has {len} values, but the batch has {m} lanes"
+                        ))),
+                        _ => Ok(()),
+                    }
+                };
+                if let Some(len) = known {
+                    check_len(len)?;
                 }
+                let items: Vec<Bound<'_, PyAny>> = v
+                    .try_iter()
+                    .map_err(|_| not_a_sequence())?
+                    .take(MAX_BATCH_LANES + 1)
+                    .collect::<PyResult<_>>()?;
+                check_len(items.len())?;
+                n = Some(items.len());
                 let values = items
                     .iter()
                     .enumerate()
@@ -1076,12 +1533,7 @@ impl Batch {
                 columns.push((key, values));
             }
         }
-        let n = n.unwrap_or(1);
-        if !(1..=MAX_BATCH_LANES).contains(&n) {
-            return Err(PyValueError::new_err(format!(
-                "lanes = {n} is invalid: a batch has 1 to {MAX_BATCH_LANES} lanes"
-            )));
-        }
+        let n = smact::sim::check_lane_count(Some(n.unwrap_or(1)), n.unwrap_or(1)).map_err(err)?;
         let runs: Vec<Vec<(String, toml::Value)>> = (0..n)
             .map(|i| {
                 let mut sets = common_sets.clone();
@@ -1104,7 +1556,25 @@ impl Batch {
             inner,
             inputs,
             keys,
+            hot_warned: false,
         })
+    }
+
+    /// After a step: the first lane whose fiber is beyond the model's
+    /// temperature is warned of ([`Simulator::warn_if_hot`]'s rule), once
+    /// per batch until a `reset()` of every lane.
+    fn warn_if_hot(&mut self, py: Python<'_>) -> PyResult<()> {
+        if self.hot_warned {
+            return Ok(());
+        }
+        let lanes = self.inner.simulators().iter().zip(self.inner.states());
+        for (i, (sim, state)) in lanes.enumerate() {
+            if let Some(hottest) = sim.fiber_beyond_model_c(state) {
+                self.hot_warned = true;
+                return warn_hot(py, "Batch", state.time_s, hottest, Some(i));
+            }
+        }
+        Ok(())
     }
 
     /// The per-lane inputs of a call (an input not given is 0 for every lane).
@@ -1132,11 +1602,18 @@ impl Batch {
     fn drive<'py>(
         &mut self,
         py: Python<'py>,
-        current_a: PyArrayLikeDyn<'py, f64, AllowTypeChange>,
-        bias_current_a: Option<PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
-        external_force_n: Option<PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
+        current_a: Floats<'py>,
+        bias_current_a: Option<Floats<'py>>,
+        external_force_n: Option<Floats<'py>>,
         go: impl FnOnce(&mut smact::sim::Batch, &[Inputs]) -> Result<(), smact::sim::SimError> + Send,
     ) -> PyResult<Bound<'py, PyDict>> {
+        let current_a = current_a.get("current_a")?;
+        let bias_current_a = bias_current_a
+            .map(|v| v.get("bias_current_a"))
+            .transpose()?;
+        let external_force_n = external_force_n
+            .map(|v| v.get("external_force_n"))
+            .transpose()?;
         self.set_inputs(
             &current_a,
             bias_current_a.as_ref(),
@@ -1144,7 +1621,9 @@ impl Batch {
         )?;
         let (inner, inputs) = (&mut self.inner, &self.inputs);
         py.detach(|| go(inner, inputs)).map_err(err)?;
-        self.samples(py)
+        let out = self.samples(py)?;
+        self.warn_if_hot(py)?;
+        Ok(out)
     }
 
     /// Every lane's sample as a dict of numpy arrays (one value per lane).
@@ -1181,7 +1660,7 @@ impl Batch {
         text: &str,
         per_lane: Option<&Bound<'_, PyDict>>,
         overrides: Option<&Bound<'_, PyDict>>,
-        lanes: Option<usize>,
+        lanes: Option<Count>,
         base_dir: Option<PathBuf>,
     ) -> PyResult<Self> {
         let base = base_dir.unwrap_or_else(|| PathBuf::from("."));
@@ -1195,7 +1674,7 @@ impl Batch {
         path: PathBuf,
         per_lane: Option<&Bound<'_, PyDict>>,
         overrides: Option<&Bound<'_, PyDict>>,
-        lanes: Option<usize>,
+        lanes: Option<Count>,
     ) -> PyResult<Self> {
         let text = read_text(&path)?;
         let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
@@ -1225,9 +1704,9 @@ impl Batch {
     fn step<'py>(
         &mut self,
         py: Python<'py>,
-        current_a: PyArrayLikeDyn<'py, f64, AllowTypeChange>,
-        bias_current_a: Option<PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
-        external_force_n: Option<PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
+        current_a: Floats<'py>,
+        bias_current_a: Option<Floats<'py>>,
+        external_force_n: Option<Floats<'py>>,
     ) -> PyResult<Bound<'py, PyDict>> {
         self.drive(py, current_a, bias_current_a, external_force_n, |b, i| {
             b.step(i)
@@ -1240,11 +1719,12 @@ impl Batch {
     fn advance<'py>(
         &mut self,
         py: Python<'py>,
-        h_s: f64,
-        current_a: PyArrayLikeDyn<'py, f64, AllowTypeChange>,
-        bias_current_a: Option<PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
-        external_force_n: Option<PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
+        h_s: Num,
+        current_a: Floats<'py>,
+        bias_current_a: Option<Floats<'py>>,
+        external_force_n: Option<Floats<'py>>,
     ) -> PyResult<Bound<'py, PyDict>> {
+        let h_s = h_s.get("h_s")?;
         self.drive(py, current_a, bias_current_a, external_force_n, |b, i| {
             b.advance(i, h_s)
         })
@@ -1253,11 +1733,21 @@ impl Batch {
     /// `steps` steps of every lane with its scenario's own input (schedule
     /// or controller; each block of lanes runs all its steps in turn,
     /// `Batch::run_scheduled`). Returns `sample()` after the last.
-    #[pyo3(signature = (steps = 1))]
-    fn step_scheduled<'py>(&mut self, py: Python<'py>, steps: u64) -> PyResult<Bound<'py, PyDict>> {
+    #[pyo3(signature = (steps = Count::Int(1)))]
+    fn step_scheduled<'py>(
+        &mut self,
+        py: Python<'py>,
+        steps: Count,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        // The longest run's steps at most (the reach from the lanes' time is
+        // the library's check).
+        let most = usize::try_from(smact::sim::MAX_STEPS).unwrap_or(usize::MAX);
+        let steps = steps.get("steps", 0, most)? as u64;
         let inner = &mut self.inner;
         py.detach(|| inner.run_scheduled(steps)).map_err(err)?;
-        self.samples(py)
+        let out = self.samples(py)?;
+        self.warn_if_hot(py)?;
+        Ok(out)
     }
 
     /// Every lane's observable quantities now: a dict of numpy arrays, one
@@ -1272,11 +1762,22 @@ impl Batch {
     #[pyo3(signature = (lanes = None))]
     fn reset(&mut self, lanes: Option<&Bound<'_, PyAny>>) -> PyResult<()> {
         let Some(l) = lanes else {
-            return self.inner.reset().map_err(err);
+            self.inner.reset().map_err(err)?;
+            self.hot_warned = false;
+            return Ok(());
         };
         let n = self.inner.lanes();
-        let idx: Vec<usize> = if let Ok(mask) = l.extract::<numpy::PyReadonlyArray1<'_, bool>>() {
-            let m = mask.as_array();
+        // A mask: a numpy bool array, or a list of bools (whose bools were
+        // taken as the indices 1 and 0).
+        let mask: Option<Vec<bool>> =
+            if let Ok(mask) = l.extract::<numpy::PyReadonlyArray1<'_, bool>>() {
+                Some(mask.as_array().to_vec())
+            } else if l.len().is_ok_and(|len| len > 0) {
+                l.extract::<Vec<bool>>().ok()
+            } else {
+                None
+            };
+        let idx: Vec<usize> = if let Some(m) = mask {
             if m.len() != n {
                 return Err(PyValueError::new_err(format!(
                     "lanes: a mask needs one bool per lane ({n}); got {}",
@@ -1289,11 +1790,20 @@ impl Batch {
                 .map(|(i, _)| i)
                 .collect()
         } else {
-            l.extract::<Vec<usize>>().map_err(|_| {
+            let indices = l.extract::<Vec<Count>>().map_err(|_| {
                 PyValueError::new_err(
                     "lanes: give lane indices (ints) or a boolean mask of one per lane",
                 )
-            })?
+            })?;
+            // Every index the library's rule (a negative one is no lane:
+            // lanes are not counted from the end).
+            indices
+                .into_iter()
+                .map(|c| {
+                    let (i, shown) = c.parts("lanes")?;
+                    smact::sim::check_lane_index(i, shown, n).map_err(err)
+                })
+                .collect::<PyResult<_>>()?
         };
         self.inner.reset_lanes(&idx).map_err(err)
     }
@@ -1341,9 +1851,10 @@ impl Batch {
     }
 }
 
-/// A scenario dict as TOML text.
+/// A scenario dict as TOML text (every value by [`toml_value`], named by
+/// its key path from the scenario's root: `load.force_n = NaN is invalid`).
 fn scenario_toml(scenario: &Bound<'_, PyDict>) -> PyResult<String> {
-    let value = toml_value("scenario", scenario.as_any())?;
+    let value = toml_value("", scenario.as_any())?;
     match value {
         toml::Value::Table(t) => {
             toml::to_string(&t).map_err(|e| PyValueError::new_err(format!("scenario: {e}")))
@@ -1455,6 +1966,7 @@ fn _smact(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(actuators, m)?)?;
     m.add_function(wrap_pyfunction!(study, m)?)?;
     m.add_function(wrap_pyfunction!(_scenario_toml, m)?)?;
+    m.add_function(wrap_pyfunction!(_number, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -72,7 +72,10 @@ def test_heat_is_the_exact_first_order_solution():
     s = cli("fiber", "heat", "--current-a", "1.1")["summary"]
     c, a = s["thermal_c_c_per_a2s"], s["thermal_a_per_s"]
     ta = smact.Material.preset("thesis-niti").to_dict()["ambient_c"]
-    out = smact.Fiber("thesis-niti").heat(current_a=1.1, dt_s=1e-3, steps=200)
+    # 200 ms reach 973 C, beyond the model's 400 C: warned (the warning's
+    # own test is test_regression_results_beyond_the_model_are_warned_...).
+    with pytest.warns(UserWarning, match="^temperature-beyond-model: "):
+        out = smact.Fiber("thesis-niti").heat(current_a=1.1, dt_s=1e-3, steps=200)
     t = out["time_s"]
     expect = ta + c * 1.1**2 / a * (1 - np.exp(-a * t))
     # Stepping the exact solution 200 times compounds rounding only: 1e-9 C.
@@ -133,7 +136,9 @@ def test_stress_strain_is_hookean_below_yield():
     np.testing.assert_allclose(f.stress_strain(eps, rm=0.0), m["ep_mpa"] * eps, rtol=1e-12)
     np.testing.assert_allclose(f.stress_strain(eps, rm=1.0), m["em_mpa"] * eps, rtol=1e-12)
     # And the strain law inverts it (same law, solved the other way).
-    s = f.stress_strain(np.array([0.004, 0.02]), rm=0.5)
+    # 0.02 is 793 MPa at rm 0.5, beyond Flexinol's one-cycle 600 MPa: warned.
+    with pytest.warns(UserWarning, match="^stress-beyond-limit: "):
+        s = f.stress_strain(np.array([0.004, 0.02]), rm=0.5)
     np.testing.assert_allclose(f.strain(s, rm=0.5), [0.004, 0.02], rtol=1e-9)
 
 
@@ -227,7 +232,8 @@ def test_force_refuses_a_drive_out_of_range_naming_the_field():
             a.force(1.0, temperature_c=2500.0, branch=branch)
     # The ends of the ranges are allowed (inclusive bounds).
     assert np.isfinite(a.force(1.0, rm=1.0)) and np.isfinite(a.force(1.0, rm=0.0))
-    assert np.isfinite(a.force(1.0, temperature_c=2000.0))
+    with pytest.warns(UserWarning, match="^temperature-beyond-model: T=2000 C"):
+        assert np.isfinite(a.force(1.0, temperature_c=2000.0))
 
 
 def test_solve_returns_every_root_and_each_gives_the_force():
@@ -389,11 +395,273 @@ def test_regression_bad_input_audit_of_the_python_front():
     # other than float64 were "not a number".
     with pytest.raises(ValueError, match="load.force_n = NaN is invalid: must be a finite number"):
         smact.Simulator.from_toml(ex, {"load.force_n": float("nan")})
-    with pytest.raises(ValueError, match="within"):
+    # (2026-12-25, evening) and the refusal printed all 401 digits of 10**400.
+    with pytest.raises(ValueError, match=r"^output.every = 1e400 is invalid: an integer must be within"):
         smact.Simulator.from_toml(ex, {"output.every": 10**400})
     a = smact.Simulator.from_toml(ex, {"load.force_n": np.float32(2.5), "output.every": np.int64(20)})
     b = smact.Simulator.from_toml(ex, {"load.force_n": 2.5, "output.every": 20})
     assert np.array_equal(a.run()["contraction_mm"], b.run()["contraction_mm"])
+
+
+def test_regression_nan_in_a_scenario_dict_sweep_or_per_lane_is_named_by_its_key_path():
+    # The audit of 2026-12-25, evening: a scenario dict went through JSON text
+    # whole, so a NaN anywhere in it was "scenario: expected value at line 1
+    # column 92". Every value from Python now goes through the one rule of the
+    # overrides (toml_value), which names the value by its full key path.
+    import copy
+    import tomllib
+
+    ex = EXAMPLES / "constant-force-step.toml"
+    d = tomllib.loads(ex.read_text())
+    bad = copy.deepcopy(d)
+    bad["load"]["force_n"] = float("nan")
+    msg = r"^load.force_n = NaN is invalid: must be a finite number$"
+    with pytest.raises(ValueError, match=msg):
+        smact.Simulator.from_dict(bad)
+    with pytest.raises(ValueError, match=msg):
+        smact._scenario_toml(bad)
+    # A sweep of that dict, and a sweep whose value is NaN.
+    with pytest.raises(ValueError, match=msg):
+        smact.sweep(bad, "input.amplitude_a", [5.0])
+    with pytest.raises(ValueError, match=msg):
+        smact.sweep(d, "load.force_n", [3.0, float("nan")])
+    # Infinity too, printed as what it is, refused.
+    bad["load"]["force_n"] = float("-inf")
+    with pytest.raises(ValueError, match=r"^load.force_n = -inf is invalid: must be a finite number$"):
+        smact.Simulator.from_dict(bad)
+    # Inside a list (a table input's points), by its index as in a file's
+    # key path (input.points.1.0).
+    with pytest.raises(ValueError, match=r"^input.points.1.0 = NaN is invalid: must be a finite number$"):
+        smact.Simulator.from_toml(ex, {"input.points": [[0.0, 1.0], [float("nan"), 2.0]]})
+    # A Batch lane's value, from a list and from a numpy array.
+    for values in ([3.0, float("nan")], np.array([3.0, np.nan])):
+        with pytest.raises(ValueError, match=r"^load.force_n\[lane 1\] = NaN is invalid: must be a finite number$"):
+            smact.Batch.from_toml(ex, per_lane={"load.force_n": values})
+    # A key that is no str is named as such (it was a TypeError of pyo3's).
+    with pytest.raises(TypeError, match=r"^load: the key 1 is invalid: a key must be a str$"):
+        smact.Simulator.from_dict({**d, "load": {1: 2.0}})
+    # The same dict without the NaN still builds the file's simulator (the
+    # conversion changed no valid value): the summaries are equal.
+    same = smact.Simulator.from_dict(copy.deepcopy(d)).run()["summary"]
+    assert same == smact.Simulator.from_toml(ex).run()["summary"]
+
+
+def test_regression_counts_and_numbers_of_the_wrong_sign_or_type_are_refused_by_name():
+    # The audit of 2026-12-25, evening: a negative count was pyo3's
+    # "OverflowError: can't convert negative int to unsigned", a wrong type a
+    # TypeError that did not name the argument (pyo3 0.30 names it only in a
+    # note), a bool a number and None in an array NaN. Now: a value of the
+    # wrong type is a TypeError, one out of range a ValueError, both
+    # "<argument> = <value> is invalid: <allowed>" (docs/PYTHON.md, Errors).
+    ex = EXAMPLES / "constant-force-step.toml"
+    f = smact.Fiber()
+    a = smact.Actuator.preset("thesis-prototype")
+    sim = smact.Simulator.from_toml(ex)
+    batch = smact.Batch.from_toml(ex, lanes=2)
+    value_errors = [
+        # Fiber.heat's samples are 1 to fiber::MAX_SAMPLES = 1e6 (the CLI's limit).
+        (lambda: f.heat(1.1, 1e-3, -1), r"steps = -1 is invalid: must be between 1 and 1000000"),
+        (lambda: f.heat(1.1, 1e-3, 0), r"steps = 0 is invalid: must be between 1 and 1000000"),
+        # Beyond 64 bits, shown in exponent form (not OverflowError, not 31 digits).
+        (lambda: f.heat(1.1, 1e-3, 10**30), r"steps = 1e30 is invalid: must be between 1 and 1000000"),
+        # Batch.step_scheduled runs 0 to MAX_STEPS = 1e10 steps (a run's limit).
+        (lambda: batch.step_scheduled(-1), r"steps = -1 is invalid: must be between 0 and 10000000000"),
+        (lambda: smact.Batch.from_toml(ex, lanes=-1), r"lanes = -1 is invalid: a batch has 1 to 1000000 lanes"),
+        # A negative lane index is no lane (not counted from the end).
+        (lambda: batch.reset([-1]), r"lanes = -1 is invalid: lane indices run from 0 to 1"),
+        (lambda: a._force_rust_loop(-1, 1.0, 0.0), r"n = -1 is invalid: must be between 0 and 100000000"),
+        # A number beyond the floats.
+        (lambda: sim.step(10**400), r"current_a = 1e400 is invalid: must be a number within"),
+    ]
+    for call, msg in value_errors:
+        with pytest.raises(ValueError, match="^" + msg):
+            call()
+    type_errors = [
+        (lambda: sim.step("1"), r"current_a = '1' is invalid: must be a number, not str"),
+        (lambda: sim.step(None), r"current_a = None is invalid: must be a number, not NoneType"),
+        (lambda: sim.step(1.0, bias_current_a=None), r"bias_current_a = None is invalid"),
+        (lambda: sim.advance(None, 1.0), r"h_s = None is invalid"),
+        (lambda: sim.scheduled_current_a("0"), r"time_s = '0' is invalid"),
+        (lambda: f.heat(1.1, 1e-3, 2.0), r"steps = 2.0 is invalid: must be a whole number \(an int\), not float"),
+        (lambda: f.heat(1.1, 1e-3, None), r"steps = None is invalid: must be a whole number"),
+        (lambda: f.heat(1.1, None, 3), r"dt_s = None is invalid: must be a number"),
+        (lambda: f.stress_strain([0.01], rm=None), r"rm = None is invalid"),
+        (lambda: a.solve("length", None, 2.5), r"force_n = None is invalid"),
+        (lambda: smact.Material.preset("thesis-niti").with_diameter("0.2"), r"diameter_mm = '0.2' is invalid"),
+        (lambda: batch.step_scheduled(1.0), r"steps = 1.0 is invalid: must be a whole number"),
+        (lambda: smact.Batch.from_toml(ex, lanes=2.0), r"lanes = 2.0 is invalid: must be a whole number"),
+        # None where an array belongs was read as NaN (and refused as a NaN
+        # temperature, stroke or current: the argument's name was right, the
+        # value not the caller's); inside a list too.
+        (lambda: f.phase(None), r"temperature_c = None is invalid: must be a number or an array of numbers"),
+        (lambda: f.phase([20.0, None]), r"temperature_c = \[20.0, None\] is invalid: must be numbers; element 1 is None"),
+        (lambda: f.stress_strain(None, 0.0), r"strain = None is invalid"),
+        (lambda: f.strain(None, 0.0), r"stress_mpa = None is invalid"),
+        (lambda: a.force(None), r"stroke_mm = None is invalid"),
+        (lambda: batch.step(None), r"current_a = None is invalid"),
+        (lambda: batch.step([1.0, None]), r"current_a = \[1.0, None\] is invalid: must be numbers; element 1 is None"),
+        (lambda: batch.step(1.0, external_force_n=[0.0, None]), r"external_force_n = .* element 1 is None"),
+        (lambda: batch.advance(None, 1.0), r"h_s = None is invalid"),
+        # A str numpy would parse ("2" was 2 mm).
+        (lambda: a.force("2"), r"stroke_mm = '2' is invalid: must be a number or an array of numbers, not str"),
+    ]
+    for call, msg in type_errors:
+        with pytest.raises(TypeError, match="^" + msg):
+            call()
+    # Nothing stepped.
+    assert sim.time_s == 0.0 and batch.time_s == 0.0
+    # The accepted kinds still are: ints, numpy scalars and arrays of ints.
+    assert sim.step(np.int64(1))["supply_current_a"] == 1.0
+    assert sim.step(np.float32(2.0))["supply_current_a"] == 2.0
+    assert len(f.heat(1.1, 1e-3, np.int64(3))["time_s"]) == 4
+    assert np.array_equal(a.force(np.array([1, 2])), a.force([1.0, 2.0]))
+
+
+def test_regression_minor_coercions_of_the_python_front():
+    # The audit of 2026-12-25, evening.
+    ex = EXAMPLES / "constant-force-step.toml"
+    bend = smact.Bend.preset("one-pair")
+    # Bend.pose(None, 20) bent about the default axis (study() leaves a None
+    # option out); a bool was a bare flag.
+    with pytest.raises(TypeError, match=r"^axis_deg = None is invalid: must be a number"):
+        bend.pose(None, 20.0)
+    with pytest.raises(TypeError, match=r"^angle_deg = True is invalid: must be a number, not bool"):
+        bend.pose(30.0, True)
+    # A fiber name with the separators of --heat was split into two fibers
+    # ("A1=5,B1" heated A1 to 5 C and B1 to 150 C).
+    for name in ("A1=5,B1", "A1,B1", "A1=5", ""):
+        with pytest.raises(ValueError, match=r"^heat: the fiber name .* is invalid"):
+            bend.statics({name: 150})
+    with pytest.raises(TypeError, match=r"^heat\['A1'\] = None is invalid: must be a number"):
+        bend.statics({"A1": None})
+    # Simulator.step(True) was 1 A; np.bool_ too. The state is left.
+    sim = smact.Simulator.from_toml(ex)
+    for b in (True, np.bool_(True)):
+        with pytest.raises(TypeError, match=r"^current_a = (np.)?True_? is invalid: must be a number, not bool"):
+            sim.step(b)
+    with pytest.raises(TypeError, match=r"^current_a = .* is invalid: .*not bool"):
+        smact.Batch.from_toml(ex, lanes=2).step(np.array([True, False]))
+    assert sim.time_s == 0.0
+    # Batch.reset of a list of bools took them as the indices 1 and 0
+    # ([True, False, False, True] reset lanes 1 and 0, not 0 and 3): a mask.
+    batch = smact.Batch.from_toml(ex, lanes=4)
+    for _ in range(3):
+        batch.step(6.0)
+    batch.reset([True, False, False, True])
+    assert list(batch.sample()["time_s"] == 0.0) == [True, False, False, True]
+    # Fiber.phase of a 2-D array returned 1-D, while docs/PYTHON.md promises
+    # the input's shape. The path is walked in the array's C order, so the
+    # result is the flat path's phase, reshaped (invariant, exact: the same
+    # arithmetic); a Fortran-ordered copy of the same values gives the same.
+    f = smact.Fiber()
+    grid = np.array([[20.0, 60.0, 95.0], [70.0, 150.0, 40.0]])
+    out = f.phase(grid)
+    assert out.shape == (2, 3)
+    assert np.array_equal(out, f.phase(grid.ravel()).reshape(2, 3))
+    assert np.array_equal(f.phase(np.asfortranarray(grid)), out)
+    assert f.phase(20.0).shape == ()
+    # The other elementwise functions keep the shape too.
+    assert f.stress_strain(np.full((2, 2), 0.01), 0.0).shape == (2, 2)
+    assert f.strain(np.full((3, 1), 100.0), 0.0).shape == (3, 1)
+    # A per-lane sequence of 1e7 values was converted (18.7 s) before its
+    # length was refused: the length comes first. This sequence fails the
+    # test if it is iterated at all.
+    class Long:
+        def __init__(self, n=10_000_000):
+            self.n = n
+
+        def __len__(self):
+            return self.n
+
+        def __iter__(self):
+            raise AssertionError("iterated before its length was checked")
+
+    with pytest.raises(ValueError, match=r'^per_lane\["load.force_n"\] has 10000000 values: lanes = 10000000 is invalid: a batch has 1 to 1000000 lanes'):
+        smact.Batch.from_toml(ex, per_lane={"load.force_n": Long()})
+    # A sequence of no length (a generator) is read up to one value beyond
+    # the limit, never on (this one would never end).
+    import itertools
+
+    with pytest.raises(ValueError, match=r"has more than 1000000 values: lanes = more than 1000000 is invalid"):
+        smact.Batch.from_toml(ex, per_lane={"load.force_n": (3.0 for _ in itertools.count())})
+    # A mismatch with lanes= is refused by length alone, before any value.
+    with pytest.raises(ValueError, match=r"has 5 values, but the batch has 2 lanes"):
+        smact.Batch.from_toml(ex, per_lane={"load.force_n": Long(5)}, lanes=2)
+
+
+def _beyond(record, code):
+    return [w for w in record if issubclass(w.category, UserWarning) and str(w.message).startswith(code + ": ")]
+
+
+def test_regression_results_beyond_the_model_are_warned_as_run_warns():
+    # The audit of 2026-12-25, evening: Fiber.heat at 1000 A reached 3e9 C,
+    # Fiber.stress_strain gave 30000 MPa and Simulator.step 1e3-1e6 C with no
+    # warning, while run() and the FMU warn above the model's 400 C
+    # (smact::fiber::range::MODEL_MAX_C). Each now raises the app's warning
+    # (smact_app::warn, the words of run()'s) as a UserWarning "code: message".
+    import warnings
+
+    f = smact.Fiber()
+    m = f.material.to_dict()
+    # C and a as the CLI reports them for the same material.
+    s = cli("fiber", "heat", "--current-a", "1.1")["summary"]
+    c, a, ta = s["thermal_c_c_per_a2s"], s["thermal_a_per_s"], m["ambient_c"]
+
+    def peak(i, t):
+        # Eq. 3.2 from ambient (the closed form of test_heat_is_the_exact_...).
+        return ta + c * i**2 / a * (1 - math.exp(-a * t))
+
+    def caught(call):
+        with warnings.catch_warnings(record=True) as w:
+            warnings.simplefilter("always")
+            call()
+        return w
+
+    # 1000 A for 1 s is far beyond 400 C by Eq. 3.2; 0.9 A for 50 ms far below.
+    assert peak(1000.0, 1.0) > 1e6 and peak(0.9, 0.05) < 400.0
+    hot = _beyond(caught(lambda: f.heat(1000.0, 1e-3, 1000)), "temperature-beyond-model")
+    assert len(hot) == 1 and "above 400 C" in str(hot[0].message), [str(x.message) for x in hot]
+    assert caught(lambda: f.heat(0.9, 1e-3, 50)) == []
+    # Stress: Austenite is linear in the thesis law (test_stress_strain_is_
+    # hookean...), so strain 0.5 is Ep * 0.5 = 30000 MPa, beyond any fatigue
+    # table's one-cycle limit (at most 1e4 MPa, FatigueTable::validate);
+    # strain 1e-4 is 6 MPa, below any (Flexinol's first point is 600 MPa,
+    # the limit a material without a table is held to).
+    assert m["ep_mpa"] * 0.5 > 1e4 and m["ep_mpa"] * 1e-4 < 600.0
+    w = _beyond(caught(lambda: f.stress_strain([1e-4, 0.5], 0.0)), "stress-beyond-limit")
+    assert len(w) == 1 and "30000 MPa" in str(w[0].message)
+    assert caught(lambda: f.stress_strain([1e-4], 0.0)) == []
+    # An actuator's drive at 1000 C, as `actuator force-stroke` warns of it.
+    act = smact.Actuator.preset("thesis-prototype")
+    assert len(_beyond(caught(lambda: act.force(1.0, temperature_c=1000.0)), "temperature-beyond-model")) == 1
+    assert caught(lambda: act.force(1.0, temperature_c=100.0)) == []
+    # Simulator.step at 1000 A (83 A a fiber of the prototype's 12) is beyond
+    # 400 C after the first 0.1 ms step: 2120 * (1000/12)^2 * 1e-4 = 1472 C by
+    # Eq. 3.2's first-order term. Warned once per simulator, not per step,
+    # and again after a reset (a new run), as the FMU does.
+    ex = EXAMPLES / "constant-force-step.toml"
+    sim = smact.Simulator.from_toml(ex)
+
+    def steps(n, i):
+        for _ in range(n):
+            out = sim.step(i)
+        return out
+
+    w = caught(lambda: steps(5, 1000.0))
+    assert len(_beyond(w, "temperature-beyond-model")) == 1 and len(w) == 1
+    assert "Simulator at t = 0.0001 s" in str(w[0].message)
+    assert caught(lambda: steps(5, 1000.0)) == []
+    sim.reset()
+    assert len(caught(lambda: sim.advance(1e-3, 1000.0))) == 1
+    # The example's own 6 A (250 C at its peak, test_run_warns_as_the_cli_does)
+    # is never warned of, over a whole run of steps.
+    quiet = smact.Simulator.from_toml(ex)
+    n = quiet.steps
+    assert caught(lambda: [quiet.step(quiet.scheduled_current_a(quiet.time_s)) for _ in range(n)]) == []
+    # A batch warns once, naming the lane.
+    batch = smact.Batch.from_toml(ex, lanes=3)
+    w = caught(lambda: [batch.step([0.0, 1000.0, 0.0]) for _ in range(3)])
+    assert len(w) == 1 and "Batch lane 1 at t = 0.0001 s" in str(w[0].message)
 
 
 def test_from_dict_equals_the_file_and_bad_fields_are_named():

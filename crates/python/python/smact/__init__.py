@@ -14,7 +14,10 @@ are fractions (0.04, not 4 %).
 True
 
 Errors are ``ValueError`` with the message the CLI prints (the field, the
-value and what is allowed).
+value and what is allowed), or ``TypeError`` in the same form for a value of
+the wrong type (None, a bool or a str where a number belongs). Results beyond
+the model (a fiber above 400 C, a stress beyond the one-cycle limit) raise a
+``UserWarning`` whose message starts with the CLI's warning code.
 """
 
 from __future__ import annotations
@@ -32,6 +35,7 @@ from ._smact import (  # noqa: F401  (re-exported)
     Simulator,
     State,
     __version__,
+    _number,
     _scenario_toml,
     actuators,
     materials,
@@ -106,17 +110,33 @@ class Bend:
         """The pose bent by ``angle_deg`` about the axis at ``axis_deg``:
         ``disks`` (positions and frames, mm) and ``fibers`` (length and
         strain of each) as dicts of numpy arrays, ``summary`` (tip position,
-        total angle...) and ``warnings`` (strains beyond the limits)."""
-        s = study("bend", *self._words, axis_deg=axis_deg, angle_deg=angle_deg, **options)
+        total angle...) and ``warnings`` (strains beyond the limits).
+        Both angles are required numbers (None is refused, not the
+        default axis ``study()`` would take for a missing option)."""
+        axis = _number("axis_deg", axis_deg)
+        angle = _number("angle_deg", angle_deg)
+        s = study("bend", *self._words, axis_deg=axis, angle_deg=angle, **options)
         return _with_columns(s)
 
     def statics(self, heat: Mapping[str, float], **options: Any) -> Dict[str, Any]:
         """The equilibrium pose when the named fibers are heated to the given
         temperatures (degC), e.g. ``heat={"A1": 150}``, against the
-        backbone's stiffness (docs/MODEL-bend.md)."""
+        backbone's stiffness (docs/MODEL-bend.md). A fiber's name is a str
+        without ``=`` or ``,`` (the separators of ``--heat A1=150,B1=90``,
+        which a name would split), its temperature a number."""
         if not heat:
             raise ValueError("heat: name at least one fiber and its temperature, e.g. {'A1': 150}")
-        spec = ",".join(f"{name}={float(t)!r}" for name, t in heat.items())
+        parts = []
+        for name, t in heat.items():
+            if not isinstance(name, str):
+                raise TypeError(f"heat: the key {name!r} is invalid: a fiber's name must be a str")
+            if "=" in name or "," in name or not name.strip():
+                raise ValueError(
+                    f"heat: the fiber name {name!r} is invalid: must be a fiber's name "
+                    "(no '=' or ',', not empty), e.g. {'A1': 150}"
+                )
+            parts.append(f"{name}={_number(f'heat[{name!r}]', t)!r}")
+        spec = ",".join(parts)
         s = study("bend", *self._words, heat=spec, **options)
         return _with_columns(s)
 

@@ -1,4 +1,10 @@
-"""Type stubs of the extension module smact._smact (see smact/__init__.py)."""
+"""Type stubs of the extension module smact._smact (see smact/__init__.py).
+
+A `float` argument takes a float, an int or a numpy scalar (not a bool); an
+`int` one a Python or numpy int (not a bool or a float); an `ArrayLike` one a
+number or an array of numbers (not None, bools or strs). Others raise
+TypeError naming the argument (docs/PYTHON.md, Errors).
+"""
 
 from os import PathLike
 from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
@@ -148,3 +154,4 @@ def materials() -> List[str]: ...
 def actuators() -> List[str]: ...
 def study(command: str, *args: str, **options: Any) -> Dict[str, Any]: ...
 def _scenario_toml(scenario: Mapping[str, Any]) -> str: ...
+def _number(name: str, value: float) -> float: ...
