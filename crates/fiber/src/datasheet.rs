@@ -171,18 +171,15 @@ pub fn regenerate(material: &Material, stress_mpa: f64) -> Result<ModelRow, Fibe
             });
         }
     }
-    for _ in 0..60 {
-        let mid = 0.5 * (lo + hi);
-        if contract(mid).is_none_or(|(t, _)| t > 1.0) {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-        if hi - lo <= 1e-7 * hi {
-            break;
-        }
-    }
-    let current = 0.5 * (lo + hi);
+    // Then bisect to 1e-7 of the bracket's top (within 2e-7 of the current:
+    // the top is at most twice it).
+    let Ok(bracket) = smact_root::bisect_by(
+        |i| Ok::<_, std::convert::Infallible>(contract(i).is_some_and(|(t, _)| t <= 1.0)),
+        lo,
+        hi,
+        1e-7 * hi,
+    );
+    let current = bracket.mid();
     let (_, hot) = contract(current).ok_or_else(|| FiberError::Unreachable {
         what: "1 s contraction".into(),
         detail: "the bisection lost its bracket".into(),

@@ -430,32 +430,18 @@ impl ThermalModel {
         match self.loss {
             HeatLoss::Linear => self.ambient_c + q / self.a,
             HeatLoss::Nonlinear(cv) => {
-                // L is increasing; Newton from above the root converges
-                // monotonically for a convex L, safeguarded by a bracket.
+                // L is increasing: bracket the root by doubling the rise,
+                // then safeguarded Newton from above (`smact_root::rtsafe`;
+                // it converges monotonically for a convex L) to a loss
+                // within 1e-12 of q, relative.
                 let (mut lo, mut hi) = (self.ambient_c, self.ambient_c + 1.0);
                 while cv.loss(hi, self.ambient_c).0 < q && hi < 1e7 {
                     lo = hi;
                     hi = self.ambient_c + 2.0 * (hi - self.ambient_c);
                 }
-                let mut t = hi;
-                for _ in 0..200 {
-                    let (l, dl) = cv.loss(t, self.ambient_c);
-                    let f = l - q;
-                    if f > 0.0 {
-                        hi = t;
-                    } else {
-                        lo = t;
-                    }
-                    let mut next = t - f / dl;
-                    if !(next > lo && next < hi) {
-                        next = 0.5 * (lo + hi);
-                    }
-                    if (next - t).abs() <= 1e-12 * (1.0 + t.abs()) {
-                        return next;
-                    }
-                    t = next;
-                }
-                t
+                let loss = |t: f64| cv.loss(t, self.ambient_c);
+                let tol = 1e-12 * (1.0 + q.abs());
+                smact_root::rtsafe(|t| loss(t).0 - q, |t| loss(t).1, lo, hi, hi, tol, 200).x
             }
         }
     }

@@ -53,10 +53,12 @@ pub(crate) fn add(r: &mut Reproduction) -> Result<(), ReproduceError> {
             .into(),
         model_shows: format!(
             "The two-pair (4 degree-of-freedom) preset bent {theta} deg about the axis at psi = {psi} deg along a \
-             constant-curvature backbone (Eq. 5.1-5.9): {contract} of {} fibers ({}) must contract and {stretch} are \
-             stretched; the top disk has turned {turned:.1} deg. `smact bend --preset two-pair --view out.html` shows it in 3D.",
+             constant-curvature backbone (Eq. 5.1-5.9): {contract} of {} fibers ({}) must contract and {stretch} {} \
+             stretched; the top disk has turned {turned:.1} deg. `smact bend --preset two-pair --axis-deg {psi} --angle-deg {theta} \
+             --view out.html` shows it in 3D.",
             fibers.len(),
-            names.join(", ")
+            names.join(", "),
+            if stretch == 1 { "is" } else { "are" }
         ),
         checks: vec![
             ("the top disk turns by the total bend angle".into(), (turned - theta).abs() < 1e-9),
