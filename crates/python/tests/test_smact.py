@@ -761,6 +761,21 @@ def test_batch_refuses_bad_shapes_and_values_naming_them():
         smact.Batch.from_toml(path, per_lane={"load.force_n": [1.0, -2.0]})
 
 
+def test_regression_a_batch_lane_failing_mid_step_leaves_every_lane_unchanged():
+    # 500 N on lane 1 is far beyond what the actuator's fibers hold (some
+    # 14 GPa): the lane's equilibrium fails inside the step, after lanes 0 and
+    # 2 stepped. It used to leave them one step on; now the call is all or
+    # nothing.
+    batch = smact.Batch.from_toml(EXAMPLES / "constant-force-step.toml", lanes=3)
+    batch.step(6.0)
+    before = batch.sample()
+    with pytest.raises(ValueError, match="lane 1: "):
+        batch.step(6.0, external_force_n=[0.0, 500.0, 0.0])
+    after = batch.sample()
+    for key, value in before.items():
+        np.testing.assert_array_equal(after[key], value, err_msg=key)
+
+
 # ----------------------------------------------------------------------- bend
 
 
