@@ -465,7 +465,7 @@ def test_regression_counts_and_numbers_of_the_wrong_sign_or_type_are_refused_by_
         # Beyond 64 bits, shown in exponent form (not OverflowError, not 31 digits).
         (lambda: f.heat(1.1, 1e-3, 10**30), r"steps = 1e30 is invalid: must be between 1 and 1000000"),
         # Batch.step_scheduled runs 0 to MAX_STEPS = 1e10 steps (a run's limit).
-        (lambda: batch.step_scheduled(-1), r"steps = -1 is invalid: must be between 0 and 10000000000"),
+        (lambda: batch.step_scheduled(-1), r"steps = -1 is invalid: must be between 0 and 1e10"),
         (lambda: smact.Batch.from_toml(ex, lanes=-1), r"lanes = -1 is invalid: a batch has 1 to 1000000 lanes"),
         # A negative lane index is no lane (not counted from the end).
         (lambda: batch.reset([-1]), r"lanes = -1 is invalid: lane indices run from 0 to 1"),

@@ -234,7 +234,7 @@ impl Batch {
     /// over the step ([`Simulator::step_with_inputs`]): `inputs[i]` for lane
     /// `i`. Every lane's inputs are checked first.
     pub fn step(&mut self, inputs: &[Inputs]) -> Result<(), SimError> {
-        self.check_reach(|sim| sim.step_s())?;
+        self.check_reach(|sim, s| (sim.step_s(), ("time_s", s.time_s)))?;
         self.check_inputs(inputs)?;
         self.each(|i, sim, s| sim.step_with_checked_inputs(s, inputs[i]))
     }
@@ -253,7 +253,7 @@ impl Batch {
     /// step. On an error no lane has moved (all or nothing, as every call).
     pub fn run_scheduled(&mut self, steps: u64) -> Result<(), SimError> {
         // Bounded as a run is (10^15 steps asked for ran on for ever).
-        self.check_reach(|sim| steps as f64 * sim.step_s())?;
+        self.check_reach(|sim, _| (steps as f64 * sim.step_s(), ("steps", steps as f64)))?;
         self.each(|_, sim, s| {
             for _ in 0..steps {
                 sim.step(s)?;
@@ -266,7 +266,7 @@ impl Batch {
     /// held ([`Simulator::advance`]).
     pub fn advance(&mut self, inputs: &[Inputs], h_s: f64) -> Result<(), SimError> {
         check_communication_step(h_s)?;
-        self.check_reach(|_| h_s)?;
+        self.check_reach(|_, _| (h_s, ("h_s", h_s)))?;
         self.check_inputs(inputs)?;
         self.each(|i, sim, s| sim.advance_checked(s, inputs[i], h_s))
     }
@@ -283,11 +283,17 @@ impl Batch {
         }
     }
 
-    /// [`Simulator::check_reach`] of every lane for a step of `h_s(lane's
-    /// simulator)` seconds, before any lane steps.
-    fn check_reach(&self, h_s: impl Fn(&Simulator) -> f64) -> Result<(), SimError> {
+    /// [`Simulator::check_reach`] of every lane, before any lane steps:
+    /// `step(lane's simulator, lane's state)` is the step's length, s, and
+    /// what the caller asked (field, value) for the refusal.
+    fn check_reach<'a>(
+        &self,
+        step: impl Fn(&Simulator, &SimState) -> (f64, (&'a str, f64)),
+    ) -> Result<(), SimError> {
         for (i, (sim, s)) in self.sims.iter().zip(&self.states).enumerate() {
-            sim.check_reach(s, h_s(sim)).map_err(|e| lane_error(i, e))?;
+            let (h_s, asked) = step(sim, s);
+            sim.check_reach(s, h_s, asked)
+                .map_err(|e| lane_error(i, e))?;
         }
         Ok(())
     }

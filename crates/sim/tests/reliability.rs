@@ -301,10 +301,23 @@ fn regression_a_callers_inputs_beyond_a_run_are_refused_and_leave_the_state() {
         e.contains("(set by load.force_n and external_force_n)"),
         "{e}"
     );
+    // The refusal names what was asked: one more step of a state at the
+    // limit (1e7 s) names its time, a batch's run its steps (they were all
+    // "h_s", which neither call has).
+    let mut end = s;
+    end.time_s = 1e7;
+    let e = sim
+        .step_with_inputs(&mut end, Inputs::current(0.0))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("time_s = 10000000 is invalid: takes the state from t = 10000000 s"),
+        "{e}"
+    );
     let mut b = Batch::new(vec![sim.clone(), sim]).unwrap();
     let e = b
         .run_scheduled(1_000_000_000_000_000)
         .unwrap_err()
         .to_string();
-    assert!(e.contains("lane 0") && e.contains("h_s"), "{e}");
+    assert!(e.starts_with("lane 0: steps = 1e15 is invalid"), "{e}");
 }

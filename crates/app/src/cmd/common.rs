@@ -269,7 +269,14 @@ pub fn count_shown(
 ) -> Result<usize> {
     match n {
         Some(n) if (lo..=hi).contains(&n) => Ok(n),
-        _ => refused_as(flag, shown, &format!("must be between {lo} and {hi}")),
+        _ => {
+            let show = |n: usize| smact::fiber::range::show_count(n as f64);
+            refused_as(
+                flag,
+                shown,
+                &format!("must be between {} and {}", show(lo), show(hi)),
+            )
+        }
     }
 }
 

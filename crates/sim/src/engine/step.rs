@@ -246,7 +246,7 @@ impl Simulator {
     /// Allocates nothing (except for an error's message).
     #[inline]
     pub fn step_with_inputs(&self, s: &mut SimState, inputs: Inputs) -> Result<(), SimError> {
-        self.check_reach(s, self.dt)?;
+        self.check_reach(s, self.dt, ("time_s", s.time_s))?;
         self.check_inputs(&inputs)?;
         self.step_with_checked_inputs(s, inputs)
     }
@@ -277,7 +277,7 @@ impl Simulator {
     /// or a step's failure (the state at the failing step).
     pub fn advance(&self, s: &mut SimState, inputs: Inputs, h_s: f64) -> Result<(), SimError> {
         check_communication_step(h_s)?;
-        self.check_reach(s, h_s)?;
+        self.check_reach(s, h_s, ("h_s", h_s))?;
         self.check_inputs(&inputs)?;
         self.advance_checked(s, inputs, h_s)
     }
@@ -287,16 +287,24 @@ impl Simulator {
     /// run, so that a caller's step or communication step (`h_s = 1e308`
     /// stepped for ever) is bounded like a scenario's duration, and the time
     /// always resolves a step (near 1e12 steps `time_s + step_s` rounded to
-    /// `time_s` and a communication step never ended).
-    pub(crate) fn check_reach(&self, s: &SimState, h_s: f64) -> Result<(), SimError> {
+    /// `time_s` and a communication step never ended). The refusal names
+    /// what the caller asked, `asked = (field, value)`: `h_s` of a
+    /// communication step, the state's `time_s` of one more step, the
+    /// `steps` of a batch's run.
+    pub(crate) fn check_reach(
+        &self,
+        s: &SimState,
+        h_s: f64,
+        asked: (&str, f64),
+    ) -> Result<(), SimError> {
         let most = crate::MAX_STEPS as f64 * self.dt;
         if s.time_s + h_s <= most {
             return Ok(());
         }
         let show = smact_fiber::range::show;
         Err(SimError::invalid(
-            "h_s",
-            h_s,
+            asked.0,
+            asked.1,
             format!(
                 "takes the state from t = {} s to {} s, beyond {:.0e} steps of time.step_s = {} s \
                  ({} s), the longest run smact steps",
