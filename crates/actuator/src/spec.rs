@@ -59,7 +59,8 @@ pub struct ActuatorSpec {
     /// Disk diameter D: the circle the notches lie on, mm.
     pub disk_diameter_mm: f64,
     /// Offset angle beta between the notches one fiber joins on successive
-    /// disks, degrees (0 < beta < 360).
+    /// disks, degrees (0 <= beta < 360; 0: straight fibers, a bundle of
+    /// `2*Nn` parallel wires).
     pub offset_angle_deg: f64,
     /// Actuator length La, first to last disk, when fully contracted (fibers
     /// at their memorised length), mm.
@@ -308,16 +309,20 @@ pub(crate) fn check_spec_range(field: &str, v: f64) -> Result<f64, ActuatorError
     smact_fiber::range::lookup(SPEC_RANGES, field).check(field, v, ActuatorError::invalid)
 }
 
-/// Checks the offset angle beta, an open range (0, 360) degrees (a turn of
-/// 0 or 360 degrees winds no helix), so not a [`SPEC_RANGES`] entry.
+/// Checks the offset angle beta, the half-open range [0, 360) degrees, so
+/// not a [`SPEC_RANGES`] entry. 0 is the straight actuator: every fiber runs
+/// along the axis (chord 0), so the actuator is `2*Nn` parallel straight
+/// wires of length `La` (docs/MODEL-actuator.md, "Straight wires"); 360
+/// would wind a whole turn between two disks, the same straight segments,
+/// and is refused as a second name for 0.
 pub(crate) fn check_offset_angle(v: f64) -> Result<f64, ActuatorError> {
-    if v.is_finite() && v > 0.0 && v < 360.0 {
+    if v.is_finite() && (0.0..360.0).contains(&v) {
         Ok(v)
     } else {
         Err(ActuatorError::invalid(
             "offset_angle_deg",
             v,
-            "must be between 0 and 360 degrees (exclusive)",
+            "must be at least 0 and below 360 degrees (0: straight fibers along the axis)",
         ))
     }
 }

@@ -169,6 +169,36 @@ fn every_preset_validates_and_round_trips_through_toml() {
 }
 
 #[test]
+fn a_zero_offset_angle_is_a_bundle_of_straight_wires() {
+    // beta = 0: chord 0, so every segment is the disk spacing and the 2*Nn
+    // fibers are straight wires of length La in parallel: strain x/La,
+    // factor 2*Nn (sin(alpha) = 1), gain 1, force 2*Nn*sigma*A.
+    let spec = ActuatorSpec {
+        offset_angle_deg: 0.0,
+        notches: 1,
+        disks: 2,
+        length_mm: 100.0,
+        ..ActuatorSpec::preset("thesis-prototype").unwrap()
+    };
+    spec.validate().unwrap();
+    let g = Geometry::new(&spec).unwrap();
+    assert_eq!(g.chord_mm, 0.0);
+    assert_eq!(g.fibers(), 2);
+    for x in [0.0, 1.0, 4.0] {
+        // x/100 in floating point: (100 + x)/100 - 1 rounds within 2 ulp of 1.
+        assert!((g.strain(x) - x / 100.0).abs() <= 4.0 * f64::EPSILON, "{x}");
+        assert_eq!(g.factor(x), 2.0);
+        assert_eq!(g.gain(x), 1.0);
+        assert_eq!(g.strain_rate(x), 1.0 / 100.0);
+        // 200 MPa on two wires of 0.01 mm^2 pulls 4 N.
+        assert_eq!(g.force_n(x, 200.0, 0.01), 4.0);
+    }
+    assert_eq!(g.stroke_for_strain(0.04), Some(4.0));
+    assert_eq!(g.fiber_length_mm(), 100.0);
+    assert_eq!(g.total_wire_mm(), 200.0);
+}
+
+#[test]
 fn bad_specs_name_the_field() {
     let base = ActuatorSpec::preset("thesis-prototype").unwrap();
     let cases: Vec<(ActuatorSpec, &str)> = vec![
@@ -195,7 +225,7 @@ fn bad_specs_name_the_field() {
         ),
         (
             ActuatorSpec {
-                offset_angle_deg: 0.0,
+                offset_angle_deg: -1.0,
                 ..base.clone()
             },
             "offset_angle_deg",

@@ -502,3 +502,44 @@ fn flexinol_pair_with_latent_heat_balances_forces_and_heats_its_wire() {
     // Austenite start, so the driven actuator contracts.
     assert!(summary.peak_contraction_mm > 0.1, "{summary:?}");
 }
+
+#[test]
+fn straight_wires_under_a_weight_contract_by_the_transformation_strain() {
+    // examples/straight-wires-dead-weight.toml: offset_angle_deg = 0, so the
+    // actuator is two straight Flexinol wires of La = 100 mm in parallel.
+    // Their stress is F/(2A) at any stroke (the factor is 2, sin(alpha) = 1),
+    // and under the transformation law at a constant stress the strain is
+    // eps = sigma/Ep + Rm*D, D = sigma*(1/Em - 1/Ep) + H_sat*(1 - exp(-sigma/sigma_t))
+    // (docs/MODEL-wire.md), so the contraction since t = 0 is exactly
+    // La*(Rm(0) - Rm)*D: a closed form in the fraction the run reports.
+    let text = include_str!("../../../examples/straight-wires-dead-weight.toml");
+    let (_, samples, summary) = run_text(text, &[]).unwrap();
+    // flexinol-lt-150um: d = 0.1524 mm, Ep 83000, Em 28000 MPa,
+    // H_sat 0.0393, sigma_t 10.2 MPa.
+    let area = std::f64::consts::PI * 0.1524 * 0.1524 / 4.0;
+    let sigma = 5.0 / (2.0 * area);
+    let d = sigma * (1.0 / 28000.0 - 1.0 / 83000.0) + 0.0393 * (1.0 - (-sigma / 10.2).exp());
+    // 8 s of 1 ms steps, every 10th kept, and t = 0.
+    assert_eq!(samples.len(), 801);
+    let rm0 = samples[0].actuators[0].rm;
+    for s in &samples {
+        let a = &s.actuators[0];
+        // The dead weight's equilibrium holds the force to its solve's
+        // tolerance; 1e-9 relative is far inside it here.
+        assert_relative_eq!(a.stress_mpa, sigma, max_relative = 1e-9);
+        let expected = 100.0 * (rm0 - a.rm) * d;
+        // 1e-9 mm: the stroke's rounding (100 mm x a few ulp) and the stress's
+        // 1e-9 relative above (d(eps)/d(sigma) x 1e-7 MPa x 100 mm < 1e-9 mm).
+        assert!(
+            (a.contraction_mm - expected).abs() < 1e-9,
+            "t = {}: {} vs {expected}",
+            s.time_s,
+            a.contraction_mm
+        );
+    }
+    // It transforms almost fully: a 4.25 % swing of which at least 99 %.
+    assert!(
+        summary.peak_contraction_mm > 0.99 * 100.0 * d,
+        "{summary:?}"
+    );
+}
