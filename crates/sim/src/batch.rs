@@ -28,9 +28,9 @@
 //! lane whose physics fails mid-step ([`SimError::LoadTooLarge`], ...),
 //! leaves every lane's state as it was before the call, and the error of the
 //! lowest failing lane is returned as [`SimError::Lane`]. The price is one
-//! copy of each lane's state per call (a few hundred bytes, against a step
-//! of 0.1-0.3 us; once per call of [`Batch::run_scheduled`], whatever its
-//! number of steps).
+//! copy of each lane's state per call (a bulk copy per block: 5-7 % of a
+//! lockstep [`Batch::step`] of dead weights, docs/PERFORMANCE.md; once per
+//! call of [`Batch::run_scheduled`], whatever its number of steps).
 
 use rayon::prelude::*;
 
@@ -321,8 +321,9 @@ impl Batch {
         let block = |(b, ((sims, states), next)): Block<'_>| {
             let base = b * BLOCK_LANES;
             let mut first = None;
-            for (j, ((sim, s), n)) in sims.iter().zip(states).zip(next.iter_mut()).enumerate() {
-                *n = *s;
+            // One bulk copy of the block's states (faster than lane by lane).
+            next.copy_from_slice(states);
+            for (j, (sim, n)) in sims.iter().zip(next.iter_mut()).enumerate() {
                 if let Err(e) = f(base + j, sim, n)
                     && first.is_none()
                 {
