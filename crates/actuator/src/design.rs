@@ -143,6 +143,10 @@ pub struct DesignParams {
     pub disk_diameter_mm: f64,
     /// Offset angle beta, degrees.
     pub offset_angle_deg: f64,
+    /// A straight actuator's wire count (`ActuatorSpec::wires`), fixed: no
+    /// design variable (the notches do not count such wires).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wires: Option<u32>,
 }
 
 impl DesignParams {
@@ -154,6 +158,7 @@ impl DesignParams {
             length_mm: spec.length_mm,
             disk_diameter_mm: spec.disk_diameter_mm,
             offset_angle_deg: spec.offset_angle_deg,
+            wires: spec.wires,
         }
     }
 
@@ -205,13 +210,17 @@ impl DesignParams {
     /// The geometry of these variables (Eq. 4.1-4.4).
     #[inline]
     pub fn geometry(&self) -> Geometry {
-        Geometry::from_parts(
+        let g = Geometry::from_parts(
             self.notches,
             self.disks,
             self.length_mm,
             self.disk_diameter_mm,
             self.offset_angle_deg,
-        )
+        );
+        match self.wires {
+            Some(n) => g.with_fibers(n),
+            None => g,
+        }
     }
 }
 
@@ -520,12 +529,29 @@ impl DesignProblem {
         }
     }
 
+    /// Refuses a variable that moves nothing: the notches of a straight
+    /// actuator whose `wires` count its fibers.
+    fn check_variable(&self, var: DesignVariable) -> Result<(), ActuatorError> {
+        match (var, self.params.wires) {
+            (DesignVariable::Notches, Some(n)) => Err(ActuatorError::invalid(
+                "notches",
+                self.params.notches as f64,
+                format!(
+                    "is no design variable of a straight actuator with wires = {n} (the wires \
+                     count its fibers; change wires in the actuator)"
+                ),
+            )),
+            _ => Ok(()),
+        }
+    }
+
     /// Checks a value a sweep or a map evaluates: [`DesignParams::check`]
     /// (the actuator's own range of the variable: a swept length of
     /// 1.7e306 mm was evaluated), and a disk wider than the fiber (a
     /// narrower one gave a 3029 N row), as `ActuatorSpec::validate` asks of
     /// every actuator.
     pub fn check_value(&self, var: DesignVariable, v: f64) -> Result<(), ActuatorError> {
+        self.check_variable(var)?;
         DesignParams::check(var, v)?;
         let fd = self.model.alloy.diameter_mm;
         if var == DesignVariable::Diameter && v <= fd {
@@ -544,6 +570,7 @@ impl DesignProblem {
         range: (f64, f64),
     ) -> Result<(f64, f64), ActuatorError> {
         let (lo, hi) = range;
+        self.check_variable(var)?;
         DesignParams::check(var, lo)?;
         DesignParams::check(var, hi)?;
         if lo >= hi {

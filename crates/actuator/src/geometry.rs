@@ -45,6 +45,9 @@ pub struct Geometry {
     pub notches: u32,
     /// Number of disks Ns.
     pub disks: u32,
+    /// Number of fibers: `2*Nn` woven, or a straight actuator's wires
+    /// ([`crate::ActuatorSpec::fibers`]).
+    pub fibers: u32,
     /// Contracted length La, mm.
     pub length_mm: f64,
     /// Chord L = D*sin(beta/2), mm (Eq. 4.2).
@@ -65,10 +68,19 @@ impl Geometry {
             spec.length_mm,
             spec.disk_diameter_mm,
             spec.offset_angle_deg,
-        ))
+        )
+        .with_fibers(spec.fibers()))
     }
 
-    /// The geometry from its parameters (no validation: callers validate).
+    /// The same geometry with `n` fibers (a straight actuator's wires; the
+    /// woven count is `2*Nn`).
+    #[inline]
+    pub fn with_fibers(self, n: u32) -> Self {
+        Geometry { fibers: n, ..self }
+    }
+
+    /// The geometry from its parameters, woven (`2*Nn` fibers; no
+    /// validation: callers validate).
     #[inline]
     pub fn from_parts(
         notches: u32,
@@ -82,6 +94,7 @@ impl Geometry {
         Geometry {
             notches,
             disks,
+            fibers: 2 * notches,
             length_mm,
             chord_mm: chord,
             spacing0_mm: 0.0,
@@ -110,10 +123,11 @@ impl Geometry {
         }
     }
 
-    /// Number of fibers, `2*Nn` (one per segment position between two disks).
+    /// Number of fibers, `2*Nn` woven (one per segment position between
+    /// two disks), or a straight actuator's wires.
     #[inline]
     pub fn fibers(&self) -> u32 {
-        2 * self.notches
+        self.fibers
     }
 
     /// Number of gaps between disks, `Ns - 1`.
@@ -146,10 +160,11 @@ impl Geometry {
         self.alpha_rad(stroke_mm).to_degrees()
     }
 
-    /// Geometric factor `2*Nn*sin(alpha)` at stroke `x` (Eq. 4.6).
+    /// Geometric factor `2*Nn*sin(alpha)` at stroke `x` (Eq. 4.6; the
+    /// fiber count times `sin(alpha)`).
     #[inline]
     pub fn factor(&self, stroke_mm: f64) -> f64 {
-        2.0 * self.notches as f64 * self.sin_alpha(stroke_mm)
+        self.fibers as f64 * self.sin_alpha(stroke_mm)
     }
 
     /// Instantaneous displacement gain `dx/d(fiber length) = 1/sin(alpha)`

@@ -610,6 +610,8 @@ impl Optimizer {
             length_mm: d.params.length_mm,
             disk_diameter_mm: d.params.disk_diameter_mm,
             offset_angle_deg: d.params.offset_angle_deg,
+            // The search's designs are woven (2*Nn fibers).
+            wires: None,
             fiber_diameter_mm: d.fiber_diameter_mm,
             disk_mass_g: disk_mass_g(b, d.params.disk_diameter_mm),
             ..b.clone()
@@ -691,6 +693,8 @@ impl Optimizer {
                     let geo = Geometry {
                         notches: nn,
                         disks: ns,
+                        // The search is over woven designs: 2*Nn fibers.
+                        fibers: 2 * nn,
                         length_mm: la,
                         chord_mm: chord,
                         spacing0_mm: d0,
@@ -926,6 +930,7 @@ impl Optimizer {
             length_mm: c.length_mm,
             disk_diameter_mm: c.diameter_mm,
             offset_angle_deg: c.offset_angle_deg,
+            wires: None,
         };
         let score = |c: &GridPoint| match goal {
             Goal::MaxForce | Goal::Pareto => c.force_n,
@@ -990,6 +995,7 @@ impl Optimizer {
             length_mm: c.length_mm,
             disk_diameter_mm: c.diameter_mm,
             offset_angle_deg: c.offset_angle_deg,
+            wires: None,
         };
         let case = &self.cases[c.fiber];
         let m = self.model_of(c.fiber, &params);

@@ -69,6 +69,12 @@ pub struct ActuatorSpec {
     pub notches: u32,
     /// Number of disks Ns (at least 2).
     pub disks: u32,
+    /// Number of straight wires, for a straight actuator only
+    /// (`offset_angle_deg = 0`): the wires side by side between the end
+    /// plates, any count from 1 (a single wire) up; `notches` is then unused.
+    /// Default: the woven count `2*notches`. See [`ActuatorSpec::fibers`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wires: Option<u32>,
     /// Fiber diameter, mm (the material's resistance per metre and thermal
     /// constants are rescaled to it, see [`ActuatorSpec::fiber_material`]).
     pub fiber_diameter_mm: f64,
@@ -130,6 +136,7 @@ impl ActuatorSpec {
             length_mm: 14.0,
             notches: 6,
             disks: 8,
+            wires: None,
             fiber_diameter_mm: 0.1,
             material: MaterialChoice::Preset("thesis-niti-fitted".into()),
             wiring: Wiring::Parallel,
@@ -254,6 +261,20 @@ impl ActuatorSpec {
             check_spec_range(field, v)?;
         }
         check_offset_angle(self.offset_angle_deg)?;
+        if let Some(n) = self.wires {
+            check_spec_range("wires", n as f64)?;
+            if self.offset_angle_deg != 0.0 {
+                return Err(ActuatorError::invalid(
+                    "wires",
+                    n as f64,
+                    format!(
+                        "counts the wires of a straight actuator only (offset_angle_deg = 0, \
+                         here {}): a woven one has 2 x notches fibers",
+                        smact_fiber::range::show(self.offset_angle_deg)
+                    ),
+                ));
+            }
+        }
         let gap = self.length_mm / (self.disks - 1) as f64;
         if self.spring_rate_n_per_mm > 0.0 && self.spring_free_gap_mm <= gap {
             return Err(ActuatorError::invalid(
@@ -295,6 +316,22 @@ impl ActuatorSpec {
             ));
         }
         Ok(())
+    }
+
+    /// Number of fibers: `wires` of a straight actuator, else the woven
+    /// `2*Nn` (one per segment position between two disks). The one home of
+    /// the count ([`crate::Geometry::fibers`] holds it).
+    ///
+    /// ```
+    /// let mut s = smact_actuator::ActuatorSpec::preset("thesis-prototype").unwrap();
+    /// assert_eq!(s.fibers(), 12);
+    /// s.offset_angle_deg = 0.0;
+    /// s.wires = Some(1);
+    /// assert_eq!(s.fibers(), 1);
+    /// s.validate().unwrap();
+    /// ```
+    pub fn fibers(&self) -> u32 {
+        self.wires.unwrap_or(2 * self.notches)
     }
 
     /// Contracted disk gap `d0 = La/(Ns-1)`, mm (Eq. 4.1).
@@ -357,6 +394,10 @@ pub const SPEC_RANGES: &[(&str, Range)] = &[
     (
         "notches",
         Range::new(1.0, 1000.0, "", "needs at least 1 notch per disk"),
+    ),
+    (
+        "wires",
+        Range::new(1.0, 2000.0, "", "a straight actuator has at least 1 wire"),
     ),
     (
         "disk_mass_g",

@@ -336,3 +336,49 @@ fn regression_default_brackets_stay_within_the_actuator_ranges() {
         );
     }
 }
+
+#[test]
+fn a_straight_wire_is_designed_by_its_length_not_its_notches() {
+    // One straight wire (offset_angle_deg = 0, wires = 1) of 100 mm: its
+    // Austenite force at a stroke is sigma(x/La)*A, so the length that pulls
+    // the wire's own force at 1 mm is 100 mm again (the solve recovers it),
+    // and the notches, which count no fiber of it, are no design variable.
+    let spec = ActuatorSpec {
+        offset_angle_deg: 0.0,
+        wires: Some(1),
+        disks: 2,
+        length_mm: 100.0,
+        ..ActuatorSpec::preset("thesis-prototype").unwrap()
+    };
+    let m = ActuatorModel::new(&spec).unwrap();
+    let f = m.force_at(1.0, &m.phase(&Drive::AUSTENITE).unwrap());
+    let p = DesignProblem::new(
+        &spec,
+        StrainModel::Exact,
+        Requirement {
+            force_n: f,
+            stroke_mm: 1.0,
+            drive: Drive::AUSTENITE,
+        },
+        Constraints::default(),
+    )
+    .unwrap();
+    let s = p.solve(DesignVariable::Length, None).unwrap();
+    // 1e-6 mm: far coarser than the root solve's tolerance on La.
+    assert!(
+        s.feasible()
+            .any(|c| (c.value - 100.0).abs() < 1e-6 && c.params.wires == Some(1)),
+        "{:?}",
+        s.candidates
+    );
+    let e = p
+        .solve(DesignVariable::Notches, None)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with(
+            "notches = 6 is invalid: is no design variable of a straight actuator with wires = 1"
+        ),
+        "{e}"
+    );
+}

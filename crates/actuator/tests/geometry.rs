@@ -199,6 +199,51 @@ fn a_zero_offset_angle_is_a_bundle_of_straight_wires() {
 }
 
 #[test]
+fn wires_count_a_straight_actuators_fibers_and_only_its() {
+    let straight = ActuatorSpec {
+        offset_angle_deg: 0.0,
+        wires: Some(1),
+        disks: 2,
+        length_mm: 100.0,
+        ..ActuatorSpec::preset("thesis-prototype").unwrap()
+    };
+    let m = ActuatorModel::new(&straight).unwrap();
+    let g = m.geometry;
+    // One wire: factor 1, so the force is sigma*A; the whole supply current
+    // runs through it; its resistance is the wire's, 118 ohm/m x 0.1 m.
+    assert_eq!((g.fibers(), g.factor(2.0)), (1, 1.0));
+    assert_eq!(g.force_n(2.0, 300.0, 0.02), 6.0);
+    assert_relative_eq!(m.resistance_ohm(), 11.8, max_relative = 1e-12);
+    // Written out and read back, the count stays; a woven spec writes none.
+    let text = straight.to_toml_string();
+    assert!(text.contains("wires = 1"), "{text}");
+    assert_eq!(ActuatorSpec::from_toml_str(&text).unwrap(), straight);
+    let woven = ActuatorSpec::preset("thesis-prototype").unwrap();
+    assert!(!woven.to_toml_string().contains("wires"));
+    // A woven actuator has 2 x notches fibers: wires there is refused, by
+    // name, as is a count outside 1..=2000.
+    for (spec, needle) in [
+        (
+            ActuatorSpec {
+                wires: Some(3),
+                ..woven.clone()
+            },
+            "wires = 3 is invalid: counts the wires of a straight actuator only",
+        ),
+        (
+            ActuatorSpec {
+                wires: Some(0),
+                ..straight.clone()
+            },
+            "wires = 0 is invalid",
+        ),
+    ] {
+        let e = spec.validate().unwrap_err().to_string();
+        assert!(e.contains(needle), "{e}");
+    }
+}
+
+#[test]
 fn bad_specs_name_the_field() {
     let base = ActuatorSpec::preset("thesis-prototype").unwrap();
     let cases: Vec<(ActuatorSpec, &str)> = vec![

@@ -68,7 +68,7 @@ fn huge_disk_mass_is_refused_not_printed_as_inf() {
 #[test]
 fn every_documented_actuator_range_refuses_values_beyond_it() {
     for (key, range) in SPEC_RANGES {
-        let counts = matches!(*key, "disks" | "notches");
+        let counts = matches!(*key, "disks" | "notches" | "wires");
         let beyond = [range.hi * 2.0, range.lo - 1.0];
         for v in beyond {
             // Counts are unsigned integers in the file: below the range is

@@ -504,20 +504,20 @@ fn flexinol_pair_with_latent_heat_balances_forces_and_heats_its_wire() {
 }
 
 #[test]
-fn straight_wires_under_a_weight_contract_by_the_transformation_strain() {
-    // examples/straight-wires-dead-weight.toml: offset_angle_deg = 0, so the
-    // actuator is two straight Flexinol wires of La = 100 mm in parallel.
-    // Their stress is F/(2A) at any stroke (the factor is 2, sin(alpha) = 1),
-    // and under the transformation law at a constant stress the strain is
+fn a_straight_wire_under_a_weight_contracts_by_the_transformation_strain() {
+    // examples/straight-wire-dead-weight.toml: offset_angle_deg = 0 and
+    // wires = 1, one straight Flexinol wire of La = 100 mm. Its stress is F/A
+    // at any stroke (the factor is 1, sin(alpha) = 1), and under the
+    // transformation law at a constant stress the strain is
     // eps = sigma/Ep + Rm*D, D = sigma*(1/Em - 1/Ep) + H_sat*(1 - exp(-sigma/sigma_t))
     // (docs/MODEL-wire.md), so the contraction since t = 0 is exactly
     // La*(Rm(0) - Rm)*D: a closed form in the fraction the run reports.
-    let text = include_str!("../../../examples/straight-wires-dead-weight.toml");
+    let text = include_str!("../../../examples/straight-wire-dead-weight.toml");
     let (_, samples, summary) = run_text(text, &[]).unwrap();
     // flexinol-lt-150um: d = 0.1524 mm, Ep 83000, Em 28000 MPa,
     // H_sat 0.0393, sigma_t 10.2 MPa.
     let area = std::f64::consts::PI * 0.1524 * 0.1524 / 4.0;
-    let sigma = 5.0 / (2.0 * area);
+    let sigma = 2.5 / area;
     let d = sigma * (1.0 / 28000.0 - 1.0 / 83000.0) + 0.0393 * (1.0 - (-sigma / 10.2).exp());
     // 8 s of 1 ms steps, every 10th kept, and t = 0.
     assert_eq!(samples.len(), 801);
@@ -542,4 +542,34 @@ fn straight_wires_under_a_weight_contract_by_the_transformation_strain() {
         summary.peak_contraction_mm > 0.99 * 100.0 * d,
         "{summary:?}"
     );
+
+    // Two such wires in parallel with twice the weight and twice the supply
+    // current are the same wire twice: each carries 0.41 A and 137 MPa, so
+    // every sample's contraction and temperature agree (the arithmetic
+    // differs by exact factors of 2, so to rounding: 1e-12 relative).
+    let (_, pair, _) = run_text(
+        text,
+        &[
+            "actuator.spec.wires=2",
+            "load.force_n=5.0",
+            "input.amplitude_a=0.82",
+        ],
+    )
+    .unwrap();
+    for (a, b) in samples.iter().zip(&pair) {
+        let (a, b) = (&a.actuators[0], &b.actuators[0]);
+        assert_relative_eq!(
+            a.contraction_mm,
+            b.contraction_mm,
+            max_relative = 1e-12,
+            epsilon = 1e-12
+        );
+        assert_relative_eq!(a.temperature_c, b.temperature_c, max_relative = 1e-12);
+        assert_relative_eq!(
+            2.0 * a.force_n,
+            b.force_n,
+            max_relative = 1e-12,
+            epsilon = 1e-12
+        );
+    }
 }

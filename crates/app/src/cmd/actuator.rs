@@ -370,7 +370,12 @@ pub fn info(a: &InfoArgs) -> Result<(Study, Figure)> {
     rated_margin("--rated-margin-c", a.rated_margin_c)?;
     let n = points("--points", a.points)?;
     let g = &m.geometry;
-    let mut r = Study::new(format!("Woven tension actuator: {}", spec.name));
+    let kind = if spec.offset_angle_deg == 0.0 {
+        "Straight-wire actuator"
+    } else {
+        "Woven tension actuator"
+    };
+    let mut r = Study::new(format!("{kind}: {}", spec.name));
     geometry_summary(&mut r, &spec, &m);
     let mass = m.mass();
     let rated_t = m.rated_temperature_c(a.rated_margin_c);

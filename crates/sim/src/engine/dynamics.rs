@@ -71,7 +71,7 @@ fn stiffness_bound_n_per_mm(a: &ResolvedActuator) -> f64 {
     let e = m.mech.ep.max(m.mech.em);
     let sigma_max = e * a.max_strain;
     let l0 = g.segment0_mm;
-    let dfactor = 2.0 * g.notches as f64 * g.chord_mm * g.chord_mm / (l0 * l0 * l0 * g.gaps());
+    let dfactor = g.fibers as f64 * g.chord_mm * g.chord_mm / (l0 * l0 * l0 * g.gaps());
     m.area_mm2 * (g.factor(x_max) * e * g.strain_rate(x_max) + dfactor * sigma_max)
 }
 

@@ -29,7 +29,7 @@ pub(super) fn stroke_and_factor(g: &Geometry, eps: f64) -> (f64, f64) {
         return (-g.length_mm, 0.0);
     }
     let d = d2.sqrt();
-    (d * g.gaps() - g.length_mm, 2.0 * g.notches as f64 * d / l)
+    (d * g.gaps() - g.length_mm, g.fibers as f64 * d / l)
 }
 
 impl Simulator {
