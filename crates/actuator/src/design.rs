@@ -187,7 +187,7 @@ impl DesignParams {
     }
 
     /// Checks one variable's value, naming it: the actuator's own range of
-    /// the field ([`crate::SPEC_RANGES`]; the offset angle's open range),
+    /// the field ([`crate::SPEC_RANGES`]; the offset angle's [0, 360)),
     /// the rule `ActuatorSpec::validate` applies, so a design the solvers
     /// accept is an actuator smact models.
     ///
@@ -529,19 +529,23 @@ impl DesignProblem {
         }
     }
 
-    /// Refuses a variable that moves nothing: the notches of a straight
-    /// actuator whose `wires` count its fibers.
+    /// Refuses a variable a straight actuator with `wires` does not have:
+    /// its wires fix the fiber count (not the notches) and the straight
+    /// layout (`wires` is refused at any other offset angle), so the disk
+    /// diameter and the number of disks move nothing either; its length is
+    /// its one design variable.
     fn check_variable(&self, var: DesignVariable) -> Result<(), ActuatorError> {
         match (var, self.params.wires) {
-            (DesignVariable::Notches, Some(n)) => Err(ActuatorError::invalid(
-                "notches",
-                self.params.notches as f64,
+            (DesignVariable::Length, _) | (_, None) => Ok(()),
+            (_, Some(n)) => Err(ActuatorError::invalid(
+                var.key(),
+                self.params.get(var),
                 format!(
-                    "is no design variable of a straight actuator with wires = {n} (the wires \
-                     count its fibers; change wires in the actuator)"
+                    "is no design variable of a straight actuator with wires = {n} (its length \
+                     is; the wires fix its fibers and its straight layout: change wires in the \
+                     actuator)"
                 ),
             )),
-            _ => Ok(()),
         }
     }
 

@@ -71,7 +71,7 @@ pub struct ActuatorSpec {
     pub disks: u32,
     /// Number of straight wires, for a straight actuator only
     /// (`offset_angle_deg = 0`): the wires side by side between the end
-    /// plates, any count from 1 (a single wire) up; `notches` is then unused.
+    /// plates, 1 (a single wire) to 2000; `notches` is then unused.
     /// Default: the woven count `2*notches`. See [`ActuatorSpec::fibers`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub wires: Option<u32>,

@@ -371,14 +371,21 @@ fn a_straight_wire_is_designed_by_its_length_not_its_notches() {
         "{:?}",
         s.candidates
     );
-    let e = p
-        .solve(DesignVariable::Notches, None)
-        .unwrap_err()
-        .to_string();
-    assert!(
-        e.starts_with(
-            "notches = 6 is invalid: is no design variable of a straight actuator with wires = 1"
-        ),
-        "{e}"
-    );
+    // Every other variable is refused by its name: the wires fix the fiber
+    // count and the straight layout (a swept beta made 1-fiber "woven"
+    // actuators that validate() refuses), and D and Ns move nothing then.
+    for (var, value) in [
+        (DesignVariable::Notches, "6"),
+        (DesignVariable::OffsetAngle, "0"),
+        (DesignVariable::Diameter, "16"),
+        (DesignVariable::Disks, "2"),
+    ] {
+        let e = p.solve(var, None).unwrap_err().to_string();
+        let head = format!(
+            "{} = {value} is invalid: is no design variable of a straight actuator with wires = 1",
+            var.key()
+        );
+        assert!(e.starts_with(&head), "{e}");
+        assert!(p.sweep(var, &[1.0, 2.0]).is_err(), "{var:?}");
+    }
 }

@@ -133,6 +133,22 @@ fn is_bool(ob: &Borrowed<'_, '_, PyAny>) -> bool {
             .is_ok_and(|n| n == "bool" || n == "bool_")
 }
 
+/// Whether a list or tuple (nested to any depth) holds a bool: numpy reads
+/// `[True, 50.0]` as floats, so the bool must be seen before it does.
+fn holds_bool(ob: &Borrowed<'_, '_, PyAny>) -> PyResult<bool> {
+    if !(ob.is_instance_of::<PyList>() || ob.is_instance_of::<PyTuple>()) {
+        return Ok(false);
+    }
+    for x in ob.try_iter()? {
+        let x = x?;
+        let x = x.as_borrowed();
+        if is_bool(&x) || holds_bool(&x)? {
+            return Ok(true);
+        }
+    }
+    Ok(false)
+}
+
 /// An integer written in decimal (`str` of a Python int) as messages show
 /// numbers: in full up to nine digits, else in exponent form with at most
 /// 17 significant digits (`1e400`, not its 401 digits).
@@ -173,7 +189,12 @@ impl Num {
         if let Ok(f) = ob.cast_exact::<PyFloat>() {
             return Ok(f.value());
         }
-        if is_bool(ob) {
+        if is_bool(ob)
+            || ob
+                .cast::<PyUntypedArray>()
+                .is_ok_and(|a| a.dtype().kind() == b'b')
+        {
+            // A bool, or a numpy array of them (np.array(True) was 1.0).
             return Err(Refusal::wrong_type(ob, "must be a number"));
         }
         match ob.extract::<f64>() {
@@ -267,14 +288,18 @@ impl<'a, 'py> FromPyObject<'a, 'py> for Floats<'py> {
     type Error = PyErr;
     fn extract(ob: Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
         const NUMBERS: &str = "must be a number or an array of numbers";
-        // The common cases at once: a float64 array, a float or an int.
-        if ob.cast::<PyArrayDyn<f64>>().is_ok()
-            || ob.cast_exact::<PyFloat>().is_ok()
-            || ob.cast_exact::<PyInt>().is_ok()
-        {
+        // The common cases at once: a float64 array or a float.
+        if ob.cast::<PyArrayDyn<f64>>().is_ok() || ob.cast_exact::<PyFloat>().is_ok() {
             return Ok(Floats(Ok(ob.extract()?)));
         }
-        if ob.is_none() || is_bool(&ob) {
+        // An int by the number rule (10**400 raised a bare OverflowError).
+        if ob.cast_exact::<PyInt>().is_ok() {
+            return Ok(Floats(match Num::of(&ob) {
+                Ok(_) => Ok(ob.extract()?),
+                Err(r) => Err(r),
+            }));
+        }
+        if ob.is_none() || is_bool(&ob) || holds_bool(&ob)? {
             return Ok(Floats(Err(Refusal::wrong_type(&ob, NUMBERS))));
         }
         let array = match ob.cast::<PyUntypedArray>() {
@@ -764,7 +789,7 @@ impl Actuator {
     }
 
     /// Every value of one design variable ("length", "diameter",
-    /// "offset-angle", "notches", "disks") that gives `force_n` at
+    /// "offset_angle", "notches", "disks") that gives `force_n` at
     /// `stroke_mm` in Austenite, the rest of the design as it is (thesis
     /// Section 4.3): a list of dicts (value, force_n, fiber_strain,
     /// stress_mpa, feasible, ...), in increasing order.
@@ -980,15 +1005,19 @@ impl Simulator {
     /// temperature ([`smact::sim::Simulator::fiber_beyond_model_c`], the
     /// FMU's rule, worded by `smact_app::warn::temperature` as `run()`'s
     /// warning) is warned of once, until `reset()`.
-    fn warn_if_hot(&mut self, py: Python<'_>) -> PyResult<()> {
+    /// `s` is the stepped state, not yet kept: if the warning raises (a
+    /// filter turned it into an error), the caller keeps the old state and
+    /// the warning stays armed.
+    fn warn_if_hot(&mut self, py: Python<'_>, s: &smact::sim::SimState) -> PyResult<()> {
         if self.hot_warned {
             return Ok(());
         }
-        let Some(hottest) = self.sim.fiber_beyond_model_c(&self.state) else {
+        let Some(hottest) = self.sim.fiber_beyond_model_c(s) else {
             return Ok(());
         };
+        warn_hot(py, "Simulator", s.time_s, hottest, None)?;
         self.hot_warned = true;
-        warn_hot(py, "Simulator", self.state.time_s, hottest, None)
+        Ok(())
     }
 
     /// The sample now as a dict of floats (keys interned once per process:
@@ -1105,8 +1134,9 @@ fn toml_value(key: &str, v: &Bound<'_, PyAny>) -> PyResult<toml::Value> {
         }
     };
     let named = || if key.is_empty() { "scenario" } else { key };
-    if v.is_instance_of::<PyBool>() {
-        return Ok(toml::Value::Boolean(v.extract()?));
+    if is_bool(&v.as_borrowed()) {
+        // A Python or numpy bool (np.True_ was read as 1.0).
+        return Ok(toml::Value::Boolean(v.is_truthy()?));
     }
     if let Ok(text) = v.cast::<PyString>() {
         return Ok(toml::Value::String(text.to_cow()?.into_owned()));
@@ -1307,10 +1337,11 @@ impl Simulator {
         // the actuator cannot hold) leaves the state as it was.
         let mut s = self.state;
         self.sim.step_with_inputs(&mut s, inputs).map_err(err)?;
+        // Warned before the state is kept: a warning raised as an error
+        // (`-W error`) leaves the state as it was, as every raise does.
+        self.warn_if_hot(py, &s)?;
         self.state = s;
-        let out = self.sample_dict(py)?;
-        self.warn_if_hot(py)?;
-        Ok(out)
+        self.sample_dict(py)
     }
 
     /// Advances `h_s` seconds with the inputs held (steps of `time.step_s`,
@@ -1331,10 +1362,9 @@ impl Simulator {
         // The state moves only if the whole communication step succeeds.
         py.detach(|| sim.advance(&mut s, inputs, h_s))
             .map_err(err)?;
+        self.warn_if_hot(py, &s)?;
         self.state = s;
-        let out = self.sample_dict(py)?;
-        self.warn_if_hot(py)?;
-        Ok(out)
+        self.sample_dict(py)
     }
 
     /// The supply current the scenario's own schedule gives at time `time_s`
@@ -1563,17 +1593,25 @@ impl Batch {
     /// After a step: the first lane whose fiber is beyond the model's
     /// temperature is warned of ([`Simulator::warn_if_hot`]'s rule), once
     /// per batch until a `reset()` of every lane.
+    /// If the warning raises (a filter turned it into an error), the call
+    /// is undone (`Batch::undo`: the states before it) and the warning
+    /// stays armed, as every raise leaves the batch as it was.
     fn warn_if_hot(&mut self, py: Python<'_>) -> PyResult<()> {
         if self.hot_warned {
             return Ok(());
         }
         let lanes = self.inner.simulators().iter().zip(self.inner.states());
-        for (i, (sim, state)) in lanes.enumerate() {
-            if let Some(hottest) = sim.fiber_beyond_model_c(state) {
-                self.hot_warned = true;
-                return warn_hot(py, "Batch", state.time_s, hottest, Some(i));
-            }
+        let hot = lanes
+            .enumerate()
+            .find_map(|(i, (sim, s))| sim.fiber_beyond_model_c(s).map(|t| (i, s.time_s, t)));
+        let Some((i, time_s, hottest)) = hot else {
+            return Ok(());
+        };
+        if let Err(e) = warn_hot(py, "Batch", time_s, hottest, Some(i)) {
+            self.inner.undo();
+            return Err(e);
         }
+        self.hot_warned = true;
         Ok(())
     }
 

@@ -664,6 +664,53 @@ def test_regression_results_beyond_the_model_are_warned_as_run_warns():
     assert len(w) == 1 and "Batch lane 1 at t = 0.0001 s" in str(w[0].message)
 
 
+def test_regression_a_warning_raised_as_an_error_leaves_the_state():
+    # Under `-W error` (pytest's filterwarnings = error) the hot step's
+    # warning raised, but the step had been kept and the warning disarmed:
+    # every later step ran on silently. Now a raise leaves the state as it
+    # was and the warning armed, for a Simulator and a Batch alike.
+    import warnings
+
+    ex = EXAMPLES / "constant-force-step.toml"
+    sim = smact.Simulator.from_toml(ex)
+    batch = smact.Batch.from_toml(ex, lanes=2)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for _ in range(2):  # 1000 A is beyond 400 C at the first step
+            with pytest.raises(UserWarning, match="temperature-beyond-model"):
+                sim.step(1000.0)
+            assert sim.time_s == 0.0
+            with pytest.raises(UserWarning, match="temperature-beyond-model"):
+                batch.step([1000.0, 0.0])
+            assert batch.time_s == 0.0
+            assert batch.sample()["temperature_c"].tolist() == [25.0, 25.0]
+
+
+def test_regression_bools_and_huge_ints_are_refused_by_the_number_rule():
+    # The review of 2026-12-25: numpy read [True, 50.0] as floats, so the
+    # bool passed as 1 (a list of bools alone was refused); np.array(True)
+    # passed as a number; a bare 10**400 raised a raw OverflowError without
+    # the argument's name (in a list it was named); an override of np.True_
+    # became 1.0 and a bool field refused it.
+    f = smact.Fiber()
+    sim = smact.Simulator.from_toml(EXAMPLES / "constant-force-step.toml")
+    batch = smact.Batch.from_toml(EXAMPLES / "constant-force-step.toml", lanes=3)
+    for call in [
+        lambda: f.phase([True, 50.0]),
+        lambda: f.phase([[50.0], [False]]),
+        lambda: batch.step([True, 1.0, 2.0]),
+        lambda: sim.step(np.array(True)),
+    ]:
+        with pytest.raises(TypeError, match="is invalid: must be a number"):
+            call()
+    with pytest.raises(ValueError, match=r"temperature_c = 1e400 is invalid"):
+        f.phase(10**400)
+    ctrl = EXAMPLES / "control-switching.toml"
+    a = smact.Simulator.from_toml(ctrl, overrides={"input.target_hold": np.True_})
+    b = smact.Simulator.from_toml(ctrl, overrides={"input.target_hold": True})
+    assert a.to_toml() == b.to_toml()
+
+
 def test_from_dict_equals_the_file_and_bad_fields_are_named():
     import tomllib
 

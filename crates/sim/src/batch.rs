@@ -118,9 +118,12 @@ pub fn check_lane_index(
 pub struct Batch {
     sims: Vec<Simulator>,
     states: Vec<SimState>,
-    /// The states a call steps (copied from `states` lane by lane, swapped
-    /// in when every lane succeeded): the all-or-nothing buffer.
+    /// The states a call steps (copied from `states` block by block,
+    /// swapped in when every lane succeeded): the all-or-nothing buffer.
+    /// After a successful call it holds the states before it.
     next: Vec<SimState>,
+    /// Whether `next` holds the states before the last call ([`Batch::undo`]).
+    undoable: bool,
     parallel: bool,
 }
 
@@ -167,6 +170,7 @@ impl Batch {
         }
         let states = initial_states(&sims)?;
         Ok(Batch {
+            undoable: false,
             next: states.clone(),
             states,
             sims,
@@ -200,17 +204,36 @@ impl Batch {
     pub fn set_states(&mut self, states: &[SimState]) -> Result<(), SimError> {
         self.check_len("states", states.len())?;
         self.states.copy_from_slice(states);
+        self.undoable = false;
         Ok(())
     }
 
     /// Every lane back to its initial state.
     pub fn reset(&mut self) -> Result<(), SimError> {
         self.states = initial_states(&self.sims)?;
+        self.undoable = false;
         Ok(())
+    }
+
+    /// Takes back the last successful stepping call (every lane to its
+    /// state before it; the all-or-nothing buffer holds them, so this
+    /// copies nothing): for a front end whose own check after the call
+    /// fails (Python's warning raised as an error). Returns whether there
+    /// was a call to take back; a second `undo`, or one after
+    /// [`Batch::reset`], [`Batch::reset_lanes`] or [`Batch::set_states`],
+    /// does nothing.
+    pub fn undo(&mut self) -> bool {
+        let was = self.undoable;
+        if was {
+            std::mem::swap(&mut self.states, &mut self.next);
+            self.undoable = false;
+        }
+        was
     }
 
     fn reset_lane(&mut self, i: usize) -> Result<(), SimError> {
         self.states[i] = self.sims[i].initial_state().map_err(|e| lane_error(i, e))?;
+        self.undoable = false;
         Ok(())
     }
 
@@ -352,9 +375,15 @@ impl Batch {
         match failed {
             None => {
                 std::mem::swap(&mut self.states, &mut self.next);
+                self.undoable = true;
                 Ok(())
             }
-            Some((i, e)) => Err(lane_error(i, e)),
+            Some((i, e)) => {
+                // `next` holds this call's partial steps now, not the
+                // states before the last call.
+                self.undoable = false;
+                Err(lane_error(i, e))
+            }
         }
     }
 }

@@ -312,6 +312,17 @@ fn parse_vary(doc: &ScenarioDoc, path: &str, e: &toml::Table) -> Result<Varied, 
              line up); vary actuator, load, input or dynamics fields",
         ));
     }
+    // A count (an integer in the scenario: `actuator.spec.wires`, `disks`):
+    // the distributions draw real numbers, which its integer field would
+    // refuse in every run.
+    if let Some(toml::Value::Integer(n)) = doc.get(&key) {
+        return Err(SimError::invalid(
+            format!("{path}.key"),
+            format!("{key} = {n}"),
+            "is a count (an integer): a distribution draws real numbers; sweep it instead \
+             ([sweep] values)",
+        ));
+    }
     let dist = match e.get("dist") {
         Some(toml::Value::String(s)) => s.as_str(),
         other => {

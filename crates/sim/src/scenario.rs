@@ -821,15 +821,22 @@ impl ScenarioDoc {
         for v in values {
             let mut doc = self.clone();
             doc.remove("sweep");
-            doc.set(&sweep.key, toml::Value::Float(v))
-                .map_err(|e| match e {
-                    SimError::InvalidField { value, allowed, .. } => SimError::InvalidField {
-                        field: "sweep.key".into(),
-                        value,
-                        allowed,
-                    },
-                    other => other,
-                })?;
+            // A count (an integer in the file: `actuator.spec.wires`) is
+            // swept as integers: a float is refused by its u32 field.
+            let value = match self.get(&sweep.key) {
+                Some(toml::Value::Integer(_)) if v.fract() == 0.0 && v.abs() < 9e15 => {
+                    toml::Value::Integer(v as i64)
+                }
+                _ => toml::Value::Float(v),
+            };
+            doc.set(&sweep.key, value).map_err(|e| match e {
+                SimError::InvalidField { value, allowed, .. } => SimError::InvalidField {
+                    field: "sweep.key".into(),
+                    value,
+                    allowed,
+                },
+                other => other,
+            })?;
             let s = doc.scenario().map_err(|e| match e {
                 SimError::Parse(m) => {
                     SimError::Parse(format!("sweep.key `{}` = {v}: {m}", sweep.key))

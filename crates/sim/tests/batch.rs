@@ -313,7 +313,37 @@ fn of_two_failing_lanes_in_different_blocks_the_lowest_is_reported() {
     inputs[BLOCK_LANES + 1].external_force_n = 500.0;
     for parallel in [false, true] {
         let mut batch = Batch::new(sims.clone()).unwrap().with_parallel(parallel);
+        let before = batch.states().to_vec();
         let e = batch.step(&inputs).unwrap_err();
         assert!(matches!(e, SimError::Lane { lane: 1, .. }), "{e:?}");
+        // All or nothing across blocks too (the parallel path's).
+        assert_eq!(batch.states(), &before[..]);
     }
+}
+
+#[test]
+fn undo_takes_back_the_last_successful_call_once() {
+    let sims: Vec<Simulator> = (0..3).map(|_| sim(SINGLE, &[])).collect();
+    let mut batch = Batch::new(sims).unwrap();
+    assert!(!batch.undo(), "nothing to take back yet");
+    batch.step(&[Inputs::current(6.0); 3]).unwrap();
+    let one = batch.states().to_vec();
+    batch.step(&[Inputs::current(6.0); 3]).unwrap();
+    assert_ne!(batch.states(), &one[..]);
+    assert!(batch.undo());
+    assert_eq!(batch.states(), &one[..]);
+    assert!(!batch.undo(), "once");
+    assert_eq!(batch.states(), &one[..]);
+    // A failed call leaves nothing to take back (its copy overwrote it).
+    batch.step(&[Inputs::current(6.0); 3]).unwrap();
+    let mut bad = vec![Inputs::current(0.0); 3];
+    bad[1].external_force_n = 500.0;
+    let two = batch.states().to_vec();
+    assert!(batch.step(&bad).is_err());
+    assert!(!batch.undo());
+    assert_eq!(batch.states(), &two[..]);
+    // Nor does a reset.
+    batch.step(&[Inputs::current(6.0); 3]).unwrap();
+    batch.reset().unwrap();
+    assert!(!batch.undo());
 }

@@ -321,3 +321,49 @@ fn regression_a_callers_inputs_beyond_a_run_are_refused_and_leave_the_state() {
         .to_string();
     assert!(e.starts_with("lane 0: steps = 1e15 is invalid"), "{e}");
 }
+
+#[test]
+fn regression_a_count_is_swept_as_integers_and_refused_by_a_distribution() {
+    // The review of 2026-12-25: `[sweep] key = "actuator.spec.wires"` wrote
+    // each value as a TOML float and every run was refused ("invalid type:
+    // floating point 1.0, expected u32"); a Monte Carlo draw of it failed in
+    // every run the same way, after all of them ran.
+    let text = r#"
+        [actuator.spec]
+        name = "wire"
+        offset_angle_deg = 0.0
+        wires = 1
+        length_mm = 100.0
+        disks = 2
+        disk_diameter_mm = 2.0
+        notches = 1
+        fiber_diameter_mm = 0.1524
+        material = "flexinol-lt-150um"
+        [load]
+        kind = "constant-force"
+        force_n = 2.5
+        [input]
+        kind = "off"
+        [time]
+        duration_s = 0.01
+        step_s = 1e-3
+    "#;
+    let swept = format!("{text}\n[sweep]\nkey = \"actuator.spec.wires\"\nvalues = [1, 2, 3]\n");
+    let runs = ScenarioDoc::parse(&swept).unwrap().expand_sweep().unwrap();
+    let wires: Vec<Option<u32>> = runs
+        .iter()
+        .map(|(_, s)| s.actuator.spec.as_ref().unwrap().wires)
+        .collect();
+    assert_eq!(wires, [Some(1), Some(2), Some(3)]);
+    let drawn = format!(
+        "{text}\n[monte_carlo]\nruns = 10\n[[monte_carlo.vary]]\nkey = \"actuator.spec.wires\"\n\
+         dist = \"uniform\"\nlow = 1\nhigh = 3\n"
+    );
+    let e = smact_sim::monte_carlo::MonteCarlo::from_doc(&ScenarioDoc::parse(&drawn).unwrap())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("monte_carlo.vary[0].key = actuator.spec.wires = 1 is invalid: is a count"),
+        "{e}"
+    );
+}

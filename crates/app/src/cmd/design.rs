@@ -99,8 +99,9 @@ pub struct Args {
     pub out: OutputArgs,
 }
 
-const CANDIDATE_COLUMNS: [&str; 16] = [
+const CANDIDATE_COLUMNS: [&str; 17] = [
     "notches",
+    "fibers",
     "disks",
     "length_mm",
     "disk_diameter_mm",
@@ -122,6 +123,7 @@ fn candidate_row(c: &Candidate) -> Vec<Value> {
     let p = &c.params;
     vec![
         p.notches.into(),
+        p.geometry().fibers().into(),
         p.disks.into(),
         p.length_mm.into(),
         p.disk_diameter_mm.into(),
