@@ -366,4 +366,16 @@ fn regression_a_count_is_swept_as_integers_and_refused_by_a_distribution() {
         e.starts_with("monte_carlo.vary[0].key = actuator.spec.wires = 1 is invalid: is a count"),
         "{e}"
     );
+    // A real number written as an integer (`force_n = 2`) is no count: it
+    // is drawn as before (the first version of this refusal took any
+    // integer in the file for a count, and refused `--set actuator.ambient_c=30`).
+    let real = format!(
+        "{}\n[monte_carlo]\nruns = 10\n[[monte_carlo.vary]]\nkey = \"load.force_n\"\n\
+         dist = \"uniform\"\nlow = 1\nhigh = 3\n",
+        text.replace("force_n = 2.5", "force_n = 2")
+    );
+    let mc = smact_sim::monte_carlo::MonteCarlo::from_doc(&ScenarioDoc::parse(&real).unwrap())
+        .unwrap()
+        .unwrap();
+    assert_eq!(mc.vary[0].key, "load.force_n");
 }
