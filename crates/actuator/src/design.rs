@@ -210,17 +210,14 @@ impl DesignParams {
     /// The geometry of these variables (Eq. 4.1-4.4).
     #[inline]
     pub fn geometry(&self) -> Geometry {
-        let g = Geometry::from_parts(
+        Geometry::from_parts(
             self.notches,
             self.disks,
             self.length_mm,
             self.disk_diameter_mm,
             self.offset_angle_deg,
-        );
-        match self.wires {
-            Some(n) => g.with_fibers(n),
-            None => g,
-        }
+        )
+        .with_fibers(crate::spec::fiber_count(self.notches, self.wires))
     }
 }
 

@@ -331,7 +331,7 @@ impl ActuatorSpec {
     /// s.validate().unwrap();
     /// ```
     pub fn fibers(&self) -> u32 {
-        self.wires.unwrap_or(2 * self.notches)
+        fiber_count(self.notches, self.wires)
     }
 
     /// Contracted disk gap `d0 = La/(Ns-1)`, mm (Eq. 4.1).
@@ -344,6 +344,12 @@ impl ActuatorSpec {
 /// the error names the field, the value and the range).
 pub(crate) fn check_spec_range(field: &str, v: f64) -> Result<f64, ActuatorError> {
     smact_fiber::range::lookup(SPEC_RANGES, field).check(field, v, ActuatorError::invalid)
+}
+
+/// The fiber count rule ([`ActuatorSpec::fibers`], also of a design's
+/// variables): a straight actuator's `wires`, else the woven `2*Nn`.
+pub(crate) fn fiber_count(notches: u32, wires: Option<u32>) -> u32 {
+    wires.unwrap_or(2 * notches)
 }
 
 /// Checks the offset angle beta, the half-open range [0, 360) degrees, so

@@ -313,23 +313,17 @@ fn parse_vary(doc: &ScenarioDoc, path: &str, e: &toml::Table) -> Result<Varied, 
         ));
     }
     // A count (`actuator.spec.wires`, `disks`): the distributions draw real
-    // numbers, which its integer field refuses in every run. Told apart by
-    // its type, not by how the file writes it (`ambient_c = 25` is a real
-    // number written as an integer): the scenario with a fractional value
-    // there fails to parse as a float.
-    if let Some(toml::Value::Integer(n)) = doc.get(&key) {
-        let mut probe = doc.clone();
-        probe.remove("monte_carlo");
-        if probe.set(&key, toml::Value::Float(*n as f64 + 0.5)).is_ok()
-            && matches!(probe.scenario(), Err(SimError::Parse(m)) if m.contains("floating point"))
-        {
-            return Err(SimError::invalid(
-                format!("{path}.key"),
-                format!("{key} = {n}"),
-                "is a count (an integer): a distribution draws real numbers; sweep it instead \
-                 ([sweep] values)",
-            ));
-        }
+    // numbers, which its integer field refuses in every run.
+    if doc.is_count(&key) {
+        return Err(SimError::invalid(
+            format!("{path}.key"),
+            format!(
+                "{key} = {}",
+                doc.get(&key).map_or(String::new(), |v| v.to_string())
+            ),
+            "is a count (an integer): a distribution draws real numbers; sweep it instead \
+             ([sweep] values)",
+        ));
     }
     let dist = match e.get("dist") {
         Some(toml::Value::String(s)) => s.as_str(),

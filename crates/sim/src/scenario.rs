@@ -735,6 +735,28 @@ impl ScenarioDoc {
         None
     }
 
+    /// Whether the field at `key` is a count (`actuator.spec.wires`,
+    /// `disks`): the document writes an integer there, and the scenario (its
+    /// sweep and Monte Carlo tables aside) reads with it but not with a
+    /// fraction in its place. Told by the field's type, not by how the file
+    /// writes it (`ambient_c = 25` is a real number written as an integer).
+    /// The one rule of the sweep (a count is swept as integers) and the Monte
+    /// Carlo analysis (a distribution of a count is refused).
+    pub fn is_count(&self, key: &str) -> bool {
+        let Some(toml::Value::Integer(n)) = self.get(key) else {
+            return false;
+        };
+        let mut base = self.clone();
+        base.remove("sweep");
+        base.remove("monte_carlo");
+        let mut fraction = base.clone();
+        fraction
+            .set(key, toml::Value::Float(*n as f64 + 0.5))
+            .is_ok()
+            && base.scenario().is_ok()
+            && matches!(fraction.scenario(), Err(SimError::Parse(_)))
+    }
+
     /// Removes the field at a dotted key, if present (so it takes its default).
     pub fn remove(&mut self, key: &str) {
         self.text = None;
@@ -817,17 +839,16 @@ impl ScenarioDoc {
                 ),
             ));
         }
+        let count = self.is_count(&sweep.key);
         let mut out = Vec::new();
         for v in values {
             let mut doc = self.clone();
             doc.remove("sweep");
-            // A count (an integer in the file: `actuator.spec.wires`) is
-            // swept as integers: a float is refused by its u32 field.
-            let value = match self.get(&sweep.key) {
-                Some(toml::Value::Integer(_)) if v.fract() == 0.0 && v.abs() < 9e15 => {
-                    toml::Value::Integer(v as i64)
-                }
-                _ => toml::Value::Float(v),
+            // A count is swept as integers: a float is refused by its u32 field.
+            let value = if count && v.fract() == 0.0 && v.abs() < 9e15 {
+                toml::Value::Integer(v as i64)
+            } else {
+                toml::Value::Float(v)
             };
             doc.set(&sweep.key, value).map_err(|e| match e {
                 SimError::InvalidField { value, allowed, .. } => SimError::InvalidField {
