@@ -35,7 +35,8 @@ use numpy::{
 };
 use pyo3::exceptions::{PyOverflowError, PyTypeError, PyUserWarning, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
+use pyo3::sync::PyOnceLock;
+use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple, PyType};
 
 use smact::actuator::design::{Constraints, DesignProblem, DesignVariable, Requirement};
 use smact::actuator::{ActuatorModel, ActuatorSpec, Drive, StrainModel};
@@ -124,13 +125,18 @@ fn repr_short(ob: &Borrowed<'_, '_, PyAny>) -> String {
     }
 }
 
+/// `numpy.asarray`, imported once (not on every call of a stepping method).
+static NUMPY_ASARRAY: PyOnceLock<Py<PyAny>> = PyOnceLock::new();
+
 /// A Python bool or numpy bool (a number to Python, never one to smact).
 fn is_bool(ob: &Borrowed<'_, '_, PyAny>) -> bool {
+    // numpy's bool by identity, imported once (its `__name__` read per
+    // element made a list of 1000 currents 2.5 times slower).
+    static NUMPY_BOOL: PyOnceLock<Py<PyType>> = PyOnceLock::new();
     ob.is_instance_of::<PyBool>()
-        || ob
-            .get_type()
-            .name()
-            .is_ok_and(|n| n == "bool" || n == "bool_")
+        || NUMPY_BOOL
+            .import(ob.py(), "numpy", "bool_")
+            .is_ok_and(|t| ob.get_type().is(t))
 }
 
 /// Whether a list or tuple (nested to any depth) holds a bool: numpy reads
@@ -142,6 +148,10 @@ fn holds_bool(ob: &Borrowed<'_, '_, PyAny>) -> PyResult<bool> {
     for x in ob.try_iter()? {
         let x = x?;
         let x = x.as_borrowed();
+        // The usual element, a float or an int (a bool is an int's subclass).
+        if x.is_exact_instance_of::<PyFloat>() || x.is_exact_instance_of::<PyInt>() {
+            continue;
+        }
         if is_bool(&x) || holds_bool(&x)? {
             return Ok(true);
         }
@@ -237,11 +247,7 @@ impl Count {
     /// The count within `lo..=hi` (the CLI's count rule, `common::count`),
     /// or the refusal naming the argument `name`.
     fn get(self, name: &str, lo: usize, hi: usize) -> PyResult<usize> {
-        let (n, shown) = match self {
-            Count::Int(n) => (usize::try_from(n).ok(), show_digits(&n.to_string())),
-            Count::Huge(shown) => (None, shown),
-            Count::Bad(r) => return Err(r.error(name)),
-        };
+        let (n, shown) = self.parts(name)?;
         common::count_shown(name, n, shown, lo, hi).map_err(err)
     }
 
@@ -304,10 +310,9 @@ impl<'a, 'py> FromPyObject<'a, 'py> for Floats<'py> {
         }
         let array = match ob.cast::<PyUntypedArray>() {
             Ok(a) => a.to_owned(),
-            Err(_) => match ob
-                .py()
-                .import("numpy")?
-                .call_method1("asarray", (ob,))
+            Err(_) => match NUMPY_ASARRAY
+                .import(ob.py(), "numpy", "asarray")?
+                .call1((ob,))
                 .and_then(|a| Ok(a.cast_into::<PyUntypedArray>()?))
             {
                 Ok(a) => a,
@@ -1174,14 +1179,7 @@ fn toml_value(key: &str, v: &Bound<'_, PyAny>) -> PyResult<toml::Value> {
         };
     }
     if let Ok(x) = v.extract::<f64>() {
-        if !x.is_finite() {
-            return Err(PyValueError::new_err(format!(
-                "{} = {} is invalid: must be a finite number",
-                named(),
-                smact::fiber::range::show(x)
-            )));
-        }
-        return Ok(toml::Value::Float(x));
+        return Ok(toml::Value::Float(common::finite(named(), x).map_err(err)?));
     }
     let none = if v.is_none() {
         " (None has no TOML form: leave the key out for its default)"

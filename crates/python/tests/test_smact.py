@@ -366,7 +366,7 @@ def test_regression_bad_input_audit_of_the_python_front():
     before = sim.sample()
     # A force the load cannot hold fails the step and leaves the state
     # (the supply current, temperature and energy had moved).
-    with pytest.raises(ValueError, match="load"):
+    with pytest.raises(ValueError, match="cannot hold this load"):
         sim.step(5.0, external_force_n=1e5)
     assert sim.sample() == before
     # 1e200 N was accepted and the actuator reported slack (force 0).
@@ -674,6 +674,7 @@ def test_regression_a_warning_raised_as_an_error_leaves_the_state():
     ex = EXAMPLES / "constant-force-step.toml"
     sim = smact.Simulator.from_toml(ex)
     batch = smact.Batch.from_toml(ex, lanes=2)
+    start = batch.sample()["temperature_c"].tolist()
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         for _ in range(2):  # 1000 A is beyond 400 C at the first step
@@ -683,7 +684,7 @@ def test_regression_a_warning_raised_as_an_error_leaves_the_state():
             with pytest.raises(UserWarning, match="temperature-beyond-model"):
                 batch.step([1000.0, 0.0])
             assert batch.time_s == 0.0
-            assert batch.sample()["temperature_c"].tolist() == [25.0, 25.0]
+            assert batch.sample()["temperature_c"].tolist() == start
 
 
 def test_regression_bools_and_huge_ints_are_refused_by_the_number_rule():
@@ -816,7 +817,7 @@ def test_regression_a_batch_lane_failing_mid_step_leaves_every_lane_unchanged():
     batch = smact.Batch.from_toml(EXAMPLES / "constant-force-step.toml", lanes=3)
     batch.step(6.0)
     before = batch.sample()
-    with pytest.raises(ValueError, match="lane 1: "):
+    with pytest.raises(ValueError, match=r"lane 1: .*cannot hold this load"):
         batch.step(6.0, external_force_n=[0.0, 500.0, 0.0])
     after = batch.sample()
     for key, value in before.items():
