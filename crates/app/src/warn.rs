@@ -423,6 +423,7 @@ mod tests {
             min_rm: 0.0,
             energy_j: 30.0,
             work_j: 0.005,
+            work_out_j: 0.005,
             efficiency: Some(0.005 / 30.0),
             motion_threshold_mm: 0.01,
             settling_band: 0.02,

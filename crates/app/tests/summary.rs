@@ -84,6 +84,7 @@ fn the_summary_figures_do_not_depend_on_the_output_sampling() {
         "min_rm",
         "energy_j",
         "work_j",
+        "work_out_j",
     ] {
         assert!(
             reference.iter().any(|(k, _)| k == key),

@@ -33,8 +33,9 @@ const UNITS: [(&str, &str); 22] = [
 ];
 
 /// Names that read better spelled out.
-const NAMES: [(&str, &str); 4] = [
+const NAMES: [(&str, &str); 5] = [
     ("rm", "Martensite fraction Rm"),
+    ("work out", "Output work"),
     ("la", "Length La"),
     ("psi", "Bending axis psi"),
     ("theta", "Bend angle theta"),
@@ -50,6 +51,7 @@ const NAMES: [(&str, &str); 4] = [
 /// assert_eq!(axis_title("temperature_C"), "Temperature (°C)");
 /// assert_eq!(axis_title("force_n"), "Force (N)");
 /// assert_eq!(axis_title("fiber_strain"), "Fiber strain (-)");
+/// assert_eq!(axis_title("work_out_j"), "Output work (J)");
 /// assert_eq!(axis_title("Rm (Martensite fraction)"), "Rm (Martensite fraction)");
 /// ```
 pub fn axis_title(label: &str) -> String {

@@ -12,7 +12,7 @@
 //! * [`Scenario`] (plain configuration, TOML) -> [`Simulator`] (compiled,
 //!   immutable) which steps a [`SimState`] (plain `Copy` data) and writes
 //!   [`Sample`]s into a caller's [`Sink`]; a run returns a [`RunSummary`]
-//!   (lag, rise time, peak, settling, energy, work, efficiency).
+//!   (lag, rise time, peak, settling, energy, net and output work, efficiency).
 //! * Closed-loop control ([`ControllerConfig`], `[input] kind = "controller"`):
 //!   the thesis's future work (Chapter 6), a two-stage switching law and a
 //!   predictive law that steps copies of the state ahead to switch before an

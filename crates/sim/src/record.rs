@@ -13,8 +13,17 @@
 //! * **settling time**: from current on until the contraction stays within
 //!   `settling_band` (2 %) of the peak of its final value.
 //! * **energy**: electrical, `sum over fibers of R*int(i^2 dt)`, J.
-//! * **work**: `int F d(contraction)` done by the driven actuator, J;
-//!   **efficiency** = work / energy.
+//! * **work**: the net work `int F d(contraction)` done by the driven
+//!   actuator on its load, J (a cycle that returns to its start does none:
+//!   the load gives back on the way out what the wire gave it on the way in).
+//! * **output work**: the positive part of that integral, summed step by
+//!   step (`sum of max(0, dW)`): the work the actuator does while it
+//!   contracts against its load, which a lifted weight, a wound spring or a
+//!   driven mechanism receives, J. For a contraction that rises to its peak
+//!   and falls back under a dead weight `F`, it is `F` times the peak
+//!   contraction.
+//! * **efficiency** = output work / energy: what the SMA engineer calls the
+//!   actuator's efficiency (of the order of 1 % for a NiTi wire).
 //!
 //! For a controlled run ([`ControlSummary`], error = set point - contraction):
 //! * **limit cycle**: peak-to-peak contraction over the last `window_s` of the run.
@@ -219,9 +228,13 @@ pub struct RunSummary {
     pub min_rm: f64,
     /// Electrical energy delivered to all fibers, J.
     pub energy_j: f64,
-    /// Mechanical work done by the driven actuator, J.
+    /// Net mechanical work done by the driven actuator on its load, J
+    /// (zero for a cycle that returns to its start).
     pub work_j: f64,
-    /// work / energy.
+    /// Output work: the work the driven actuator does while it contracts
+    /// against its load (the positive part of the work, step by step), J.
+    pub work_out_j: f64,
+    /// Output work over electrical energy (`work_out_j / energy_j`).
     pub efficiency: Option<f64>,
     /// Contraction that counted as motion, mm.
     pub motion_threshold_mm: f64,
@@ -313,6 +326,10 @@ pub(crate) struct SummaryTracker {
     peak_stress: f64,
     peak_strain: f64,
     min_rm: f64,
+    /// The net work at the last step, J.
+    work_prev: f64,
+    /// The sum of the steps' positive work, J.
+    work_out: f64,
     block_steps: u64,
     blocks: Vec<Block>,
     control: Option<ControlTracker>,
@@ -372,6 +389,8 @@ impl SummaryTracker {
             peak_stress: a.fiber.stress_mpa,
             peak_strain: a.fiber.strain,
             min_rm: a.fiber.rm(),
+            work_prev: s.work_j,
+            work_out: 0.0,
             block_steps,
             blocks,
             control,
@@ -413,6 +432,10 @@ impl SummaryTracker {
         self.peak_stress = self.peak_stress.max(a.fiber.stress_mpa);
         self.peak_strain = self.peak_strain.max(a.fiber.strain);
         self.min_rm = self.min_rm.min(a.fiber.rm());
+        // Work the actuator gave its load over this step (its own sign: the
+        // load giving work back to the fiber is not output).
+        self.work_out += (s.work_j - self.work_prev).max(0.0);
+        self.work_prev = s.work_j;
         if let Some(b) = self.blocks.last_mut() {
             b.lo = b.lo.min(c);
             b.hi = b.hi.max(c);
@@ -578,8 +601,9 @@ impl SummaryTracker {
             min_rm: self.min_rm,
             energy_j: energy,
             work_j: s.work_j,
+            work_out_j: self.work_out,
             efficiency: if energy > 0.0 {
-                Some(s.work_j / energy)
+                Some(self.work_out / energy)
             } else {
                 None
             },

@@ -573,3 +573,75 @@ fn a_straight_wire_under_a_weight_contracts_by_the_transformation_strain() {
         );
     }
 }
+
+#[test]
+fn regression_the_efficiency_of_a_lift_and_return_is_its_output_work_not_its_net_work() {
+    // The review of 2026-12-25: one Flexinol wire lifting 2.5 N by 4.25 mm
+    // and letting it down again reported work_j = 7.1e-5 J and an efficiency
+    // of 4.3e-5, the net work of a cycle that returns (the weight gives back
+    // on the way down what the wire gave it on the way up), where an SMA
+    // engineer's efficiency is the lift's work over the electrical energy.
+    let text = include_str!("../../../examples/straight-wire-dead-weight.toml");
+    let mut doc = ScenarioDoc::parse(text).unwrap();
+    // Every step kept, to check from the samples the shape of the
+    // contraction: it sinks a little before the current comes on (the wire
+    // settles towards ambient, about 3e-11 mm a step), rises to its peak
+    // and falls back, each piece without a reversal.
+    doc.set_assignment("output.every=1").unwrap();
+    let sc = doc.scenario().unwrap();
+    let sim = Simulator::new(&sc).unwrap();
+    let mut rec = Recorder::new(sc.output.every, sim.steps());
+    let s = sim.run(&mut rec).unwrap();
+    let c: Vec<f64> = rec
+        .samples
+        .iter()
+        .map(|x| x.actuators[0].contraction_mm)
+        .collect();
+    let top = c.iter().position(|&x| x == s.peak_contraction_mm).unwrap();
+    let low = (0..=top).min_by(|&i, &j| c[i].total_cmp(&c[j])).unwrap();
+    assert!(c[..=low].windows(2).all(|w| w[1] <= w[0]), "sinks");
+    assert!(c[low..=top].windows(2).all(|w| w[1] >= w[0]), "rises");
+    assert!(c[top..].windows(2).all(|w| w[1] <= w[0]), "falls");
+    assert!(c[low] > -1e-6 && c[low] <= 0.0, "{}", c[low]);
+    // So, with the weight's constant 2.5 N (the equilibrium holds it to 1e-9
+    // relative, the trapezoid of a constant force is exact): the output work
+    // is the lift from the lowest point to the peak, and the net work F x
+    // the final contraction (N x mm = mJ).
+    let f = 2.5;
+    let lift = s.peak_contraction_mm - c[low];
+    assert_relative_eq!(s.work_out_j, f * lift * 1e-3, max_relative = 1e-9);
+    assert_relative_eq!(
+        s.work_j,
+        f * s.final_contraction_mm * 1e-3,
+        max_relative = 1e-9
+    );
+    let eff = s.efficiency.unwrap();
+    assert_relative_eq!(eff, s.work_out_j / s.energy_j, max_relative = 1e-15);
+    // 10.6 mJ over about 1.6 J: a NiTi wire's efficiency is of the order of
+    // 1 % (below its ~10 % thermodynamic bound); the net figure was 1e-4 of it.
+    assert!((0.002..0.02).contains(&eff), "{s:?}");
+}
+
+#[test]
+fn output_work_bounds_the_net_work_in_every_example() {
+    // Invariants of the definitions (docs/MODEL-sim.md, "Work and
+    // efficiency"): the output work is a sum of the steps' positive work, so
+    // it is at least 0 and at least the net work, which is the same sum with
+    // the negative steps too; the efficiency is output work over energy.
+    for name in [
+        "constant-force-step",
+        "prototype-pair-mass",
+        "control-switching",
+        "straight-wire-dead-weight",
+    ] {
+        let path = format!("{}/../../examples/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+        let text = std::fs::read_to_string(&path).unwrap();
+        let (_, _, s) = run_text(&text, &[]).unwrap();
+        assert!(s.work_out_j >= 0.0, "{name}: {s:?}");
+        // Rounding of the two sums: a few ulp of the work per step at most.
+        let slack = 1e-15 * s.steps as f64 * s.work_out_j.abs().max(1e-9);
+        assert!(s.work_out_j >= s.work_j - slack, "{name}: {s:?}");
+        let eff = s.efficiency.unwrap();
+        assert_relative_eq!(eff, s.work_out_j / s.energy_j, max_relative = 1e-15);
+    }
+}

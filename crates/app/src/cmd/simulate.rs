@@ -343,8 +343,8 @@ pub const STEP_CHECK_TOLERANCE: f64 = 0.01;
 /// is judged against the figure's scale: its own magnitude, the peak
 /// contraction (at least the motion threshold) for contractions, 1 for the
 /// Martensite fraction, at least one step for times, at least 1 uJ for the
-/// work. The peak's time (ill-conditioned on a plateau) and the efficiency
-/// (work over energy, both judged) are shown, not judged.
+/// work (net and output). The peak's time (ill-conditioned on a plateau) and
+/// the efficiency (output work over energy, both judged) are shown, not judged.
 fn step_check(r: &mut Study, done: &[Done], sweep: bool) -> Result<()> {
     let halves: Vec<Result<RunSummary>> = done
         .par_iter()
@@ -388,7 +388,7 @@ fn step_check(r: &mut Study, done: &[Done], sweep: bool) -> Result<()> {
                 1.0
             } else if name.ends_with("_s") {
                 a.abs().max(s.step_s)
-            } else if *name == "work_j" {
+            } else if name.starts_with("work") {
                 // A cycle that returns to its start does no net work: below
                 // 1 uJ (1 mN over 1 mm) the work is rounding, not a figure.
                 a.abs().max(1e-6)
@@ -410,7 +410,7 @@ fn step_check(r: &mut Study, done: &[Done], sweep: bool) -> Result<()> {
             // The time of the peak is not judged: on a plateau (a held
             // contraction) the step at which the maximum falls is decided by
             // rounding; the peak contraction itself is.
-            // Nor is the efficiency: it is work over energy, both judged.
+            // Nor is the efficiency: it is output work over energy, both judged.
             let judged = !matches!(*name, "peak_time_s" | "efficiency");
             if judged && rel > STEP_CHECK_TOLERANCE && worst.is_none_or(|w| rel > w.3) {
                 worst = Some((name, a, b, rel));
@@ -438,7 +438,7 @@ fn step_check(r: &mut Study, done: &[Done], sweep: bool) -> Result<()> {
         "step_check: each run again at half its time.step_s; estimated_error = 2 |value - value_at_half_step| \
          (first-order convergence), relative to the figure (contractions to the peak contraction); \
          peak_time_s and efficiency are shown but not judged (on a plateau the time of the maximum is \
-         set by rounding; the efficiency is work over energy)",
+         set by rounding; the efficiency is work_out_j over energy_j)",
     );
     Ok(())
 }
@@ -992,6 +992,7 @@ pub(crate) const SUMMARY_FIGURES: &[(&str, fn(&RunSummary) -> Option<f64>)] = &[
     ("min_rm", |s| Some(s.min_rm)),
     ("energy_j", |s| Some(s.energy_j)),
     ("work_j", |s| Some(s.work_j)),
+    ("work_out_j", |s| Some(s.work_out_j)),
     ("efficiency", |s| s.efficiency),
 ];
 
