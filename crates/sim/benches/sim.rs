@@ -98,6 +98,7 @@ const PAIR: &str = r#"
 
 const SWITCHING: &str = include_str!("../../../examples/control-switching.toml");
 const PREDICTIVE: &str = include_str!("../../../examples/control-predictive.toml");
+const PID: &str = include_str!("../../../examples/control-pid.toml");
 
 fn sim(text: &str, sets: &[&str]) -> Simulator {
     let mut doc = ScenarioDoc::parse(text).unwrap();
@@ -341,7 +342,11 @@ fn bench(c: &mut Criterion) {
     g.bench_function("run_null_sink", |b| {
         b.iter(|| black_box(run_sim.run(&mut NullSink).unwrap().peak_contraction_mm))
     });
-    for (name, text) in [("switching", SWITCHING), ("predictive", PREDICTIVE)] {
+    for (name, text) in [
+        ("switching", SWITCHING),
+        ("predictive", PREDICTIVE),
+        ("pid", PID),
+    ] {
         let long = ["time.duration_s=100.0", "input.window_s=1.0"];
         let ctl = sim(text, &long);
         g.bench_function(format!("control/{name}"), |b| b.iter(|| steps(&ctl, N)));

@@ -14,6 +14,17 @@
 //! * **switching** (two-stage): `high_a` while `e > band_mm`, `low_a` (the
 //!   holding current) while `0 < e <= band_mm`, 0 once the target is reached
 //!   or passed (`e <= 0`). A set point of 0 (or less) means off.
+//! * **pid**: a proportional-integral-derivative law with a continuous
+//!   current, `u = clamp(kp e + I + D, 0, high_a)`: the integral
+//!   `I = sum ki e Ts` (rectangular, updated at the sample it uses) supplies
+//!   the holding current, so the steady error goes to zero where the
+//!   switching laws keep a limit cycle; the derivative is taken on the
+//!   measurement, `D = -kd (y_k - y_(k-1)) / Ts` (a set-point step gives no
+//!   kick); anti-windup by conditional integration: the integral moves with
+//!   the error only until the unclamped output reaches the clamp (`high_a`
+//!   for a positive error, 0 for a negative one), so it is never wound past
+//!   either. A set point of 0 (or less) means off
+//!   and clears the integral.
 //! * **predictive**: the switching law's choice, checked against a
 //!   prediction. The simulator copies its plain `Copy` state, sets the
 //!   candidate current and steps the copy `horizon_s` ahead with its own
@@ -50,6 +61,10 @@ pub enum ControlLaw {
     /// Switching, but switched down early when the model predicts an overshoot
     /// within `horizon_s`.
     Predictive,
+    /// Proportional-integral-derivative with a continuous current between 0
+    /// and `high_a`, conditional-integration anti-windup, derivative on the
+    /// measurement.
+    Pid,
 }
 
 impl ControlLaw {
@@ -58,6 +73,7 @@ impl ControlLaw {
         match self {
             ControlLaw::Switching => "switching",
             ControlLaw::Predictive => "predictive",
+            ControlLaw::Pid => "pid",
         }
     }
 }
@@ -76,17 +92,32 @@ pub struct ControllerConfig {
     /// interpolating linearly (default false).
     #[serde(default)]
     pub target_hold: bool,
-    /// Feedback law, `"switching"` or `"predictive"` (default `"switching"`).
+    /// Feedback law, `"switching"`, `"predictive"` or `"pid"` (default `"switching"`).
     #[serde(default)]
     pub law: ControlLaw,
-    /// Supply current while the error exceeds `band_mm`, A. Required.
+    /// Supply current while the error exceeds `band_mm`, A; for `pid`, the
+    /// largest current (the output's upper clamp). Required.
     pub high_a: f64,
-    /// Holding supply current while `0 < error <= band_mm`, A (default 0; at most `high_a`).
+    /// Holding supply current while `0 < error <= band_mm`, A (default 0; at
+    /// most `high_a`; switching and predictive laws only: `pid` refuses it).
     #[serde(default)]
     pub low_a: f64,
-    /// Error band of the holding current, mm (default 0.05).
+    /// Error band of the holding current, mm (default 0.05; switching and
+    /// predictive laws only).
     #[serde(default = "default_band_mm")]
     pub band_mm: f64,
+    /// Proportional gain of the `pid` law, A per mm of error (default 0; at
+    /// most 1e6; only `pid` accepts a gain).
+    #[serde(default)]
+    pub kp_a_per_mm: f64,
+    /// Integral gain of the `pid` law, A per mm of error and second (default
+    /// 0; at most 1e6).
+    #[serde(default)]
+    pub ki_a_per_mm_s: f64,
+    /// Derivative gain of the `pid` law on the measured contraction, A s per
+    /// mm (default 0; at most 1e6).
+    #[serde(default)]
+    pub kd_a_s_per_mm: f64,
     /// Sampling period of the controller, s (default 0.001): a whole number
     /// of `time.step_s`; the current is held between samples.
     #[serde(default = "default_sample_s")]
@@ -199,6 +230,7 @@ impl ControllerConfig {
             self.band_mm >= 0.0,
             "must be an error band of 0 mm or more",
         )?;
+        self.validate_gains(prefix)?;
         check(
             f("resolution_mm"),
             self.resolution_mm,
@@ -281,6 +313,56 @@ impl ControllerConfig {
         Ok(())
     }
 
+    /// The `pid` law's gains: each finite, 0 to [`MAX_GAIN`], at least one
+    /// of `kp` and `ki` above 0, and no holding current; any other law
+    /// refuses a gain (it would be ignored).
+    fn validate_gains(&self, prefix: &str) -> Result<(), SimError> {
+        let gains = [
+            ("kp_a_per_mm", self.kp_a_per_mm, "A/mm"),
+            ("ki_a_per_mm_s", self.ki_a_per_mm_s, "A/(mm s)"),
+            ("kd_a_s_per_mm", self.kd_a_s_per_mm, "A s/mm"),
+        ];
+        if self.law != ControlLaw::Pid {
+            if let Some((name, v, _)) = gains.iter().find(|g| g.1 != 0.0) {
+                return Err(SimError::invalid(
+                    format!("{prefix}.{name}"),
+                    *v,
+                    format!(
+                        "is a gain of law = \"pid\" only (law = \"{}\" switches between high_a, \
+                         low_a and off): set law = \"pid\" or leave it out",
+                        self.law.name()
+                    ),
+                ));
+            }
+            return Ok(());
+        }
+        for (name, v, unit) in gains {
+            check(
+                format!("{prefix}.{name}"),
+                v,
+                (0.0..=MAX_GAIN).contains(&v),
+                format!("must be a gain from 0 to {MAX_GAIN:e} {unit}"),
+            )?;
+        }
+        if self.kp_a_per_mm == 0.0 && self.ki_a_per_mm_s == 0.0 {
+            return Err(SimError::invalid(
+                format!("{prefix}.kp_a_per_mm"),
+                self.kp_a_per_mm,
+                "law = \"pid\" needs kp_a_per_mm or ki_a_per_mm_s above 0 (with neither, the \
+                 current would follow only the contraction's rate)",
+            ));
+        }
+        if self.low_a != 0.0 {
+            return Err(SimError::invalid(
+                format!("{prefix}.low_a"),
+                self.low_a,
+                "is the switching laws' holding current; law = \"pid\" finds its holding \
+                 current by its integral: leave low_a out",
+            ));
+        }
+        Ok(())
+    }
+
     /// Most model steps a run of `steps` steps of `step_s` takes with this
     /// controller: the run's own, and for the predictive law
     /// [`PREDICTIONS_PER_SAMPLE`] horizons at every sample (for a valid
@@ -328,6 +410,11 @@ impl ControllerConfig {
     }
 }
 
+/// Largest gain of the `pid` law, in its unit (A/mm, A/(mm s), A s/mm): a
+/// micrometre of error then asks for 1 A already, and `gain x error` stays
+/// far from overflow for any contraction a model gives.
+pub const MAX_GAIN: f64 = 1e6;
+
 /// A compiled controller: what the stepping loop needs.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct Control {
@@ -339,8 +426,25 @@ pub(crate) struct Control {
     pub(crate) sample_steps: u64,
     pub(crate) horizon_steps: u64,
     pub(crate) window_s: f64,
+    kp: f64,
+    ki: f64,
+    kd: f64,
+    /// The sampling period the law integrates and differentiates over, s.
+    sample_period_s: f64,
     points: Vec<[f64; 2]>,
     hold: bool,
+}
+
+/// What the `pid` law remembers between samples (plain data, part of the
+/// simulator's `Copy` state, so a predicted or reset copy carries it).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct PidMemory {
+    /// The integral term, A.
+    integral_a: f64,
+    /// The previous sample's measured contraction, mm (valid once `primed`).
+    last_measured_mm: f64,
+    /// Whether a sample has been taken (the first has no derivative).
+    primed: bool,
 }
 
 impl Control {
@@ -358,6 +462,10 @@ impl Control {
             sample_steps: c.sample_steps(step_s),
             horizon_steps: c.horizon_steps(step_s),
             window_s: c.window_s,
+            kp: c.kp_a_per_mm,
+            ki: c.ki_a_per_mm_s,
+            kd: c.kd_a_s_per_mm,
+            sample_period_s: c.sample_steps(step_s) as f64 * step_s,
             points,
             hold: c.target_hold,
         }
@@ -405,6 +513,42 @@ impl Control {
         }
     }
 
+    /// The `pid` law at a sample: supply current, A, and the memory updated.
+    /// `u = clamp(kp e + I + D, 0, high_a)` with `e = target - measured`,
+    /// `I` the integral `I + ki e Ts`, integrated only up to the value that
+    /// puts the unclamped output on the clamp the error pushes towards
+    /// (conditional integration: it neither winds up past `high_a` nor
+    /// down past 0, and never moves against the error), and `D = -kd (measured - previous) / Ts`
+    /// (0 at the first sample). A set point of 0 or less is off and clears
+    /// the integral.
+    #[inline]
+    pub(crate) fn pid(&self, m: &mut PidMemory, target_mm: f64, measured_mm: f64) -> f64 {
+        let ts = self.sample_period_s;
+        let d = if m.primed {
+            -self.kd * (measured_mm - m.last_measured_mm) / ts
+        } else {
+            0.0
+        };
+        m.last_measured_mm = measured_mm;
+        m.primed = true;
+        if target_mm <= 0.0 {
+            m.integral_a = 0.0;
+            return 0.0;
+        }
+        let e = target_mm - measured_mm;
+        let p = self.kp * e;
+        let (old, integral) = (m.integral_a, m.integral_a + self.ki * e * ts);
+        // Integrate up to the clamp the error pushes towards, never past it
+        // and never backwards (a term P + D already beyond the clamp keeps
+        // the integral where it was).
+        m.integral_a = if e > 0.0 {
+            integral.min(old.max(self.high_a - p - d))
+        } else {
+            integral.max(old.min(-p - d))
+        };
+        (p + m.integral_a + d).clamp(0.0, self.high_a)
+    }
+
     /// The currents below `u` that the predictive law may fall back to, in
     /// descending order (`low_a`, then 0).
     #[inline]
@@ -430,6 +574,9 @@ mod tests {
             horizon_s: 0.01,
             resolution_mm: 0.0,
             window_s: 1.0,
+            kp_a_per_mm: 0.0,
+            ki_a_per_mm_s: 0.0,
+            kd_a_s_per_mm: 0.0,
         }
     }
 
@@ -443,6 +590,89 @@ mod tests {
         assert_eq!(c.switching(0.0, -0.5), 0.0);
         assert_eq!(c.sample_steps, 10);
         assert_eq!(c.horizon_steps, 100);
+    }
+
+    fn pid(kp: f64, ki: f64, kd: f64) -> Control {
+        let mut k = cfg();
+        k.law = ControlLaw::Pid;
+        k.low_a = 0.0;
+        (k.kp_a_per_mm, k.ki_a_per_mm_s, k.kd_a_s_per_mm) = (kp, ki, kd);
+        assert!(k.validate("input", 1e-4, 5.0).is_ok());
+        Control::new(&k, 1e-4)
+    }
+
+    #[test]
+    fn pid_law_terms_by_hand() {
+        // Ts = sample_s = 1e-3 s (10 steps of 1e-4 s), high_a = 7.8 A.
+        // P: 2 A/mm x (1 - 0.25) mm = 1.5 A; beyond 3.9 mm of error it
+        // clamps at 7.8 A; a negative error is off.
+        let c = pid(2.0, 0.0, 0.0);
+        let mut m = PidMemory::default();
+        assert_eq!(c.pid(&mut m, 1.0, 0.25), 1.5);
+        assert_eq!(c.pid(&mut m, 5.0, 0.0), 7.8);
+        assert_eq!(c.pid(&mut m, 1.0, 1.2), 0.0);
+        // I: 10 A/(mm s) x 0.5 mm x 1e-3 s = 0.005 A a sample, summed and
+        // used at the sample that adds it.
+        let c = pid(0.0, 10.0, 0.0);
+        let mut m = PidMemory::default();
+        assert!((c.pid(&mut m, 1.0, 0.5) - 0.005).abs() < 1e-15);
+        assert!((c.pid(&mut m, 1.0, 0.5) - 0.010).abs() < 1e-15);
+        // D on the measurement: 0.1 A s/mm x -(0.21 - 0.2) mm / 1e-3 s =
+        // -1 A beside the P term's 2 x 0.79 = 1.58 A; the first sample has
+        // none, and a step of the set point adds none.
+        let c = pid(2.0, 0.0, 0.1);
+        let mut m = PidMemory::default();
+        assert!((c.pid(&mut m, 1.0, 0.2) - 1.6).abs() < 1e-12);
+        assert!((c.pid(&mut m, 1.0, 0.21) - 0.58).abs() < 1e-12);
+        assert!((c.pid(&mut m, 2.0, 0.21) - 3.58).abs() < 1e-12);
+        // A set point of 0 is off and clears the integral.
+        let c = pid(1.0, 100.0, 0.0);
+        let mut m = PidMemory::default();
+        c.pid(&mut m, 1.0, 0.0);
+        assert!(m.integral_a > 0.0);
+        assert_eq!(c.pid(&mut m, 0.0, 0.5), 0.0);
+        assert_eq!(m.integral_a, 0.0);
+    }
+
+    #[test]
+    fn pid_integral_does_not_wind_up_while_saturated() {
+        // ki = 1000 A/(mm s) at an error of 1 mm adds 1 A a sample (Ts =
+        // 1e-3 s). Held 100 samples against the 7.8 A clamp, a free
+        // integral would reach 100 A and keep the output at 7.8 A for some
+        // 900 samples after the error turned negative. Conditional
+        // integration stops it where the output meets the clamp (kp = 0:
+        // the integral is the output, 7.8 A after the eighth sample), so
+        // the first sample of a small negative error (-0.1 mm: -0.1 A)
+        // already brings the current below 7.8 A.
+        let c = pid(0.0, 1000.0, 0.0);
+        let mut m = PidMemory::default();
+        for k in 1..=100 {
+            let u = c.pid(&mut m, 1.0, 0.0);
+            assert_eq!(u, f64::min(k as f64, 7.8), "sample {k}");
+        }
+        assert!((m.integral_a - 7.8).abs() < 1e-12, "{m:?}");
+        let u = c.pid(&mut m, 1.0, 1.1);
+        assert!((u - 7.7).abs() < 1e-12, "{u}");
+        // The lower clamp likewise: -2 A a sample reaches exactly 0 (after
+        // four samples 7.7 - 8 < 0 is cut to 0), not below, so the next
+        // positive error (0.1 mm: +0.1 A) turns the current on at once.
+        for _ in 0..100 {
+            assert!(c.pid(&mut m, 1.0, 3.0) >= 0.0);
+        }
+        assert_eq!(m.integral_a, 0.0, "{m:?}");
+        assert!((c.pid(&mut m, 1.0, 0.9) - 0.1).abs() < 1e-12, "{m:?}");
+        // With a P term the clamp is met by P + I: kp = 2 A/mm at 3 mm of
+        // error gives 6 A, so the integral stops at 1.8 A; and a P term
+        // alone beyond the clamp (5 mm: 10 A) leaves the integral where it
+        // was rather than driving it down.
+        let c = pid(2.0, 1000.0, 0.0);
+        let mut m = PidMemory::default();
+        for _ in 0..10 {
+            c.pid(&mut m, 3.0, 0.0);
+        }
+        assert!((m.integral_a - 1.8).abs() < 1e-12, "{m:?}");
+        assert_eq!(c.pid(&mut m, 5.0, 0.0), 7.8);
+        assert!((m.integral_a - 1.8).abs() < 1e-12, "{m:?}");
     }
 
     #[test]

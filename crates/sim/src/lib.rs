@@ -14,10 +14,11 @@
 //!   [`Sample`]s into a caller's [`Sink`]; a run returns a [`RunSummary`]
 //!   (lag, rise time, peak, settling, energy, net and output work, efficiency).
 //! * Closed-loop control ([`ControllerConfig`], `[input] kind = "controller"`):
-//!   the thesis's future work (Chapter 6), a two-stage switching law and a
+//!   the thesis's future work (Chapter 6), a two-stage switching law, a
 //!   predictive law that steps copies of the state ahead to switch before an
-//!   overshoot; [`ControlSummary`] gives the limit cycle, RMS error,
-//!   overshoot and settling.
+//!   overshoot, and a PID law with a continuous current and anti-windup;
+//!   [`ControlSummary`] gives the limit cycle, RMS error, overshoot and
+//!   settling.
 //! * The controller in the loop: [`Simulator::step_with_current`],
 //!   [`Simulator::step_with_inputs`] and [`Simulator::advance`] step with
 //!   the caller's currents (and an external force) instead of the schedule,
@@ -69,7 +70,7 @@ pub mod thesis;
 
 pub use batch::{BLOCK_LANES, Batch, MAX_LANES, check_lane_count, check_lane_index};
 pub use control::{
-    ControlLaw, ControllerConfig, MAX_HORIZON_STEPS, PREDICTIONS_PER_SAMPLE, SetPoint,
+    ControlLaw, ControllerConfig, MAX_GAIN, MAX_HORIZON_STEPS, PREDICTIONS_PER_SAMPLE, SetPoint,
 };
 pub use engine::{
     ActuatorState, FORCE_TOL, Inputs, PAIR_TOL, PAIR_X_TOL, SimState, Simulator,

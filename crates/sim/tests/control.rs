@@ -1,8 +1,9 @@
 //! Closed-loop control (thesis Chapter 6, future work): the two-stage
 //! switching law keeps a limit cycle, the predictive law removes the
-//! overshoot and shrinks the cycle, a zero set point does nothing, bad
-//! controller settings are refused by name, and random set points keep the
-//! state physical.
+//! overshoot and shrinks the cycle, the PI law settles on the set point and
+//! a P law keeps the error its holding current needs, a zero set point does
+//! nothing, bad controller settings are refused by name, and random set
+//! points keep the state physical.
 //!
 //! The plant is the prototype antagonistic pair of the example scenarios
 //! (examples/control-switching.toml, -predictive.toml): two prototypes, the
@@ -14,6 +15,7 @@ use smact_sim::{Recorder, RunSummary, Sample, ScenarioDoc, SimError, Simulator};
 
 const SWITCHING: &str = include_str!("../../../examples/control-switching.toml");
 const PREDICTIVE: &str = include_str!("../../../examples/control-predictive.toml");
+const PID: &str = include_str!("../../../examples/control-pid.toml");
 
 fn sim(text: &str, sets: &[&str]) -> Result<Simulator, SimError> {
     let mut doc = ScenarioDoc::parse(text)?;
@@ -88,8 +90,107 @@ fn predictive_law_removes_the_overshoot_and_shrinks_the_cycle() {
 }
 
 #[test]
+fn pi_law_settles_on_the_set_point_where_the_switching_law_cycles() {
+    let (sw, _) = run(SWITCHING, &SHORT, 1000);
+    let (pi, samples) = run(PID, &SHORT, 1);
+    let (sw, pi) = (sw.control.unwrap(), pi.control.unwrap());
+    // With an integral, a steady state of the loop (a constant held
+    // current) can only be one where the error is zero: any error left
+    // would keep changing the integral, hence the current. The switching
+    // law has no such state (it only has high_a, low_a and off) and cycles
+    // with a span above its 0.005 mm band (test above). The PI loop
+    // approaches its fixed point instead: over the steady window (the last
+    // 1.5 s) the error, read every 0.1 s, stays positive and falls at every
+    // reading (a cycle would turn), and its span is below a twentieth of
+    // the switching band, which no cycle of the switching kind can be.
+    assert!(pi.limit_cycle_pp_mm < 0.005 / 20.0, "{pi:?}");
+    assert!(pi.steady_rms_error_mm < 0.005 / 20.0, "{pi:?}");
+    assert!(
+        pi.limit_cycle_pp_mm < sw.limit_cycle_pp_mm / 20.0,
+        "{pi:?} vs {sw:?}"
+    );
+    let errors: Vec<f64> = samples
+        .iter()
+        .filter(|x| {
+            x.time_s >= 1.5 - 1e-9 && ((x.time_s * 10.0).round() - x.time_s * 10.0).abs() < 1e-6
+        })
+        .map(|x| 1.0 - x.actuators[0].contraction_mm)
+        .collect();
+    assert_eq!(errors.len(), 16, "readings at 1.5, 1.6, ..., 3.0 s");
+    for w in errors.windows(2) {
+        assert!(w[0] > 0.0 && w[1] < w[0], "{errors:?}");
+    }
+    // Settled, the current holds: over the last 0.1 s it moves by what
+    // the error left moves it, at most kp de + ki e dt with e below the
+    // window's span (2.5e-4 mm): 10 x 2.5e-4 + 50 x 2.5e-4 x 0.1 = 3.8e-3 A;
+    // and it lies strictly inside (0, high_a): a holding current, not a
+    // saturated one.
+    let last = &samples[samples.len() - 1].actuators[0];
+    let before = &samples[samples.len() - 1001].actuators[0];
+    assert!(
+        (last.supply_current_a - before.supply_current_a).abs() < 3.8e-3,
+        "{last:?} {before:?}"
+    );
+    assert!(
+        last.supply_current_a > 0.0 && last.supply_current_a < 7.8,
+        "{last:?}"
+    );
+    // kp = 10 A/mm asks for the full 7.8 A only beyond 0.78 mm of error, and
+    // the integral starts at 0: the approach comes in from below without
+    // passing the set point by more than the steady window allows.
+    assert!(pi.overshoot_mm < 1e-3, "{pi:?}");
+    // Every current lies in [0, high_a] (the law's clamp).
+    for x in &samples {
+        let i = x.actuators[0].supply_current_a;
+        assert!((0.0..=7.8).contains(&i), "{x:?}");
+    }
+}
+
+#[test]
+fn p_law_keeps_the_error_its_holding_current_needs() {
+    // ki = 0: u = clamp(kp (target - measured), 0, high_a) at every sample
+    // instant, exactly (the sample's current is the decision on that
+    // sample's contraction; the sensor is exact). Holding any contraction
+    // takes current (without it the fibers cool and the bias actuator pulls
+    // the driven one back), so the error can never settle at zero: it is
+    // the held current over kp.
+    let kp = 10.0;
+    let (_, samples) = run(
+        PID,
+        &[
+            "input.ki_a_per_mm_s=0.0",
+            "time.duration_s=1.5",
+            "input.window_s=0.5",
+        ],
+        1,
+    );
+    let mut checked = 0;
+    for x in &samples {
+        // Samples fall every 5 ms = 50 steps of 1e-4 s.
+        let k = (x.time_s / 5e-3).round();
+        if (x.time_s - k * 5e-3).abs() > 1e-9 {
+            continue;
+        }
+        let a = &x.actuators[0];
+        let u = (kp * (1.0 - a.contraction_mm)).clamp(0.0, 7.8);
+        // Rounding: kp e of a few A computed from the same two numbers.
+        assert!(
+            (a.supply_current_a - u).abs() < 1e-12,
+            "{x:?}, law gives {u}"
+        );
+        checked += 1;
+    }
+    assert_eq!(checked, 301, "samples at 0, 5 ms, ..., 1.5 s");
+    let end = &samples[samples.len() - 1].actuators[0];
+    assert!(end.supply_current_a > 0.0, "{end:?}");
+    let error = 1.0 - end.contraction_mm;
+    assert!(error > 0.0, "{end:?}");
+    assert!((error - end.supply_current_a / kp).abs() < 1e-12, "{end:?}");
+}
+
+#[test]
 fn zero_set_point_keeps_the_current_off_and_nothing_moves() {
-    for text in [SWITCHING, PREDICTIVE] {
+    for text in [SWITCHING, PREDICTIVE, PID] {
         let (s, samples) = run(
             text,
             &[
@@ -164,10 +265,33 @@ fn bad_controller_settings_are_refused_by_name() {
         assert!(e.to_string().contains("reach"), "{e}");
     }
     // An unknown law given by --set: an assignment the scenario cannot take.
-    let e = refused(SWITCHING, &["input.law=\"pid\""]);
+    let e = refused(SWITCHING, &["input.law=\"fuzzy\""]);
     assert!(matches!(e, SimError::Assignment { .. }), "{e}");
     assert!(
-        e.to_string().contains("input.law") && e.to_string().contains("pid"),
+        e.to_string().contains("input.law") && e.to_string().contains("fuzzy"),
+        "{e}"
+    );
+    // The gains: the pid law's only, each 0 to 1e6 in its unit, kp or ki
+    // above 0, and no holding current beside the integral.
+    let e = refused(SWITCHING, &["input.kp_a_per_mm=2.0"]);
+    assert_eq!(e.field(), Some("input.kp_a_per_mm"), "{e}");
+    assert!(e.to_string().contains("law = \"pid\" only"), "{e}");
+    let e = refused(PREDICTIVE, &["input.kd_a_s_per_mm=0.1"]);
+    assert_eq!(e.field(), Some("input.kd_a_s_per_mm"), "{e}");
+    for (set, field) in [
+        ("input.kp_a_per_mm=-1.0", "input.kp_a_per_mm"),
+        ("input.ki_a_per_mm_s=2e6", "input.ki_a_per_mm_s"),
+        ("input.kd_a_s_per_mm=nan", "input.kd_a_s_per_mm"),
+        ("input.kp_a_per_mm=inf", "input.kp_a_per_mm"),
+        ("input.low_a=1.0", "input.low_a"),
+    ] {
+        let e = refused(PID, &[set]);
+        assert_eq!(e.field(), Some(field), "{set}: {e}");
+    }
+    let e = refused(PID, &["input.kp_a_per_mm=0.0", "input.ki_a_per_mm_s=0.0"]);
+    assert_eq!(e.field(), Some("input.kp_a_per_mm"), "{e}");
+    assert!(
+        e.to_string().contains("needs kp_a_per_mm or ki_a_per_mm_s"),
         "{e}"
     );
     let e = refused(SWITCHING, &["input.target_mm=\"high\""]);
@@ -244,8 +368,8 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 6, ..ProptestConfig::default() })]
     /// Random set points and laws: the run stays finite and physical.
     #[test]
-    fn random_set_points_stay_physical(target in 0.0f64..1.9, predictive in any::<bool>(), sample in 1u32..6) {
-        let text = if predictive { PREDICTIVE } else { SWITCHING };
+    fn random_set_points_stay_physical(target in 0.0f64..1.9, law in 0u32..3, sample in 1u32..6) {
+        let text = [SWITCHING, PREDICTIVE, PID][law as usize];
         let sets = [
             format!("input.target_mm={target}"),
             format!("input.sample_s={}", sample as f64 * 1e-3),

@@ -9,7 +9,7 @@ use smact_sim::{Inputs, Recorder, ScenarioDoc, Simulator};
 mod counting;
 use counting::ALLOCS;
 
-const CASES: [&str; 5] = [
+const CASES: [&str; 6] = [
     // Dead weight, pulse train through heating and cooling.
     r#"
     [actuator]
@@ -82,6 +82,30 @@ const CASES: [&str; 5] = [
     sample_s = 5e-3
     horizon_s = 1e-2
     resolution_mm = 0.001
+    window_s = 0.1
+    [time]
+    duration_s = 0.3
+    step_s = 1e-4
+    "#,
+    // Closed loop, PID: the integral and the last reading live in the state.
+    r#"
+    [actuator]
+    preset = "thesis-prototype"
+    initial_temperature_c = 80.0
+    [load]
+    kind = "antagonist"
+    prestretch_mm = 6.0
+    [load.actuator]
+    preset = "thesis-prototype"
+    [input]
+    kind = "controller"
+    law = "pid"
+    target_mm = [[0.0, 0.5], [0.15, 1.0]]
+    high_a = 7.8
+    kp_a_per_mm = 10.0
+    ki_a_per_mm_s = 50.0
+    kd_a_s_per_mm = 0.01
+    sample_s = 5e-3
     window_s = 0.1
     [time]
     duration_s = 0.3

@@ -283,6 +283,8 @@ fn control_examples_report_the_closed_loop_figures() {
     let pr = figures("control-predictive.toml");
     assert_eq!(sw["control_law"], "switching");
     assert_eq!(pr["control_law"], "predictive");
+    let pid = figures("control-pid.toml");
+    assert_eq!(pid["control_law"], "pid");
     for key in [
         "limit_cycle_pp_mm",
         "rms_error_mm",
@@ -293,7 +295,7 @@ fn control_examples_report_the_closed_loop_figures() {
         "energy_j",
     ] {
         assert!(
-            sw.get(key).is_some() && pr.get(key).is_some(),
+            sw.get(key).is_some() && pr.get(key).is_some() && pid.get(key).is_some(),
             "missing {key}"
         );
     }
@@ -356,7 +358,16 @@ fn bad_controller_settings_fail_naming_the_field() {
         &["simulate", ex, "--set", "input.band_mm=-0.1"],
         "input.band_mm",
     );
-    fails_with(&["simulate", ex, "--set", "input.law=\"pid\""], "input.law");
+    fails_with(&["simulate", ex, "--set", "input.law=\"fuzzy\""], "input.law");
+    // A pid law with no gain (the switching example has none) names its gain.
+    fails_with(
+        &["simulate", ex, "--set", "input.law=\"pid\""],
+        "input.kp_a_per_mm",
+    );
+    fails_with(
+        &["simulate", ex, "--set", "input.ki_a_per_mm_s=5.0"],
+        "law = \"pid\" only",
+    );
     fails_with(&["simulate", ex, "--set", "input.target_mm=3.0"], "reach");
     let pr = examples().join("control-predictive.toml");
     fails_with(

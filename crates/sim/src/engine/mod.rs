@@ -84,7 +84,7 @@ pub(crate) use step::check_communication_step;
 use smact_actuator::ActuatorModel;
 use smact_fiber::{FiberState, StepConstants};
 
-use crate::control::{Control, ControlLaw};
+use crate::control::{Control, ControlLaw, PidMemory};
 use crate::error::SimError;
 use crate::input::Schedule;
 use crate::record::{ActuatorSample, RunSummary, Sample, Sink, SummaryTracker};
@@ -133,6 +133,8 @@ pub struct SimState {
     cursor: usize,
     /// Last secant slope of the equilibrium residual (solver hint).
     slope: f64,
+    /// The `pid` controller's integral and last reading (unused otherwise).
+    pid: PidMemory,
 }
 
 /// Where a step's supply current comes from.
@@ -423,6 +425,7 @@ impl Simulator {
             external_force_n: 0.0,
             cursor: 0,
             slope: 0.0,
+            pid: PidMemory::default(),
         };
         self.load_at_start(&mut s)?;
         for a in s.actuators.iter_mut() {
@@ -433,7 +436,7 @@ impl Simulator {
                 let mut cursor = 0;
                 self.schedule.current_at(&mut cursor, 0.0)
             }
-            Some(c) => self.control_decision(c, &s)?,
+            Some(c) => self.control_decision(c, &mut s)?,
         };
         Ok(s)
     }

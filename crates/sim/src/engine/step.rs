@@ -373,14 +373,19 @@ impl Simulator {
     }
 
     /// The controller's supply current for the state `s` (a sample instant).
-    /// Switching: the two-stage law on the sensor's reading. Predictive: the
+    /// Switching: the two-stage law on the sensor's reading. Pid: the
+    /// continuous law, which updates the state's integral. Predictive: the
     /// same choice, stepped down (`high_a` -> `low_a` -> 0) while a copy of
     /// the state stepped `horizon_steps` ahead under that choice contracts
     /// past the set point at any step of the horizon.
-    pub(super) fn control_decision(&self, c: &Control, s: &SimState) -> Result<f64, SimError> {
+    pub(super) fn control_decision(&self, c: &Control, s: &mut SimState) -> Result<f64, SimError> {
         let a = &s.actuators[0];
-        let contraction = a.start_stroke_mm - a.stroke_mm;
-        let u = c.switching(c.target_at(s.time_s), c.measure(contraction));
+        let measured = c.measure(a.start_stroke_mm - a.stroke_mm);
+        let target = c.target_at(s.time_s);
+        if c.law == ControlLaw::Pid {
+            return Ok(c.pid(&mut s.pid, target, measured));
+        }
+        let u = c.switching(target, measured);
         if c.law == ControlLaw::Switching || u == 0.0 {
             return Ok(u);
         }
