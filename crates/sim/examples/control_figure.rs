@@ -1,5 +1,5 @@
 //! The closed-loop comparison figure of docs/VALIDATION-sim.md: the
-//! switching and the predictive law on the prototype pair
+//! switching, the predictive and the PID law on the prototype pair
 //! (examples/control-*.toml), contraction over the whole run, the steady
 //! window, and the supply current in the window.
 //!
@@ -9,6 +9,7 @@ use smact_sim::{Recorder, ScenarioDoc, Simulator};
 
 const SWITCHING: &str = include_str!("../../../examples/control-switching.toml");
 const PREDICTIVE: &str = include_str!("../../../examples/control-predictive.toml");
+const PID: &str = include_str!("../../../examples/control-pid.toml");
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let out = std::env::args()
@@ -20,6 +21,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for (name, text, rgb) in [
         ("switching", SWITCHING, (200, 40, 40)),
         ("predictive", PREDICTIVE, (30, 90, 200)),
+        ("pid", PID, (30, 150, 60)),
     ] {
         let sim = Simulator::new(&ScenarioDoc::parse(text)?.scenario()?)?;
         let mut rec = Recorder::new(1, sim.steps());
@@ -46,7 +48,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 .map(|x| (x.time_s, f(x)))
                 .collect::<Vec<_>>()
         };
-        let label = format!("{name} (pp {:.3} mm)", c.limit_cycle_pp_mm);
+        let pp = c.limit_cycle_pp_mm;
+        let label = if pp >= 1e-3 {
+            format!("{name} (pp {pp:.3} mm)")
+        } else {
+            format!("{name} (pp {pp:.1e} mm)")
+        };
         whole = whole.with(
             Series::line(name, pts(0.0, |x| x.actuators[0].contraction_mm, 10))
                 .color(rgb.0, rgb.1, rgb.2),
@@ -71,7 +78,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     whole = whole.with(target(0.0, 5.0)).x_range(0.0, 1.0);
     zoom = zoom.with(target(3.0, 5.0));
     let fig = Figure::row(
-        "Prototype pair under closed-loop control (thesis Ch. 6): switching vs predictive law",
+        "Prototype pair under closed-loop control (thesis Ch. 6): switching, predictive and PID laws",
         vec![whole, zoom, current],
     );
     std::fs::write(

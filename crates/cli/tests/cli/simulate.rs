@@ -358,7 +358,10 @@ fn bad_controller_settings_fail_naming_the_field() {
         &["simulate", ex, "--set", "input.band_mm=-0.1"],
         "input.band_mm",
     );
-    fails_with(&["simulate", ex, "--set", "input.law=\"fuzzy\""], "input.law");
+    fails_with(
+        &["simulate", ex, "--set", "input.law=\"fuzzy\""],
+        "input.law",
+    );
     // A pid law with no gain (the switching example has none) names its gain.
     fails_with(
         &["simulate", ex, "--set", "input.law=\"pid\""],
