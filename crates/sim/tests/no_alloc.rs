@@ -87,30 +87,9 @@ const CASES: [&str; 6] = [
     duration_s = 0.3
     step_s = 1e-4
     "#,
-    // Closed loop, PID: the integral and the last reading live in the state.
-    r#"
-    [actuator]
-    preset = "thesis-prototype"
-    initial_temperature_c = 80.0
-    [load]
-    kind = "antagonist"
-    prestretch_mm = 6.0
-    [load.actuator]
-    preset = "thesis-prototype"
-    [input]
-    kind = "controller"
-    law = "pid"
-    target_mm = [[0.0, 0.5], [0.15, 1.0]]
-    high_a = 7.8
-    kp_a_per_mm = 10.0
-    ki_a_per_mm_s = 50.0
-    kd_a_s_per_mm = 0.01
-    sample_s = 5e-3
-    window_s = 0.1
-    [time]
-    duration_s = 0.3
-    step_s = 1e-4
-    "#,
+    // Closed loop, PID (the example: the prototype pair with a mass): the
+    // integral and the last reading live in the state.
+    include_str!("../../../examples/control-pid.toml"),
     // Closed loop, switching, with a mass (sub-stepped dynamics).
     r#"
     [actuator]
@@ -196,7 +175,9 @@ fn stepping_allocates_nothing() {
         };
         let short = count(&sim);
         let mut doc = ScenarioDoc::parse(text).unwrap();
-        doc.set_assignment("time.duration_s=0.6").unwrap();
+        let twice = 2.0 * sim.duration_s();
+        doc.set_assignment(&format!("time.duration_s={twice}"))
+            .unwrap();
         let long = Simulator::new(&doc.scenario().unwrap()).unwrap();
         assert_eq!(count(&long), short, "allocations grew with the run length");
     }

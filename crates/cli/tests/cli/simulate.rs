@@ -354,24 +354,17 @@ fn control_time_series_has_the_set_point() {
 fn bad_controller_settings_fail_naming_the_field() {
     let ex = examples().join("control-switching.toml");
     let ex = ex.to_str().unwrap();
-    fails_with(
-        &["simulate", ex, "--set", "input.band_mm=-0.1"],
-        "input.band_mm",
-    );
-    fails_with(
-        &["simulate", ex, "--set", "input.law=\"fuzzy\""],
-        "input.law",
-    );
-    // A pid law with no gain (the switching example has none) names its gain.
-    fails_with(
-        &["simulate", ex, "--set", "input.law=\"pid\""],
-        "input.kp_a_per_mm",
-    );
-    fails_with(
-        &["simulate", ex, "--set", "input.ki_a_per_mm_s=5.0"],
-        "law = \"pid\" only",
-    );
-    fails_with(&["simulate", ex, "--set", "input.target_mm=3.0"], "reach");
+    for (set, named) in [
+        ("input.band_mm=-0.1", "input.band_mm"),
+        ("input.law=\"fuzzy\"", "input.law"),
+        // A pid law with no gain (the switching example has none) names its
+        // gain; a gain without the pid law is refused as such.
+        ("input.law=\"pid\"", "input.kp_a_per_mm"),
+        ("input.ki_a_per_mm_s=5.0", "law = \"pid\" only"),
+        ("input.target_mm=3.0", "reach"),
+    ] {
+        fails_with(&["simulate", ex, "--set", set], named);
+    }
     let pr = examples().join("control-predictive.toml");
     fails_with(
         &[
