@@ -16,6 +16,7 @@ use smact_sim::{Recorder, RunSummary, Sample, ScenarioDoc, SimError, Simulator};
 const SWITCHING: &str = include_str!("../../../examples/control-switching.toml");
 const PREDICTIVE: &str = include_str!("../../../examples/control-predictive.toml");
 const PID: &str = include_str!("../../../examples/control-pid.toml");
+const WIRE_PID: &str = include_str!("../../../examples/straight-wire-pid.toml");
 
 fn sim(text: &str, sets: &[&str]) -> Result<Simulator, SimError> {
     let mut doc = ScenarioDoc::parse(text)?;
@@ -186,6 +187,73 @@ fn p_law_keeps_the_error_its_holding_current_needs() {
     let error = 1.0 - end.contraction_mm;
     assert!(error > 0.0, "{end:?}");
     assert!((error - end.supply_current_a / kp).abs() < 1e-12, "{end:?}");
+}
+
+#[test]
+fn a_pid_integral_held_on_its_clamp_lands_a_falling_step_from_above() {
+    // The straight Flexinol wire of examples/straight-wire-pid.toml: 3.5 mm
+    // held until 8 s, then a set point of 1.0 mm. kp (1.0 - 3.5) = -1.25 A
+    // is far below 0 whatever the integral (at most high_a = 0.6 A), so the
+    // current is off and the wire cools. Conditional integration holds the
+    // integral at its value I8 of the last sample before the step while the
+    // output sits on its lower clamp (integrating the -2.5 mm error over the
+    // ~1.8 s fall would wind it down by about 0.5 x 2.5 x 1.8 = 2.3 A), so
+    // the current returns at the first sample where kp (1 - c) + I8 > 0,
+    // i.e. once the contraction c has fallen below 1 + I8/kp, and the wire
+    // lands on 1.0 mm from above. A wound-down integral would keep the
+    // current off until far below the set point.
+    let (kp, high) = (0.5, 0.6);
+    let (_, samples) = run(WIRE_PID, &[], 1);
+    let at = |t: f64| {
+        samples
+            .iter()
+            .find(|x| (x.time_s - t).abs() < 1e-9)
+            .unwrap()
+            .actuators[0]
+    };
+    // The last sample before the step (7.99 s): u = kp e + I (no D, inside
+    // the clamp), so I8 = u - kp (3.5 - c).
+    let hold = at(7.99);
+    assert!(
+        hold.supply_current_a > 0.0 && hold.supply_current_a < high,
+        "{hold:?}"
+    );
+    let i8 = hold.supply_current_a - kp * (3.5 - hold.contraction_mm);
+    let turn = 1.0 + i8 / kp;
+    let after: Vec<_> = samples.iter().filter(|x| x.time_s >= 8.0 - 1e-9).collect();
+    let on = after
+        .iter()
+        .position(|x| x.actuators[0].supply_current_a > 0.0)
+        .expect("the current comes back");
+    for x in &after[..on] {
+        assert_eq!(x.actuators[0].supply_current_a, 0.0, "{x:?}");
+    }
+    // The sample that turns it on lies below the turn-on contraction and
+    // above it by at most the fall of a few samples: the wire falls about
+    // 1.4 mm/s there (2.6 mm at 9 s, 1.2 mm at 10 s), 0.014 mm per 10 ms
+    // sample, and the integral's own step ki e Ts (0.5 x 0.5 x 0.01 =
+    // 0.0025 A, 0.005 mm of kp e) may delay it by one sample more: 0.05 mm.
+    let c_on = after[on].actuators[0].contraction_mm;
+    assert!(
+        c_on < turn && c_on > turn - 0.05,
+        "on at {c_on}, turn-on {turn}, I8 {i8}"
+    );
+    // From above: a wound-down integral would leave the current off until
+    // tenths of a millimetre below the set point; we allow 1e-3 mm below it
+    // (a tenth of the 0.01 mm a typical position sensor resolves), for the
+    // wire's thermal lag after the current returns. Every current lies
+    // within the clamp.
+    let low = after
+        .iter()
+        .map(|x| x.actuators[0].contraction_mm)
+        .fold(f64::INFINITY, f64::min);
+    assert!(low > 1.0 - 1e-3, "{low}");
+    for x in &samples {
+        assert!(
+            (0.0..=high).contains(&x.actuators[0].supply_current_a),
+            "{x:?}"
+        );
+    }
 }
 
 #[test]
