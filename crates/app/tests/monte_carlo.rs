@@ -115,6 +115,71 @@ fn monte_carlo_figures_are_the_scalar_runs_percentiles_whatever_the_threads() {
 }
 
 #[test]
+fn a_controlled_monte_carlo_reports_the_closed_loop_figures_of_its_runs() {
+    // The same plant and tolerances under PI control of its contraction:
+    // the distributions cover the closed-loop figures too (an engineer's
+    // question is how the settling and the error spread), each one the
+    // scalar runs' own; an open-loop scenario has none of them.
+    let controlled = SCENARIO.replace(
+        "kind = \"step\"\namplitude_a = 6.0\nstart_s = 0.01",
+        "kind = \"controller\"\nlaw = \"pid\"\ntarget_mm = 1.0\nhigh_a = 8.0\n\
+         kp_a_per_mm = 5.0\nki_a_per_mm_s = 20.0\nsample_s = 5e-3\nwindow_s = 0.1",
+    );
+    assert_ne!(controlled, SCENARIO);
+    let dir = std::env::temp_dir().join(format!("smact-app-mc-pid-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let study = |text: &str| {
+        let path = dir.join("mc.toml");
+        std::fs::write(&path, text).unwrap();
+        let cmd =
+            Command::from_args(["simulate", path.to_str().unwrap(), "--monte-carlo", "9"]).unwrap();
+        smact_app::study(&cmd).unwrap()
+    };
+    let open = study(SCENARIO);
+    let t = open.table("monte_carlo_summary").unwrap();
+    assert!(
+        !t.rows
+            .iter()
+            .any(|r| r[0] == smact_app::Value::from("overshoot_mm")),
+        "an open-loop run has no closed-loop figures"
+    );
+    let closed = study(&controlled);
+    let doc = ScenarioDoc::parse(&controlled).unwrap();
+    let mc = MonteCarlo::from_doc(&doc).unwrap().unwrap();
+    let runs: Vec<_> = (0..9)
+        .map(|i| {
+            let (_, d) = mc.run_doc(&doc, i).unwrap();
+            let sim = Simulator::new(&d.scenario().unwrap()).unwrap();
+            sim.run(&mut NullSink).unwrap().control.unwrap()
+        })
+        .collect();
+    for (figure, get) in [
+        (
+            "rms_error_mm",
+            (|c| c.rms_error_mm) as fn(&smact::sim::ControlSummary) -> f64,
+        ),
+        ("overshoot_mm", |c| c.overshoot_mm),
+        ("current_switches", |c| c.current_switches as f64),
+        ("window_power_w", |c| c.window_power_w),
+    ] {
+        let mut v: Vec<f64> = runs.iter().map(get).collect();
+        v.sort_by(f64::total_cmp);
+        let got = row(&closed, figure);
+        // defined, mean, sd, min, p5, p50, p95, max: the extremes and the
+        // median are order statistics of the nine runs, exactly.
+        assert_eq!(
+            (got[0], got[3], got[5], got[7]),
+            (9.0, v[0], v[4], v[8]),
+            "{figure}"
+        );
+        if figure == "rms_error_mm" {
+            assert!(v[8] > v[0], "the drawn runs differ: {v:?}");
+        }
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
 fn design_tolerances_give_the_probability_of_meeting_the_force() {
     // In Austenite at a fixed stroke the fiber stress is Ep * strain, set by
     // the geometry alone, so the force scales with the fiber's area: a

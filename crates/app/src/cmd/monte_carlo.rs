@@ -15,7 +15,7 @@ use smact::sim::monte_carlo::{MonteCarlo, percentile};
 use smact::sim::{RunSummary, Sample, ScenarioDoc, Simulator, Sink};
 use smact_plot::{Figure, Panel, Series};
 
-use super::simulate::SUMMARY_FIGURES as FIGURES;
+use super::simulate::{CONTROL_FIGURES, SUMMARY_FIGURES};
 use crate::study::{Study, Table, Value};
 
 /// Points of the time grid on which the bands are taken (at most; fewer for
@@ -208,7 +208,10 @@ pub fn study(
                 .collect::<Vec<_>>()
                 .join(", "),
         );
-    // The distribution of every summary figure.
+    // The distribution of every summary figure, the closed-loop ones too
+    // when the scenario has a controller.
+    let controlled = ok.iter().any(|(_, m)| m.summary.control.is_some());
+    let figures = figures(controlled);
     let mut t = Table::new(
         "monte_carlo_summary",
         &[
@@ -223,7 +226,7 @@ pub fn study(
             "max",
         ],
     );
-    for (fig, get) in FIGURES {
+    for (fig, get) in &figures {
         let v: Vec<f64> = ok.iter().filter_map(|(_, m)| get(&m.summary)).collect();
         t.push(distribution_row(fig, v));
     }
@@ -278,14 +281,14 @@ pub fn study(
         r.tables.push(b);
         let mut cols: Vec<String> = vec!["run".into()];
         cols.extend(mc.vary.iter().map(|v| v.key.clone()));
-        cols.extend(FIGURES.iter().map(|(f, _)| f.to_string()));
+        cols.extend(figures.iter().map(|(f, _)| f.to_string()));
         let refs: Vec<&str> = cols.iter().map(String::as_str).collect();
         let mut runs = Table::new("monte_carlo_runs", &refs);
         for (i, m) in &ok {
             let mut row: Vec<Value> = vec![(*i as i64).into()];
             row.extend(m.values.iter().map(|&v| Value::Num(v)));
             row.extend(
-                FIGURES
+                figures
                     .iter()
                     .map(|(_, g)| Value::Num(g(&m.summary).unwrap_or(f64::NAN))),
             );
@@ -309,6 +312,40 @@ pub fn study(
     ));
     r.chart("monte-carlo", band_figure(&name, &times, &cb, &tb));
     Ok(r)
+}
+
+/// A run's figure (name, getter; `None` where undefined).
+type RunFigure = (&'static str, Box<dyn Fn(&RunSummary) -> Option<f64> + Sync>);
+
+/// The figures whose distributions a Monte Carlo analysis reports: every
+/// open-loop summary figure and, for a controlled scenario, every
+/// closed-loop one (limit cycle, errors, overshoot, settling, switches,
+/// power), counts as numbers.
+fn figures(controlled: bool) -> Vec<RunFigure> {
+    let mut v: Vec<RunFigure> = SUMMARY_FIGURES
+        .iter()
+        .map(|&(name, get)| {
+            (
+                name,
+                Box::new(get) as Box<dyn Fn(&RunSummary) -> Option<f64> + Sync>,
+            )
+        })
+        .collect();
+    if controlled {
+        for &(name, get) in CONTROL_FIGURES {
+            v.push((
+                name,
+                Box::new(move |s: &RunSummary| {
+                    s.control.as_ref().and_then(|c| match get(c) {
+                        Value::Num(x) => Some(x),
+                        Value::Int(n) => Some(n as f64),
+                        _ => None,
+                    })
+                }),
+            ));
+        }
+    }
+    v
 }
 
 /// The row of the `monte_carlo_summary` table of one figure from its

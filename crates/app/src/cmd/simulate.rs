@@ -12,8 +12,8 @@ use crate::prelude::*;
 use rayon::prelude::*;
 use smact::sim::thesis::{self, Family, ThermalReading};
 use smact::sim::{
-    ActuatorSample, CurrentInput, Recorder, RunSummary, Sample, Scenario, ScenarioDoc, Simulator,
-    Sink,
+    ActuatorSample, ControlSummary, CurrentInput, Recorder, RunSummary, Sample, Scenario,
+    ScenarioDoc, Simulator, Sink,
 };
 use smact_plot::{Figure, Panel, Series};
 
@@ -1003,26 +1003,38 @@ fn summary_pairs(s: &RunSummary) -> Vec<(&'static str, Value)> {
         .collect()
 }
 
-/// The closed-loop figures of a controlled run (empty otherwise).
+/// The closed-loop figures of a controlled run that vary from run to run
+/// (name, getter), in report order: [`control_pairs`] and the Monte Carlo
+/// distributions both read them. Counts are [`Value::Int`].
+#[allow(clippy::type_complexity)]
+pub(crate) const CONTROL_FIGURES: &[(&str, fn(&ControlSummary) -> Value)] = &[
+    ("limit_cycle_pp_mm", |c| c.limit_cycle_pp_mm.into()),
+    ("window_min_contraction_mm", |c| c.window_min_mm.into()),
+    ("window_max_contraction_mm", |c| c.window_max_mm.into()),
+    ("rms_error_mm", |c| c.rms_error_mm.into()),
+    ("steady_rms_error_mm", |c| c.steady_rms_error_mm.into()),
+    ("overshoot_mm", |c| c.overshoot_mm.into()),
+    ("control_settling_time_s", |c| opt(c.settling_time_s)),
+    ("current_switches", |c| (c.current_switches as i64).into()),
+    ("window_current_switches", |c| {
+        (c.window_switches as i64).into()
+    }),
+    ("window_power_w", |c| c.window_power_w.into()),
+];
+
+/// The closed-loop figures of a controlled run (empty otherwise): the
+/// controller's law, window and settling band, then [`CONTROL_FIGURES`].
 fn control_pairs(s: &RunSummary) -> Vec<(&'static str, Value)> {
     let Some(c) = &s.control else {
         return Vec::new();
     };
-    vec![
+    let mut v: Vec<(&'static str, Value)> = vec![
         ("control_law", c.law.into()),
         ("control_window_s", c.window_s.into()),
-        ("limit_cycle_pp_mm", c.limit_cycle_pp_mm.into()),
-        ("window_min_contraction_mm", c.window_min_mm.into()),
-        ("window_max_contraction_mm", c.window_max_mm.into()),
-        ("rms_error_mm", c.rms_error_mm.into()),
-        ("steady_rms_error_mm", c.steady_rms_error_mm.into()),
-        ("overshoot_mm", c.overshoot_mm.into()),
         ("control_settling_tol_mm", c.settling_tol_mm.into()),
-        ("control_settling_time_s", opt(c.settling_time_s)),
-        ("current_switches", (c.current_switches as i64).into()),
-        ("window_current_switches", (c.window_switches as i64).into()),
-        ("window_power_w", c.window_power_w.into()),
-    ]
+    ];
+    v.extend(CONTROL_FIGURES.iter().map(|&(name, get)| (name, get(c))));
+    v
 }
 
 /// All summary figures of a run: the open-loop ones, then the closed-loop ones.
