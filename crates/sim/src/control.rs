@@ -23,8 +23,7 @@
 //!   kick); anti-windup by conditional integration: the integral moves with
 //!   the error only until the unclamped output reaches the clamp (`high_a`
 //!   for a positive error, 0 for a negative one), so it is never wound past
-//!   either. A set point of 0 (or less) means off
-//!   and clears the integral.
+//!   either. A set point of 0 (or less) means off and clears the integral.
 //! * **predictive**: the switching law's choice, checked against a
 //!   prediction. The simulator copies its plain `Copy` state, sets the
 //!   candidate current and steps the copy `horizon_s` ahead with its own
