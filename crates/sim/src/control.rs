@@ -34,6 +34,8 @@
 //! The configuration here is plain data ([`ControllerConfig`]); the
 //! stepping (and the prediction) lives in [`crate::Simulator`].
 
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use crate::error::SimError;
@@ -129,6 +131,16 @@ pub struct ControllerConfig {
     /// measured contraction is rounded to the nearest multiple.
     #[serde(default)]
     pub resolution_mm: f64,
+    /// Standard deviation of the position sensor's noise, mm (default 0:
+    /// none; at most [`MAX_NOISE_MM`]): Gaussian, independent from sample
+    /// to sample, added before the quantisation.
+    #[serde(default)]
+    pub noise_mm: f64,
+    /// Seed of the sensor noise (default 0): sample `k` draws from ChaCha8
+    /// seeded with it on stream `k`, so a run's noise does not depend on
+    /// how it is stepped (whole, in a batch, at half the step).
+    #[serde(default)]
+    pub noise_seed: u64,
     /// Length of the end of the run over which the steady-state figures
     /// (limit-cycle peak-to-peak, steady RMS error) are taken, s (default 1.0;
     /// at most the run's duration).
@@ -237,6 +249,12 @@ impl ControllerConfig {
             // overflow (1e-310 gave a silently wrong run): 0 means exact.
             self.resolution_mm == 0.0 || self.resolution_mm >= 1e-9,
             "must be a sensor resolution of 0 mm (exact) or at least 1e-9 mm",
+        )?;
+        check(
+            f("noise_mm"),
+            self.noise_mm,
+            (0.0..=MAX_NOISE_MM).contains(&self.noise_mm),
+            format!("must be a sensor noise (standard deviation) from 0 to {MAX_NOISE_MM} mm"),
         )?;
         check(
             f("sample_s"),
@@ -414,6 +432,10 @@ impl ControllerConfig {
 /// far from overflow for any contraction a model gives.
 pub const MAX_GAIN: f64 = 1e6;
 
+/// Largest sensor noise, mm (standard deviation): a metre, far beyond any
+/// actuator's stroke, so that any reading stays a finite number.
+pub const MAX_NOISE_MM: f64 = 1000.0;
+
 /// A compiled controller: what the stepping loop needs.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct Control {
@@ -422,6 +444,8 @@ pub(crate) struct Control {
     pub(crate) low_a: f64,
     pub(crate) band_mm: f64,
     pub(crate) resolution_mm: f64,
+    noise_mm: f64,
+    noise_seed: u64,
     pub(crate) sample_steps: u64,
     pub(crate) horizon_steps: u64,
     pub(crate) window_s: f64,
@@ -458,6 +482,8 @@ impl Control {
             low_a: c.low_a,
             band_mm: c.band_mm,
             resolution_mm: c.resolution_mm,
+            noise_mm: c.noise_mm,
+            noise_seed: c.noise_seed,
             sample_steps: c.sample_steps(step_s),
             horizon_steps: c.horizon_steps(step_s),
             window_s: c.window_s,
@@ -486,13 +512,22 @@ impl Control {
         a[1] + (b[1] - a[1]) * (t - a[0]) / (b[0] - a[0])
     }
 
-    /// The sensor's reading of a contraction, mm.
+    /// The sensor's reading of a contraction at sample `k` (the `k`-th
+    /// sampling instant of the run, from 0), mm: plus its noise (a draw of
+    /// ChaCha8 seeded with `noise_seed` on stream `k`), then quantised.
     #[inline]
-    pub(crate) fn measure(&self, contraction_mm: f64) -> f64 {
-        if self.resolution_mm > 0.0 {
-            (contraction_mm / self.resolution_mm).round() * self.resolution_mm
+    pub(crate) fn measure(&self, contraction_mm: f64, k: u64) -> f64 {
+        let y = if self.noise_mm > 0.0 {
+            let mut rng = ChaCha8Rng::seed_from_u64(self.noise_seed);
+            rng.set_stream(k);
+            contraction_mm + self.noise_mm * crate::monte_carlo::standard_normal(&mut rng)
         } else {
             contraction_mm
+        };
+        if self.resolution_mm > 0.0 {
+            (y / self.resolution_mm).round() * self.resolution_mm
+        } else {
+            y
         }
     }
 
@@ -572,6 +607,8 @@ mod tests {
             sample_s: 1e-3,
             horizon_s: 0.01,
             resolution_mm: 0.0,
+            noise_mm: 0.0,
+            noise_seed: 0,
             window_s: 1.0,
             kp_a_per_mm: 0.0,
             ki_a_per_mm_s: 0.0,
@@ -693,8 +730,53 @@ mod tests {
         let mut k = cfg();
         k.resolution_mm = 0.01;
         let c = Control::new(&k, 1e-4);
-        assert!((c.measure(0.123) - 0.12).abs() < 1e-12);
-        assert!((c.measure(0.126) - 0.13).abs() < 1e-12);
+        assert!((c.measure(0.123, 0) - 0.12).abs() < 1e-12);
+        assert!((c.measure(0.126, 7) - 0.13).abs() < 1e-12);
+    }
+
+    #[test]
+    fn sensor_noise_is_gaussian_per_sample_and_repeatable() {
+        // 20 000 readings of a contraction of 1 mm with 0.01 mm of noise:
+        // their mean lies within 4 standard errors (4 x 0.01 / sqrt(20000)
+        // = 2.8e-4 mm) of 1 mm, their standard deviation within 4 of its
+        // standard errors (0.01 / sqrt(2 x 20000) = 5e-5 mm) of 0.01 mm.
+        // A reading depends on the seed and the sample index only.
+        let mut k = cfg();
+        k.noise_mm = 0.01;
+        k.noise_seed = 42;
+        assert!(k.validate("input", 1e-4, 5.0).is_ok());
+        let c = Control::new(&k, 1e-4);
+        let n = 20_000;
+        let y: Vec<f64> = (0..n).map(|i| c.measure(1.0, i)).collect();
+        let mean = y.iter().sum::<f64>() / n as f64;
+        let sd = (y.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt();
+        assert!(
+            (mean - 1.0).abs() < 4.0 * 0.01 / (n as f64).sqrt(),
+            "{mean}"
+        );
+        assert!(
+            (sd - 0.01).abs() < 4.0 * 0.01 / (2.0 * n as f64).sqrt(),
+            "{sd}"
+        );
+        // Neighbouring samples are independent: their correlation is within
+        // 4 / sqrt(n) of 0.
+        let r = y
+            .windows(2)
+            .map(|w| (w[0] - mean) * (w[1] - mean))
+            .sum::<f64>()
+            / ((n - 1) as f64 * sd * sd);
+        assert!(r.abs() < 4.0 / (n as f64).sqrt(), "{r}");
+        assert_eq!(c.measure(1.0, 17), y[17]);
+        k.noise_seed = 43;
+        assert_ne!(Control::new(&k, 1e-4).measure(1.0, 17), y[17]);
+        // Noise first, then the quantisation: every reading a multiple of
+        // the resolution.
+        k.resolution_mm = 0.005;
+        let q = Control::new(&k, 1e-4);
+        for i in 0..100 {
+            let v = q.measure(1.0, i) / 0.005;
+            assert!((v - v.round()).abs() < 1e-9, "{v}");
+        }
     }
 
     #[test]
@@ -721,6 +803,11 @@ mod tests {
         let mut k = cfg();
         k.window_s = 6.0;
         assert_eq!(field(k).as_deref(), Some("input.window_s"));
+        for bad in [-1e-3, f64::NAN, f64::INFINITY, 2e3] {
+            let mut k = cfg();
+            k.noise_mm = bad;
+            assert_eq!(field(k).as_deref(), Some("input.noise_mm"), "{bad}");
+        }
         assert!(cfg().validate("input", 1e-4, 5.0).is_ok());
     }
 

@@ -110,8 +110,9 @@ impl Distribution {
 }
 
 /// A standard normal draw by Box-Muller from two uniforms (`1 - u` keeps
-/// the logarithm's argument in `(0, 1]`).
-fn standard_normal(rng: &mut impl Rng) -> f64 {
+/// the logarithm's argument in `(0, 1]`); the controller's sensor noise
+/// draws with it too.
+pub(crate) fn standard_normal(rng: &mut impl Rng) -> f64 {
     let u1: f64 = rng.random();
     let u2: f64 = rng.random();
     (-2.0 * (1.0 - u1).ln()).sqrt() * (std::f64::consts::TAU * u2).cos()

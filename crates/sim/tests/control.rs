@@ -257,6 +257,44 @@ fn a_pid_integral_held_on_its_clamp_lands_a_falling_step_from_above() {
 }
 
 #[test]
+fn sensor_noise_is_repeatable_and_filtered_by_the_plant() {
+    // 0.005 mm of sensor noise on the PI example (5 ms samples).
+    let with = |seed: &str| {
+        let mut sets = vec!["input.noise_mm=0.005", seed];
+        sets.extend(SHORT);
+        run(PID, &sets, 1)
+    };
+    let (a, samples) = with("input.noise_seed=0");
+    let (b, _) = with("input.noise_seed=0");
+    let (c, _) = with("input.noise_seed=1");
+    // A reading depends on the seed and the sample only: the same run, bit
+    // for bit; another seed, another run.
+    assert_eq!(a, b);
+    assert_ne!(a, c);
+    let ctl = a.control.unwrap();
+    // The noise reaches the current through kp: 10 A/mm x 0.005 mm =
+    // 0.05 A from sample to sample, about 1.5 % of the 3.26 A holding
+    // current, so the held current now moves at every sample of the window.
+    assert_eq!(ctl.window_switches, 300, "{ctl:?}");
+    let window: Vec<f64> = samples
+        .iter()
+        .filter(|x| x.time_s >= 1.5)
+        .map(|x| x.actuators[0].supply_current_a)
+        .collect();
+    let mean = window.iter().sum::<f64>() / window.len() as f64;
+    let sd = (window.iter().map(|i| (i - mean).powi(2)).sum::<f64>() / window.len() as f64).sqrt();
+    assert!(sd > 0.01 && sd < 0.2, "current sd {sd} A about {mean} A");
+    // The fibers' heat balance averages the current over its time constant
+    // (1/a = 0.5 s here, 100 samples), so the contraction does not follow
+    // the noise: its steady RMS error is above the noiseless loop's (below
+    // 1e-8 mm) but below the sensor's own 0.005 mm.
+    assert!(
+        ctl.steady_rms_error_mm > 1e-6 && ctl.steady_rms_error_mm < 0.005,
+        "{ctl:?}"
+    );
+}
+
+#[test]
 fn zero_set_point_keeps_the_current_off_and_nothing_moves() {
     for text in [SWITCHING, PREDICTIVE, PID] {
         let (s, samples) = run(

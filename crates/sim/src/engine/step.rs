@@ -380,7 +380,7 @@ impl Simulator {
     /// past the set point at any step of the horizon.
     pub(super) fn control_decision(&self, c: &Control, s: &mut SimState) -> Result<f64, SimError> {
         let a = &s.actuators[0];
-        let measured = c.measure(a.start_stroke_mm - a.stroke_mm);
+        let measured = c.measure(a.start_stroke_mm - a.stroke_mm, s.step / c.sample_steps);
         let target = c.target_at(s.time_s);
         if c.law == ControlLaw::Pid {
             return Ok(c.pid(&mut s.pid, target, measured));
