@@ -712,6 +712,28 @@ def test_regression_bools_and_huge_ints_are_refused_by_the_number_rule():
     assert a.to_toml() == b.to_toml()
 
 
+def test_a_scenarios_own_pid_controller_runs_in_run_with_its_sensor_noise():
+    path = EXAMPLES / "control-pid.toml"
+    short = {"time.duration_s": 3.0, "input.window_s": 1.5}
+    s = smact.Simulator.from_toml(path, overrides=short).run()["summary"]
+    assert s["control"]["law"] == "pid"
+    # With an integral the only steady state is zero error; the example
+    # settles in 0.6 s, so the last 1.5 s stay within a twentieth of the
+    # switching law's 0.005 mm band (crates/sim/tests/control.rs).
+    assert s["control"]["steady_rms_error_mm"] < 0.005 / 20
+    # Sensor noise by override: a reading depends on the seed and the sample
+    # only, so the same seed repeats the run and another seed changes it.
+    noisy = lambda seed: smact.Simulator.from_toml(
+        path, overrides={**short, "input.noise_mm": 0.005, "input.noise_seed": seed}
+    ).run()["summary"]
+    assert noisy(0) == noisy(0)
+    assert noisy(0) != noisy(1)
+    with pytest.raises(ValueError, match=r"input\.noise_mm = -1 is invalid"):
+        smact.Simulator.from_toml(path, overrides={"input.noise_mm": -1.0})
+    with pytest.raises(ValueError, match=r"input\.kp_a_per_mm = 0 is invalid"):
+        smact.Simulator.from_toml(path, overrides={"input.kp_a_per_mm": 0.0, "input.ki_a_per_mm_s": 0.0})
+
+
 def test_from_dict_equals_the_file_and_bad_fields_are_named():
     import tomllib
 
