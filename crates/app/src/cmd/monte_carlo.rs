@@ -15,7 +15,7 @@ use smact::sim::monte_carlo::{MonteCarlo, percentile};
 use smact::sim::{RunSummary, Sample, ScenarioDoc, Simulator, Sink};
 use smact_plot::{Figure, Panel, Series};
 
-use super::simulate::{CONTROL_FIGURES, SUMMARY_FIGURES};
+use super::simulate::run_figures as figures;
 use crate::study::{Study, Table, Value};
 
 /// Points of the time grid on which the bands are taken (at most; fewer for
@@ -312,40 +312,6 @@ pub fn study(
     ));
     r.chart("monte-carlo", band_figure(&name, &times, &cb, &tb));
     Ok(r)
-}
-
-/// A run's figure (name, getter; `None` where undefined).
-type RunFigure = (&'static str, Box<dyn Fn(&RunSummary) -> Option<f64> + Sync>);
-
-/// The figures whose distributions a Monte Carlo analysis reports: every
-/// open-loop summary figure and, for a controlled scenario, every
-/// closed-loop one (limit cycle, errors, overshoot, settling, switches,
-/// power), counts as numbers.
-fn figures(controlled: bool) -> Vec<RunFigure> {
-    let mut v: Vec<RunFigure> = SUMMARY_FIGURES
-        .iter()
-        .map(|&(name, get)| {
-            (
-                name,
-                Box::new(get) as Box<dyn Fn(&RunSummary) -> Option<f64> + Sync>,
-            )
-        })
-        .collect();
-    if controlled {
-        for &(name, get) in CONTROL_FIGURES {
-            v.push((
-                name,
-                Box::new(move |s: &RunSummary| {
-                    s.control.as_ref().and_then(|c| match get(c) {
-                        Value::Num(x) => Some(x),
-                        Value::Int(n) => Some(n as f64),
-                        _ => None,
-                    })
-                }),
-            ));
-        }
-    }
-    v
 }
 
 /// The row of the `monte_carlo_summary` table of one figure from its

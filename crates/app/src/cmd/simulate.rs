@@ -377,7 +377,7 @@ fn step_check(r: &mut Study, done: &[Done], sweep: bool) -> Result<()> {
         let half = half?;
         let s = &d.summary;
         let mut worst: Option<(&str, f64, f64, f64)> = None;
-        for (name, get) in SUMMARY_FIGURES {
+        for (name, get) in &run_figures(s.control.is_some()) {
             let (Some(a), Some(b)) = (get(s), get(&half)) else {
                 continue;
             };
@@ -1021,6 +1021,41 @@ pub(crate) const CONTROL_FIGURES: &[(&str, fn(&ControlSummary) -> Value)] = &[
     }),
     ("window_power_w", |c| c.window_power_w.into()),
 ];
+
+/// A run's figure (name, getter; `None` where undefined).
+pub(crate) type RunFigure = (&'static str, Box<dyn Fn(&RunSummary) -> Option<f64> + Sync>);
+
+/// The figures of a run that `--check-step` compares and a Monte Carlo
+/// analysis gives the distributions of: every open-loop summary figure
+/// ([`SUMMARY_FIGURES`]) and, for a controlled scenario, every closed-loop
+/// one ([`CONTROL_FIGURES`]: limit cycle, errors, overshoot, settling,
+/// switches, power), counts as numbers.
+pub(crate) fn run_figures(controlled: bool) -> Vec<RunFigure> {
+    let mut v: Vec<RunFigure> = SUMMARY_FIGURES
+        .iter()
+        .map(|&(name, get)| {
+            (
+                name,
+                Box::new(get) as Box<dyn Fn(&RunSummary) -> Option<f64> + Sync>,
+            )
+        })
+        .collect();
+    if controlled {
+        for &(name, get) in CONTROL_FIGURES {
+            v.push((
+                name,
+                Box::new(move |s: &RunSummary| {
+                    s.control.as_ref().and_then(|c| match get(c) {
+                        Value::Num(x) => Some(x),
+                        Value::Int(n) => Some(n as f64),
+                        _ => None,
+                    })
+                }),
+            ));
+        }
+    }
+    v
+}
 
 /// The closed-loop figures of a controlled run (empty otherwise): the
 /// controller's law, window and settling band, then [`CONTROL_FIGURES`].

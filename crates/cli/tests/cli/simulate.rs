@@ -612,6 +612,41 @@ fn check_step_reruns_at_half_the_step_and_warns_where_a_figure_moves() {
     assert_eq!(w.len(), 1, "{}", v["warnings"]);
     assert!(w[0].contains("rise_time_s"), "{}", w[0]);
     assert!(row(&v, "rise_time_s")["relative_error"].as_f64().unwrap() > 0.01);
+    // A controlled run compares its closed-loop figures too, each the
+    // half-step run's own. The PI example's converge (a loop settling on
+    // its fixed point, no limit cycle): no warning.
+    let pid = examples().join("control-pid.toml");
+    let short = [
+        "--set",
+        "time.duration_s=2.0",
+        "--set",
+        "input.window_s=1.0",
+    ];
+    let mut args = vec!["simulate", pid.to_str().unwrap(), "--check-step"];
+    args.extend(short);
+    let v = json(&args);
+    let mut args = vec![
+        "simulate",
+        pid.to_str().unwrap(),
+        "--set",
+        "time.step_s=5e-5",
+    ];
+    args.extend(short);
+    let half = json(&args);
+    for fig in [
+        "limit_cycle_pp_mm",
+        "control_settling_time_s",
+        "window_power_w",
+    ] {
+        let r = row(&v, fig);
+        assert_eq!(r["value"], v["summary"][fig], "{fig}");
+        assert_eq!(r["value_at_half_step"], half["summary"][fig], "{fig}");
+    }
+    assert!(
+        !warning_codes(&v).contains(&"step-dependent".to_string()),
+        "{}",
+        v["warnings"]
+    );
     // A Monte Carlo analysis refuses it, saying what to do instead.
     let mc = examples().join("prototype-monte-carlo.toml");
     fails_with(
