@@ -12,8 +12,8 @@ use crate::prelude::*;
 use rayon::prelude::*;
 use smact::sim::thesis::{self, Family, ThermalReading};
 use smact::sim::{
-    ActuatorSample, ControlSummary, CurrentInput, Recorder, RunSummary, Sample, Scenario,
-    ScenarioDoc, Simulator, Sink,
+    ActuatorSample, CurrentInput, Recorder, RunSummary, Sample, Scenario, ScenarioDoc, Simulator,
+    Sink,
 };
 use smact_plot::{Figure, Panel, Series};
 
@@ -975,11 +975,13 @@ fn opt(v: Option<f64>) -> Value {
     v.into()
 }
 
-/// The open-loop summary figures of a run (name, getter; `None` where the
-/// figure is undefined), in report order: [`summary_pairs`] and the Monte
-/// Carlo distributions both read them.
-#[allow(clippy::type_complexity)]
-pub(crate) const SUMMARY_FIGURES: &[(&str, fn(&RunSummary) -> Option<f64>)] = &[
+/// A figure of a run: its name and its getter (`None` where the figure is
+/// undefined, or a closed-loop figure of an open-loop run).
+pub(crate) type RunFigure = (&'static str, fn(&RunSummary) -> Option<f64>);
+
+/// The open-loop summary figures of a run, in report order: [`summary_pairs`]
+/// and [`run_figures`] read them.
+pub(crate) const SUMMARY_FIGURES: &[RunFigure] = &[
     ("lag_s", |s| s.lag_s),
     ("rise_time_s", |s| s.rise_time_s),
     ("peak_contraction_mm", |s| Some(s.peak_contraction_mm)),
@@ -1003,58 +1005,51 @@ fn summary_pairs(s: &RunSummary) -> Vec<(&'static str, Value)> {
         .collect()
 }
 
-/// The closed-loop figures of a controlled run that vary from run to run
-/// (name, getter), in report order: [`control_pairs`] and the Monte Carlo
-/// distributions both read them. Counts are [`Value::Int`].
-#[allow(clippy::type_complexity)]
-pub(crate) const CONTROL_FIGURES: &[(&str, fn(&ControlSummary) -> Value)] = &[
-    ("limit_cycle_pp_mm", |c| c.limit_cycle_pp_mm.into()),
-    ("window_min_contraction_mm", |c| c.window_min_mm.into()),
-    ("window_max_contraction_mm", |c| c.window_max_mm.into()),
-    ("rms_error_mm", |c| c.rms_error_mm.into()),
-    ("steady_rms_error_mm", |c| c.steady_rms_error_mm.into()),
-    ("overshoot_mm", |c| c.overshoot_mm.into()),
-    ("control_settling_time_s", |c| opt(c.settling_time_s)),
-    ("current_switches", |c| (c.current_switches as i64).into()),
-    ("window_current_switches", |c| {
-        (c.window_switches as i64).into()
+/// The closed-loop figures of a controlled run that vary from run to run,
+/// in report order: [`control_pairs`] and [`run_figures`] read them.
+const CONTROL_FIGURES: &[RunFigure] = &[
+    ("limit_cycle_pp_mm", |s| {
+        s.control.as_ref().map(|c| c.limit_cycle_pp_mm)
     }),
-    ("window_power_w", |c| c.window_power_w.into()),
+    ("window_min_contraction_mm", |s| {
+        s.control.as_ref().map(|c| c.window_min_mm)
+    }),
+    ("window_max_contraction_mm", |s| {
+        s.control.as_ref().map(|c| c.window_max_mm)
+    }),
+    ("rms_error_mm", |s| {
+        s.control.as_ref().map(|c| c.rms_error_mm)
+    }),
+    ("steady_rms_error_mm", |s| {
+        s.control.as_ref().map(|c| c.steady_rms_error_mm)
+    }),
+    ("overshoot_mm", |s| {
+        s.control.as_ref().map(|c| c.overshoot_mm)
+    }),
+    ("control_settling_time_s", |s| {
+        s.control.as_ref().and_then(|c| c.settling_time_s)
+    }),
+    ("current_switches", |s| {
+        s.control.as_ref().map(|c| c.current_switches as f64)
+    }),
+    ("window_current_switches", |s| {
+        s.control.as_ref().map(|c| c.window_switches as f64)
+    }),
+    ("window_power_w", |s| {
+        s.control.as_ref().map(|c| c.window_power_w)
+    }),
 ];
 
-/// A run's figure (name, getter; `None` where undefined).
-pub(crate) type RunFigure = (&'static str, Box<dyn Fn(&RunSummary) -> Option<f64> + Sync>);
+/// The figures of [`CONTROL_FIGURES`] that are counts (reported as integers).
+const CONTROL_COUNTS: [&str; 2] = ["current_switches", "window_current_switches"];
 
 /// The figures of a run that `--check-step` compares and a Monte Carlo
-/// analysis gives the distributions of: every open-loop summary figure
-/// ([`SUMMARY_FIGURES`]) and, for a controlled scenario, every closed-loop
-/// one ([`CONTROL_FIGURES`]: limit cycle, errors, overshoot, settling,
-/// switches, power), counts as numbers.
+/// analysis gives the distributions of: every open-loop summary figure and,
+/// for a controlled scenario, every closed-loop one (limit cycle, errors,
+/// overshoot, settling, switches, power).
 pub(crate) fn run_figures(controlled: bool) -> Vec<RunFigure> {
-    let mut v: Vec<RunFigure> = SUMMARY_FIGURES
-        .iter()
-        .map(|&(name, get)| {
-            (
-                name,
-                Box::new(get) as Box<dyn Fn(&RunSummary) -> Option<f64> + Sync>,
-            )
-        })
-        .collect();
-    if controlled {
-        for &(name, get) in CONTROL_FIGURES {
-            v.push((
-                name,
-                Box::new(move |s: &RunSummary| {
-                    s.control.as_ref().and_then(|c| match get(c) {
-                        Value::Num(x) => Some(x),
-                        Value::Int(n) => Some(n as f64),
-                        _ => None,
-                    })
-                }),
-            ));
-        }
-    }
-    v
+    let control: &[RunFigure] = if controlled { CONTROL_FIGURES } else { &[] };
+    [SUMMARY_FIGURES, control].concat()
 }
 
 /// The closed-loop figures of a controlled run (empty otherwise): the
@@ -1068,7 +1063,13 @@ fn control_pairs(s: &RunSummary) -> Vec<(&'static str, Value)> {
         ("control_window_s", c.window_s.into()),
         ("control_settling_tol_mm", c.settling_tol_mm.into()),
     ];
-    v.extend(CONTROL_FIGURES.iter().map(|&(name, get)| (name, get(c))));
+    v.extend(CONTROL_FIGURES.iter().map(|&(name, get)| {
+        let value = match get(s) {
+            Some(n) if CONTROL_COUNTS.contains(&name) => Value::Int(n as i64),
+            x => opt(x),
+        };
+        (name, value)
+    }));
     v
 }
 
