@@ -476,6 +476,7 @@ impl Control {
             SetPoint::Constant(v) => vec![[0.0, *v]],
             SetPoint::Schedule(p) => p.clone(),
         };
+        let sample_steps = c.sample_steps(step_s);
         Control {
             law: c.law,
             high_a: c.high_a,
@@ -484,13 +485,13 @@ impl Control {
             resolution_mm: c.resolution_mm,
             noise_mm: c.noise_mm,
             noise_seed: c.noise_seed,
-            sample_steps: c.sample_steps(step_s),
+            sample_steps,
             horizon_steps: c.horizon_steps(step_s),
             window_s: c.window_s,
             kp: c.kp_a_per_mm,
             ki: c.ki_a_per_mm_s,
             kd: c.kd_a_s_per_mm,
-            sample_period_s: c.sample_steps(step_s) as f64 * step_s,
+            sample_period_s: sample_steps as f64 * step_s,
             points,
             hold: c.target_hold,
         }
@@ -552,9 +553,9 @@ impl Control {
     /// `I` the integral `I + ki e Ts`, integrated only up to the value that
     /// puts the unclamped output on the clamp the error pushes towards
     /// (conditional integration: it neither winds up past `high_a` nor
-    /// down past 0, and never moves against the error), and `D = -kd (measured - previous) / Ts`
-    /// (0 at the first sample). A set point of 0 or less is off and clears
-    /// the integral.
+    /// down past 0, and never moves against the error), and
+    /// `D = -kd (measured - previous) / Ts` (0 at the first sample). A set
+    /// point of 0 or less is off and clears the integral.
     #[inline]
     pub(crate) fn pid(&self, m: &mut PidMemory, target_mm: f64, measured_mm: f64) -> f64 {
         let ts = self.sample_period_s;
