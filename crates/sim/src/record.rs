@@ -19,9 +19,9 @@
 //! * **output work**: the positive part of that integral, summed step by
 //!   step (`sum of max(0, dW)`): the work the actuator does while it
 //!   contracts against its load, which a lifted weight, a wound spring or a
-//!   driven mechanism receives, J. For a contraction that rises to its peak
-//!   and falls back under a dead weight `F`, it is `F` times the peak
-//!   contraction.
+//!   driven mechanism receives, J. For a contraction that rises from its
+//!   lowest point to its peak and falls back under a dead weight `F`, it is
+//!   `F` times that rise.
 //! * **efficiency** = output work / energy: what the SMA engineer calls the
 //!   actuator's efficiency (of the order of 1 % for a NiTi wire).
 //!
