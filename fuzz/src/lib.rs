@@ -73,10 +73,27 @@ pub fn scenario_toml(text: &str) {
 }
 
 fn scenario_steps(doc: &ScenarioDoc) {
-    let Ok(runs) = doc.expand_sweep() else {
-        return;
-    };
-    for (_, scenario) in runs.into_iter().take(3) {
+    // A frequency response: every frequency's grid, and the first steps of
+    // up to three of its runs.
+    let runs: Vec<smact_sim::Scenario> =
+        match smact_sim::frequency::FrequencyResponse::from_doc(doc) {
+            Ok(Some(fr)) => {
+                for k in 0..fr.frequencies.len() {
+                    let g = fr.grid(k);
+                    finite("frequency_hz", g.frequency_hz);
+                    assert!(g.steps_per_cycle >= 20 && g.cycles >= 2, "{g:?}");
+                }
+                (0..fr.frequencies.len().min(3))
+                    .filter_map(|k| fr.scenario(k).ok().map(|(_, s)| s))
+                    .collect()
+            }
+            Err(_) => return,
+            Ok(None) => match doc.expand_sweep() {
+                Ok(runs) => runs.into_iter().map(|(_, s)| s).collect(),
+                Err(_) => return,
+            },
+        };
+    for scenario in runs.into_iter().take(3) {
         let Ok(sim) = Simulator::new(&scenario) else {
             continue;
         };
@@ -138,7 +155,8 @@ pub fn current_table(text: &str) {
         .expect("a key");
     doc.remove("input.amplitude_a");
     doc.remove("input.width_s");
-    doc.set("input.time_s", toml::Value::Array(t)).expect("a key");
+    doc.set("input.time_s", toml::Value::Array(t))
+        .expect("a key");
     doc.set("input.current_a", toml::Value::Array(i))
         .expect("a key");
     scenario_steps(&doc);

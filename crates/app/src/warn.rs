@@ -12,6 +12,8 @@
 //! | `beyond-reach` | a bend beyond the reachable angle in its direction |
 //! | `life-short` | a run whose expected life falls short of `--cycles` |
 //! | `step-dependent` | `simulate --check-step`: a summary figure that moves by more than 1 % (estimated) when the time step is halved (`cmd::simulate::step_check`) |
+//! | `not-periodic` | a frequency response whose last period still drifts (its lowest or highest contraction moved by more than `cmd::frequency::DRIFT_FRACTION` of the largest stroke from the period before): the settling time is too short |
+//! | `not-quasi-static` | a frequency response whose lowest frequency's period does not bring the fibers within `cmd::frequency::QUASI_STATIC_SHORTFALL` of the temperatures a constant on and off current hold, so its bandwidth is relative to a falling response |
 
 use crate::format::number;
 use crate::study::Study;
@@ -357,6 +359,64 @@ pub fn life_value(life: smact::fiber::fatigue::Life) -> crate::study::Value {
             crate::study::Value::Text(format!("less than {}", number(first_cycles)))
         }
     }
+}
+
+/// A frequency response's points that have not reached their periodic
+/// steady state: `(frequency_hz, drift_mm)` of each, the sweep's largest
+/// stroke and the settling time they ran.
+pub fn not_periodic(s: &mut Study, drifting: &[(f64, f64)], largest_mm: f64, settle_s: f64) {
+    let Some(worst) = drifting.iter().max_by(|a, b| a.1.total_cmp(&b.1)) else {
+        return;
+    };
+    let at: Vec<String> = drifting
+        .iter()
+        .take(5)
+        .map(|(f, _)| format!("{} Hz", number(*f)))
+        .collect();
+    let more = match drifting.len().saturating_sub(5) {
+        0 => String::new(),
+        n => format!(" and {n} more"),
+    };
+    s.warn(
+        "not-periodic",
+        format!(
+            "frequency response at {}{more}: the contraction still drifts from one period to the next \
+             (by up to {} mm at {} Hz, against a largest stroke of {} mm) after {} s of settling, so \
+             the figures there are not the periodic steady state's: raise frequency_response.settle_s",
+            at.join(", "),
+            number(worst.1),
+            number(worst.0),
+            number(largest_mm),
+            number(settle_s)
+        ),
+    );
+}
+
+/// A frequency response whose lowest frequency `from_hz` is not
+/// quasi-static: its period (`low`) falls short of the steady temperatures
+/// `(hot, cold)` by `shortfall` of their difference.
+pub fn not_quasi_static(
+    s: &mut Study,
+    from_hz: f64,
+    low: &smact::sim::frequency::CyclePoint,
+    (hot, cold): (f64, f64),
+    shortfall: f64,
+) {
+    s.warn(
+        "not-quasi-static",
+        format!(
+            "frequency response: at the lowest frequency, {} Hz, the fibers swing between {} and {} C, \
+             short of the {} and {} C a constant on and off current hold by {} % of the difference, so \
+             that period is not quasi-static and the bandwidth is relative to a response already \
+             falling: lower frequency_response.from_hz",
+            number(from_hz),
+            number(low.temperature_min_c),
+            number(low.temperature_max_c),
+            number(cold),
+            number(hot),
+            number(100.0 * shortfall)
+        ),
+    );
 }
 
 #[cfg(test)]

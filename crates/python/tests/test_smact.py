@@ -890,6 +890,23 @@ def test_study_errors_are_the_cli_messages():
         smact.study("fiber heat", plot="x.png")
 
 
+def test_a_frequency_response_is_a_study_with_numpy_columns():
+    # The shipped response on 4 frequencies (0.01, 0.1, 1, 10 Hz): the
+    # CLI's study, word for word, and its table as numpy columns.
+    path = EXAMPLES / "straight-wire-frequency-response.toml"
+    ours = smact.study("simulate", str(path), set="frequency_response.points=4")
+    theirs = cli("simulate", path, "--set", "frequency_response.points=4")
+    assert ours == theirs
+    t = smact.columns(ours["tables"]["frequency_response"])
+    assert np.allclose(t["frequency_hz"], [0.01, 0.1, 1.0, 10.0], rtol=1e-12)
+    # The stroke falls with frequency; the Martensite fraction stays in [0, 1].
+    assert np.all(np.diff(t["stroke_pp_mm"]) <= 1e-9)
+    assert np.all((t["rm_min"] >= 0) & (t["rm_max"] <= 1))
+    # A value refused by its key, as a Python ValueError.
+    with pytest.raises(ValueError, match="frequency_response.points"):
+        smact.study("simulate", str(path), set="frequency_response.points=1")
+
+
 # --------------------------------------------------------------------- sweeps
 
 

@@ -276,6 +276,26 @@ fn check_points(field: &str, pts: &[[f64; 2]]) -> Result<(), SimError> {
 }
 
 impl CurrentInput {
+    /// The kind as the TOML writes it (`"pwm"`, `"pulse-train"`).
+    ///
+    /// ```
+    /// let i = smact_sim::CurrentInput::Constant { amplitude_a: 1.0 };
+    /// assert_eq!(i.kind(), "constant");
+    /// ```
+    pub fn kind(&self) -> &'static str {
+        match self {
+            CurrentInput::Off => "off",
+            CurrentInput::Constant { .. } => "constant",
+            CurrentInput::Step { .. } => "step",
+            CurrentInput::Pulse { .. } => "pulse",
+            CurrentInput::PulseTrain { .. } => "pulse-train",
+            CurrentInput::Pwm { .. } => "pwm",
+            CurrentInput::PiecewiseLinear { .. } => "piecewise-linear",
+            CurrentInput::Table { .. } => "table",
+            CurrentInput::Controller(_) => "controller",
+        }
+    }
+
     /// Checks every field; errors name the field as `{prefix}.{name}`. A
     /// controller's fields that depend on the time step (`sample_s`,
     /// `horizon_s`) are checked by [`crate::Scenario::validate`], which knows it.

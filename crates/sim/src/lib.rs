@@ -29,6 +29,9 @@
 //!   each lane bit-identical to its simulator stepped alone.
 //! * [`monte_carlo`]: tolerance analysis, the `[monte_carlo]` table of a
 //!   scenario (distributions of any numeric field, per-run seeding, percentiles).
+//! * [`frequency`]: the frequency response under PWM, the
+//!   `[frequency_response]` table (stroke, first harmonic and phase per
+//!   frequency; the -3 dB bandwidth; the highest frequency giving a stroke).
 //! * [`thesis`]: the prototype pair's open-loop pulse experiments.
 //!
 //! Units: mm, N, MPa, s, A, degC, J. Forces pull (positive magnitudes).
@@ -62,6 +65,7 @@ mod batch;
 mod control;
 mod engine;
 mod error;
+pub mod frequency;
 mod input;
 pub mod monte_carlo;
 mod record;

@@ -32,6 +32,11 @@ use smact_actuator::{ActuatorModel, ActuatorSpec};
 use crate::error::SimError;
 use crate::input::CurrentInput;
 
+/// The tables of a scenario document that describe a study of many runs
+/// rather than a run: [`crate::monte_carlo`] and [`crate::frequency`] read
+/// them; a run's [`Scenario`] is read without them.
+pub const STUDY_TABLES: [&str; 2] = ["monte_carlo", "frequency_response"];
+
 /// Most steps one run may take.
 pub const MAX_STEPS: u64 = 10_000_000_000;
 
@@ -338,7 +343,7 @@ impl SweepConfig {
         // study's own tables are no field to sweep (`monte_carlo.runs` was
         // swept as a run count 4.2 ... 7.8, silently).
         let top = self.key.split('.').next().unwrap_or("");
-        if ["sweep", "monte_carlo", "name", "description"].contains(&top) {
+        if ["sweep", "name", "description"].contains(&top) || STUDY_TABLES.contains(&top) {
             return Err(SimError::invalid(
                 "sweep.key",
                 &self.key,
@@ -748,7 +753,9 @@ impl ScenarioDoc {
         };
         let mut base = self.clone();
         base.remove("sweep");
-        base.remove("monte_carlo");
+        for k in STUDY_TABLES {
+            base.remove(k);
+        }
         let mut fraction = base.clone();
         fraction
             .set(key, toml::Value::Float(*n as f64 + 0.5))
@@ -777,16 +784,19 @@ impl ScenarioDoc {
     /// The scenario, with its shape and values checked. An unknown key is
     /// reported with its dotted path.
     pub fn scenario(&self) -> Result<Scenario, SimError> {
-        // A Monte Carlo table is the caller's (crate::monte_carlo), not a run's:
-        // a document with one is read from its table without it (the text's
+        // A Monte Carlo or frequency-response table is the caller's
+        // (crate::monte_carlo, crate::frequency), not a run's: a document
+        // with one is read from its table without it (the text's
         // line and column are lost then, the key path is not).
         let parsed = match &self.text {
-            Some(text) if !self.table.contains_key("monte_carlo") => {
+            Some(text) if !STUDY_TABLES.iter().any(|k| self.table.contains_key(*k)) => {
                 smact_fiber::toml_path::from_str::<Scenario>(text)
             }
             _ => {
                 let mut table = self.table.clone();
-                table.remove("monte_carlo");
+                for k in STUDY_TABLES {
+                    table.remove(k);
+                }
                 smact_fiber::toml_path::from_table::<Scenario>(&table)
             }
         };

@@ -9,6 +9,7 @@ pub mod datasheet;
 pub mod design;
 pub mod fiber;
 pub mod fmu;
+pub mod frequency;
 pub mod main_job;
 pub mod material;
 pub mod merge;

@@ -159,6 +159,63 @@ pub fn study(args: &Args) -> Result<Study> {
     if let Some(n) = args.every {
         super::common::set_count(&mut doc, "output.every", n)?;
     }
+    if doc.get("frequency_response").is_some() {
+        // Flags of a plain run or sweep that a frequency response would
+        // otherwise ignore in silence.
+        let refuse = |flag: &str, why: &str| -> Result<Study> {
+            bail!(
+                "{flag}: scenario {} is a frequency response ([frequency_response]); {why}",
+                path.display()
+            )
+        };
+        if let Some(sh) = args.shard {
+            return refuse(
+                &format!("--shard {sh}"),
+                "it runs whole; --shard splits a [sweep]'s runs",
+            );
+        }
+        if let Some(n) = args.monte_carlo {
+            return refuse(
+                &format!("--monte-carlo {n}"),
+                "run a Monte Carlo analysis at one frequency, without the [frequency_response] table",
+            );
+        }
+        if args.check_step {
+            return refuse(
+                "--check-step",
+                "check the step with frequency_response.steps_per_cycle doubled (--set                  frequency_response.steps_per_cycle=400) and compare",
+            );
+        }
+        if args.cycles.get()?.is_some() {
+            return refuse(
+                "--cycles",
+                "a frequency response reports no life; run one frequency as a plain scenario with --cycles",
+            );
+        }
+        if let Some(n) = args.every {
+            return refuse(
+                &format!("--every {n}"),
+                "it keeps no time series to decimate; run one frequency as a plain scenario for its series",
+            );
+        }
+        if args.series {
+            return refuse(
+                "--series",
+                "it reports one row per frequency, no time series; run one frequency as a plain                  scenario for its series",
+            );
+        }
+        let base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        let table = TableCache::new();
+        let prepare = |sc: &mut Scenario| -> Result<()> {
+            args.fiber.apply_to_scenario(sc)?;
+            load_table(sc, &base_dir, &table)
+        };
+        let mut r = super::frequency::study(&doc, path, &args.set, &prepare)?;
+        if !args.set.is_empty() {
+            r.kv("overrides", args.set.join("; "));
+        }
+        return Ok(r);
+    }
     if args.monte_carlo.is_some() || doc.get("monte_carlo").is_some() {
         // Flags of a plain run or sweep that a Monte Carlo analysis would
         // otherwise ignore in silence.

@@ -10,6 +10,7 @@ mod design;
 mod fiber;
 mod fiber_fit;
 mod fmu;
+mod frequency;
 mod life;
 mod main_job;
 mod material;

@@ -1,0 +1,282 @@
+//! `smact simulate SCENARIO` of a scenario with a `[frequency_response]`
+//! table: the PWM-driven actuator run at each frequency of a log-spaced
+//! range to its periodic steady state (`smact_sim::frequency`), in
+//! parallel; reported as a table of the last period's figures per frequency
+//! (stroke, extremes, first harmonics and phases of contraction and
+//! temperature, mean power, drift), the -3 dB bandwidth and the highest
+//! frequency that gives the required stroke, and a two-panel figure
+//! (stroke and phase against frequency, log axes). Memory: each run keeps
+//! two periods of four numbers, whatever its settling time.
+
+use std::path::Path;
+
+#[allow(unused_imports)]
+use crate::prelude::*;
+use rayon::prelude::*;
+use smact::sim::frequency::{CyclePoint, FrequencyResponse, bandwidth, unwrap_phases};
+use smact::sim::{RunSummary, ScenarioDoc, Simulator};
+use smact_plot::{Figure, Panel, Series};
+
+use crate::format::number;
+use crate::study::{Study, Table};
+
+/// A column of the `frequency_response` table: its name and how it is read.
+pub type PointColumn = (&'static str, fn(&CyclePoint) -> f64);
+
+/// The columns of the `frequency_response` table: name (unit in the key)
+/// and how each is read from a point, in order: the one list the table and
+/// its tests read.
+pub const COLUMNS: &[PointColumn] = &[
+    ("frequency_hz", |p| p.grid.frequency_hz),
+    ("period_s", |p| p.grid.period_s),
+    ("step_s", |p| {
+        p.grid.period_s / p.grid.steps_per_cycle as f64
+    }),
+    ("cycles", |p| p.grid.cycles as f64),
+    ("stroke_pp_mm", |p| p.stroke_pp_mm()),
+    ("contraction_min_mm", |p| p.contraction_min_mm),
+    ("contraction_max_mm", |p| p.contraction_max_mm),
+    ("contraction_mean_mm", |p| p.contraction_mean_mm),
+    ("stroke_amplitude_mm", |p| p.stroke_amplitude_mm),
+    ("stroke_phase_deg", |p| p.stroke_phase_deg),
+    ("temperature_min_c", |p| p.temperature_min_c),
+    ("temperature_max_c", |p| p.temperature_max_c),
+    ("temperature_mean_c", |p| p.temperature_mean_c),
+    ("temperature_amplitude_c", |p| p.temperature_amplitude_c),
+    ("temperature_phase_deg", |p| p.temperature_phase_deg),
+    ("rm_min", |p| p.rm_min),
+    ("rm_max", |p| p.rm_max),
+    ("mean_power_w", |p| p.mean_power_w),
+    ("drift_mm", |p| p.drift_mm),
+];
+
+/// A point whose lowest or highest contraction moved by more than this
+/// fraction of the sweep's largest stroke over its last period is not in
+/// its periodic steady state: 1e-3, a tenth of the 1 % at which
+/// `--check-step` calls a figure step-dependent.
+pub const DRIFT_FRACTION: f64 = 1e-3;
+
+/// A lowest frequency whose period does not bring the fibers within this
+/// fraction of the temperatures a constant on and off current hold
+/// (`FrequencyResponse::shortfall`) is not quasi-static, and the -3 dB
+/// bandwidth taken from it is relative to a response already falling: 1 %
+/// of the temperature swing.
+pub const QUASI_STATIC_SHORTFALL: f64 = 0.01;
+
+/// Runs the frequency response of `doc`. `prepare` applies the command's
+/// per-scenario options (material, diameter) to each frequency's scenario.
+pub fn study(
+    doc: &ScenarioDoc,
+    path: &Path,
+    sets: &[String],
+    prepare: &(dyn Fn(&mut smact::sim::Scenario) -> Result<()> + Sync),
+) -> Result<Study> {
+    let refused = |e| super::simulate::scenario_error(e, path, sets);
+    let fr = FrequencyResponse::from_doc(doc)
+        .map_err(refused)?
+        .context("no [frequency_response] table")?;
+    // Validate and compile every frequency's run before running any.
+    let mut prepared = Vec::new();
+    for k in 0..fr.frequencies.len() {
+        let (grid, mut sc) = fr.scenario(k).map_err(refused)?;
+        prepare(&mut sc)?;
+        let sim = Simulator::new(&sc).map_err(refused)?;
+        let material = sc.actuator.spec("actuator")?.fiber_material()?;
+        let one_cycle = crate::warn::one_cycle_limit(material.fatigue.as_ref());
+        prepared.push((grid, sim, one_cycle));
+    }
+    let results: Vec<std::result::Result<(CyclePoint, RunSummary), smact::sim::SimError>> =
+        prepared
+            .par_iter()
+            .map(|(grid, sim, _)| fr.run(*grid, sim))
+            .collect();
+    let mut points = Vec::new();
+    let mut summaries = Vec::new();
+    for (r, (grid, _, one_cycle)) in results.into_iter().zip(&prepared) {
+        let (p, s) = r.map_err(|e| {
+            AppError::from(e).in_file(format!(
+                "scenario {}, frequency_response at {} Hz",
+                path.display(),
+                number(grid.frequency_hz)
+            ))
+        })?;
+        points.push(p);
+        summaries.push((s, *one_cycle));
+    }
+    let mut stroke_phase: Vec<f64> = points.iter().map(|p| p.stroke_phase_deg).collect();
+    let mut temp_phase: Vec<f64> = points.iter().map(|p| p.temperature_phase_deg).collect();
+    unwrap_phases(&mut stroke_phase);
+    unwrap_phases(&mut temp_phase);
+    for (p, (s, t)) in points.iter_mut().zip(stroke_phase.iter().zip(&temp_phase)) {
+        p.stroke_phase_deg = *s;
+        p.temperature_phase_deg = *t;
+    }
+    let required = fr.config.required_stroke_mm;
+    let bw = bandwidth(&points, required);
+
+    let nominal = fr.nominal();
+    let name = if nominal.name.is_empty() {
+        path.display().to_string()
+    } else {
+        nominal.name.clone()
+    };
+    let (amplitude_a, duty, base_a) = match nominal.input {
+        smact::sim::CurrentInput::Pwm {
+            amplitude_a,
+            duty,
+            base_a,
+            ..
+        } => (amplitude_a, duty, base_a),
+        _ => unreachable!("validated: the input is PWM"),
+    };
+    let mut r = Study::new(format!("Frequency response: {name}"));
+    if !nominal.description.is_empty() {
+        r.note(nominal.description.clone());
+    }
+    let low = &points[0];
+    r.kv("amplitude_a", amplitude_a)
+        .kv("base_a", base_a)
+        .kv("duty", duty)
+        .kv("from_hz", fr.config.from_hz)
+        .kv("to_hz", fr.config.to_hz)
+        .kv("points", points.len())
+        .kv("settle_s", fr.settle_s)
+        .kv(
+            "steps",
+            prepared
+                .iter()
+                .map(|(g, _, _)| g.steps() as i64)
+                .sum::<i64>(),
+        )
+        .kv("low_frequency_stroke_mm", low.stroke_pp_mm())
+        .kv("low_frequency_amplitude_mm", low.stroke_amplitude_mm)
+        .kv("bandwidth_hz", bw.bandwidth_hz)
+        .kv("harmonic_bandwidth_hz", bw.harmonic_bandwidth_hz);
+    if let Some(req) = required {
+        r.kv("required_stroke_mm", req)
+            .kv("max_frequency_hz", bw.max_frequency_hz);
+    }
+    let names: Vec<&str> = COLUMNS.iter().map(|c| c.0).collect();
+    let mut t = Table::new("frequency_response", &names);
+    for p in &points {
+        t.push_nums(&COLUMNS.iter().map(|c| (c.1)(p)).collect::<Vec<_>>());
+    }
+    r.tables.push(t);
+
+    // Warnings: the runs' model limits, periodicity, the plateau.
+    let checked: Vec<crate::warn::SimulatedRun<'_>> = points
+        .iter()
+        .zip(&summaries)
+        .map(|(p, (s, one_cycle))| crate::warn::SimulatedRun {
+            label: format!("{} Hz", number(p.grid.frequency_hz)),
+            summary: s,
+            one_cycle: *one_cycle,
+        })
+        .collect();
+    crate::warn::simulated_runs(&mut r, &checked);
+    let largest = points
+        .iter()
+        .map(CyclePoint::stroke_pp_mm)
+        .fold(0.0, f64::max);
+    let drifting: Vec<(f64, f64)> = points
+        .iter()
+        .filter(|p| p.drift_mm > DRIFT_FRACTION * largest.max(1e-9))
+        .map(|p| (p.grid.frequency_hz, p.drift_mm))
+        .collect();
+    crate::warn::not_periodic(&mut r, &drifting, largest, fr.settle_s);
+    let steady = fr.steady_temperatures(&prepared[0].1, low);
+    let short = FrequencyResponse::shortfall(low, steady);
+    if short > QUASI_STATIC_SHORTFALL {
+        crate::warn::not_quasi_static(&mut r, fr.config.from_hz, low, steady, short);
+    }
+    if bw.bandwidth_hz.is_none() && low.stroke_pp_mm() > 0.0 {
+        r.note(format!(
+            "the stroke stays above 1/sqrt(2) of its value at {} Hz up to {} Hz: \
+             the bandwidth is above the sweep (raise frequency_response.to_hz)",
+            number(fr.config.from_hz),
+            number(fr.config.to_hz)
+        ));
+    }
+    if let Some(req) = required {
+        match (bw.required_met_at_lowest, bw.max_frequency_hz) {
+            (Some(false), _) => {
+                r.note(format!(
+                    "the required stroke {} mm is not reached even at {} Hz ({} mm): a larger \
+                     current, a longer wire or a lighter load",
+                    number(req),
+                    number(fr.config.from_hz),
+                    number(low.stroke_pp_mm())
+                ));
+            }
+            (Some(true), None) => {
+                r.note(format!(
+                    "the required stroke {} mm is reached at every frequency up to {} Hz",
+                    number(req),
+                    number(fr.config.to_hz)
+                ));
+            }
+            _ => {}
+        }
+    }
+    r.note(format!(
+        "each frequency runs {} s of settling (frequency_response.settle_s) in whole periods, then two \
+         measured periods, on at least {} steps a period (more where time.step_s is finer); figures are \
+         the driven actuator's over the last period; phases are of the first harmonic against the \
+         drive's (the middle of its on-time), negative when lagging; bandwidth_hz is where the \
+         stroke (peak to peak) falls to 1/sqrt(2) of its value at the lowest frequency, \
+         harmonic_bandwidth_hz the same of its first harmonic, both interpolated in log frequency (docs/MODEL-sim.md, \"Frequency response\")",
+        number(fr.settle_s),
+        fr.config.steps_per_cycle
+    ));
+    r.chart(
+        "frequency-response",
+        figure(&name, &points, required, bw.bandwidth_hz),
+    );
+    Ok(r)
+}
+
+fn figure(name: &str, points: &[CyclePoint], required: Option<f64>, bw: Option<f64>) -> Figure {
+    let xy = |get: fn(&CyclePoint) -> f64| -> Vec<(f64, f64)> {
+        points
+            .iter()
+            .map(|p| (p.grid.frequency_hz, get(p)))
+            .filter(|(_, y)| y.is_finite())
+            .collect()
+    };
+    let (f0, f1) = (
+        points[0].grid.frequency_hz,
+        points[points.len() - 1].grid.frequency_hz,
+    );
+    let mut stroke = Panel::new("Stroke", "Frequency (Hz)", "Stroke (mm)")
+        .log_x()
+        .with(Series::line("peak to peak", xy(|p| p.stroke_pp_mm())).color(31, 119, 180))
+        .with(Series::dashed("first harmonic", xy(|p| p.stroke_amplitude_mm)).color(31, 119, 180));
+    if let Some(req) = required {
+        stroke = stroke.with(
+            Series::dashed(
+                format!("required {} mm", number(req)),
+                vec![(f0, req), (f1, req)],
+            )
+            .color(127, 127, 127),
+        );
+    }
+    if let Some(b) = bw {
+        let pp0 = points[0].stroke_pp_mm();
+        stroke = stroke.with(
+            Series::points(
+                format!("-3 dB at {} Hz", number(b)),
+                vec![(b, pp0 / 2f64.sqrt())],
+            )
+            .color(214, 39, 40),
+        );
+    }
+    let phase = Panel::new(
+        "Phase against the drive",
+        "Frequency (Hz)",
+        "Phase (degrees)",
+    )
+    .log_x()
+    .with(Series::line("contraction", xy(|p| p.stroke_phase_deg)).color(31, 119, 180))
+    .with(Series::line("temperature", xy(|p| p.temperature_phase_deg)).color(214, 39, 40));
+    Figure::row(format!("{name}: frequency response"), vec![stroke, phase])
+}

@@ -1,0 +1,232 @@
+//! `smact simulate` of a scenario with a `[frequency_response]` table: the
+//! shipped example, its figures checked against the table it prints, its
+//! warnings, and the flags and values it refuses.
+
+use crate::util::*;
+
+fn example() -> String {
+    examples()
+        .join("straight-wire-frequency-response.toml")
+        .to_str()
+        .unwrap()
+        .to_string()
+}
+
+fn col(rows: &[serde_json::Value], key: &str) -> Vec<f64> {
+    rows.iter().map(|r| r[key].as_f64().unwrap()).collect()
+}
+
+#[test]
+fn the_example_falls_from_the_quasi_static_stroke_and_its_bandwidth_is_its_tables() {
+    let ex = example();
+    let j = json(&["simulate", &ex]);
+    let rows = j["tables"]["frequency_response"].as_array().unwrap();
+    assert_eq!(rows.len(), 13);
+    let f = col(rows, "frequency_hz");
+    // Log-spaced from 0.01 to 10 Hz: each a factor 10^(3/12) = 1.778 above
+    // the one before (1e-12: the powers' rounding).
+    assert_eq!((f[0], f[12]), (0.01, 10.0));
+    for k in 1..13 {
+        assert!(
+            (f[k] / f[k - 1] / 10f64.powf(0.25) - 1.0).abs() < 1e-12,
+            "{f:?}"
+        );
+    }
+    // Every period has at least 200 steps and the run whole periods.
+    for r in rows {
+        let (p, dt) = (
+            r["period_s"].as_f64().unwrap(),
+            r["step_s"].as_f64().unwrap(),
+        );
+        assert!(p / dt >= 200.0 - 1e-9, "{r}");
+    }
+    // Flexinol under 137 MPa: about 4.25 % of 100 mm at 0.01 Hz (the
+    // isobaric loops of examples/data/flexinol give 4-4.6 % at 100-200 MPa).
+    let pp = col(rows, "stroke_pp_mm");
+    assert!(pp[0] > 4.0 && pp[0] < 4.6, "{pp:?}");
+    assert_eq!(
+        j["summary"]["low_frequency_stroke_mm"].as_f64(),
+        Some(pp[0])
+    );
+    for k in 1..13 {
+        assert!(pp[k] <= pp[k - 1] + 1e-9, "{pp:?}");
+    }
+    // The -3 dB points, recomputed from the printed table: the stroke (and
+    // its first harmonic) at the bandwidth, interpolated linearly in log f
+    // between its neighbours, is 1/sqrt(2) of the lowest frequency's
+    // (1e-9 relative: the JSON carries every digit).
+    let amp = col(rows, "stroke_amplitude_mm");
+    for (key, y) in [("bandwidth_hz", &pp), ("harmonic_bandwidth_hz", &amp)] {
+        let bw = j["summary"][key].as_f64().unwrap();
+        let level = y[0] / 2f64.sqrt();
+        let k = f.iter().position(|&x| x > bw).unwrap();
+        assert!(y[k - 1] >= level && y[k] < level, "{key}: {bw} Hz, {y:?}");
+        let w = (bw.ln() - f[k - 1].ln()) / (f[k].ln() - f[k - 1].ln());
+        let at = y[k - 1] + w * (y[k] - y[k - 1]);
+        assert!((at / level - 1.0).abs() < 1e-9, "{key}: {at} at {bw} Hz");
+    }
+    // The first harmonic falls first: the waveform's shape changes before
+    // its extremes do (the stroke stays flat while each half period
+    // transforms the wire fully).
+    assert!(
+        j["summary"]["harmonic_bandwidth_hz"].as_f64() < j["summary"]["bandwidth_hz"].as_f64(),
+        "{}",
+        j["summary"]
+    );
+    // The highest frequency giving the required 3 mm, the same way on pp.
+    let req = j["summary"]["required_stroke_mm"].as_f64().unwrap();
+    assert_eq!(req, 3.0);
+    let fm = j["summary"]["max_frequency_hz"].as_f64().unwrap();
+    let k = f.iter().position(|&x| x > fm).unwrap();
+    let w = (fm.ln() - f[k - 1].ln()) / (f[k].ln() - f[k - 1].ln());
+    let at = pp[k - 1] + w * (pp[k] - pp[k - 1]);
+    assert!((at / req - 1.0).abs() < 1e-9, "{at} mm at {fm} Hz");
+    // A response lags: every defined phase is negative, and the
+    // temperature's approaches the first-order -90 degrees at 10 Hz.
+    for key in ["stroke_phase_deg", "temperature_phase_deg"] {
+        assert!(col(rows, key).iter().all(|&p| p < 0.0), "{key}");
+    }
+    let tp = col(rows, "temperature_phase_deg");
+    assert!(tp[12] < -85.0 && tp[12] > -90.0, "{tp:?}");
+    // Periodic at every frequency with 40 s of settling: no warning.
+    assert!(warning_codes(&j).is_empty(), "{}", j["warnings"]);
+}
+
+#[test]
+fn a_short_settling_and_a_high_first_frequency_are_warned_of() {
+    let ex = example();
+    // No settling: the two measured periods are the first two, from rest,
+    // and differ.
+    let j = json(&[
+        "simulate",
+        &ex,
+        "--set",
+        "frequency_response.settle_s=0",
+        "--set",
+        "frequency_response.points=4",
+    ]);
+    let w = warnings_of(&j, "not-periodic");
+    assert_eq!(w.len(), 1, "{}", j["warnings"]);
+    assert!(w[0].contains("frequency_response.settle_s"), "{}", w[0]);
+    // From 0.1 Hz (5 s on, 5 s off) the wire cools to 49 C only, not to
+    // the 25 C ambient a current off holds: not quasi-static. From 0.03 Hz
+    // (16.7 s each way) it does (25.3 C, 0.2 % of the 156 C swing short):
+    // no warning, whatever the spacing of the points.
+    let j = json(&[
+        "simulate",
+        &ex,
+        "--set",
+        "frequency_response.from_hz=0.1",
+        "--set",
+        "frequency_response.points=4",
+    ]);
+    let w = warnings_of(&j, "not-quasi-static");
+    assert_eq!(w.len(), 1, "{}", j["warnings"]);
+    assert!(
+        w[0].contains("frequency_response.from_hz") && w[0].contains("0.1 Hz"),
+        "{}",
+        w[0]
+    );
+    for points in ["2", "13"] {
+        let j = json(&[
+            "simulate",
+            &ex,
+            "--set",
+            "frequency_response.from_hz=0.03",
+            "--set",
+            &format!("frequency_response.points={points}"),
+        ]);
+        assert!(
+            warnings_of(&j, "not-quasi-static").is_empty(),
+            "{}",
+            j["warnings"]
+        );
+    }
+}
+
+#[test]
+fn flags_and_values_a_frequency_response_cannot_take_are_refused() {
+    let ex = example();
+    for (flags, needle) in [
+        (vec!["--shard", "1/2"], "--shard 1/2"),
+        (vec!["--monte-carlo", "4"], "--monte-carlo 4"),
+        (vec!["--check-step"], "--check-step"),
+        (vec!["--cycles", "1000"], "--cycles"),
+        (vec!["--series"], "--series"),
+        (vec!["--every", "10"], "--every 10"),
+    ] {
+        let mut args = vec!["simulate", ex.as_str()];
+        args.extend(flags);
+        let out = smact().args(&args).output().unwrap();
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            err.contains(needle) && err.contains("[frequency_response]"),
+            "{err}"
+        );
+    }
+    // A bad value by --set: usage (2), named by its key path.
+    for (set, field) in [
+        ("frequency_response.points=1", "frequency_response.points"),
+        ("frequency_response.to_hz=0.001", "frequency_response.to_hz"),
+        (
+            "frequency_response.from_hz=nan",
+            "frequency_response.from_hz",
+        ),
+        (
+            "frequency_response.steps_per_cycle=3",
+            "frequency_response.steps_per_cycle",
+        ),
+        ("input.stop_s=3.0", "input.stop_s"),
+    ] {
+        let out = smact()
+            .args(["simulate", &ex, "--set", set])
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(2), "{set}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            err.contains(field) && !err.contains("panicked"),
+            "{set}: {err}"
+        );
+    }
+    // A file whose drive is not PWM: the file's fault (1), named.
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.toml");
+    let text = std::fs::read_to_string(&ex).unwrap().replace(
+        "kind = \"pwm\"\namplitude_a = 0.41\nfrequency_hz = 0.1   # replaced at each frequency of the response\nduty = 0.5",
+        "kind = \"constant\"\namplitude_a = 0.41",
+    );
+    assert!(text.contains("kind = \"constant\""));
+    std::fs::write(&bad, text).unwrap();
+    let out = smact()
+        .args(["simulate", bad.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("input.kind") && err.contains("\"pwm\""),
+        "{err}"
+    );
+}
+
+#[test]
+fn csv_and_a_figure_are_written() {
+    let ex = example();
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("fr.csv");
+    let png = dir.path().join("fr.png");
+    smact()
+        .args(["simulate", &ex, "--set", "frequency_response.points=3"])
+        .args(["--format", "csv", "--out", csv.to_str().unwrap()])
+        .args(["--plot", png.to_str().unwrap()])
+        .assert()
+        .success();
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert!(
+        text.contains("frequency_hz,period_s,step_s,cycles,stroke_pp_mm"),
+        "{text}"
+    );
+    assert!(std::fs::metadata(&png).unwrap().len() > 1000);
+}
