@@ -201,8 +201,9 @@ pub fn study(
         match (bw.required_met_at_lowest, bw.max_frequency_hz) {
             (Some(false), _) => {
                 r.note(format!(
-                    "the required stroke {} mm is not reached even at {} Hz ({} mm): a larger \
-                     current, a longer wire or a lighter load",
+                    "the required stroke {} mm is not reached even at {} Hz ({} mm): a longer wire, \
+                     or a current that transforms it fully (see the Martensite fraction's range, \
+                     rm_min to rm_max)",
                     number(req),
                     number(fr.config.from_hz),
                     number(low.stroke_pp_mm())
