@@ -40,9 +40,11 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::SimError;
 
-/// A set point: a constant contraction, or a schedule of `[time_s, target_mm]`
+/// A set point: a constant contraction, a schedule of `[time_s, target_mm]`
 /// points (linear between points, or steps with `target_hold = true`; the
-/// first value holds before the first point, the last after the last).
+/// first value holds before the first point, the last after the last), or a
+/// sine (`{ mean_mm, amplitude_mm, frequency_hz, start_s }`: the tracking
+/// task of a closed-loop frequency response).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(untagged)]
 pub enum SetPoint {
@@ -50,6 +52,44 @@ pub enum SetPoint {
     Constant(f64),
     /// Points `[time_s, target_mm]`, times strictly increasing.
     Schedule(Vec<[f64; 2]>),
+    /// `mean_mm + amplitude_mm sin(2 pi frequency_hz (t - start_s))` from
+    /// `start_s`, `mean_mm` before.
+    Sine(SineSetPoint),
+}
+
+/// A sinusoidal set point of the contraction.
+///
+/// ```
+/// use smact_sim::SineSetPoint;
+/// let s = SineSetPoint { mean_mm: 2.0, amplitude_mm: 1.0, frequency_hz: 0.25, start_s: 1.0 };
+/// assert_eq!(s.at(0.5), 2.0); // before the start: the mean
+/// assert!((s.at(2.0) - 3.0).abs() < 1e-15); // a quarter period in: the crest
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SineSetPoint {
+    /// Mean contraction, mm (at least `amplitude_mm`: the set point never
+    /// asks the actuator to push).
+    pub mean_mm: f64,
+    /// Amplitude, mm (0 or more).
+    pub amplitude_mm: f64,
+    /// Frequency, Hz (`crate::frequency::FREQUENCY_RANGE_HZ`).
+    pub frequency_hz: f64,
+    /// Start of the oscillation, s (default 0).
+    #[serde(default)]
+    pub start_s: f64,
+}
+
+impl SineSetPoint {
+    /// The set point at `t`, mm.
+    #[inline]
+    pub fn at(&self, t: f64) -> f64 {
+        if t <= self.start_s {
+            return self.mean_mm;
+        }
+        let phase = (self.frequency_hz * (t - self.start_s)).fract();
+        self.mean_mm + self.amplitude_mm * (2.0 * std::f64::consts::PI * phase).sin()
+    }
 }
 
 /// Which feedback law the controller uses.
@@ -189,6 +229,35 @@ impl ControllerConfig {
                 *v >= 0.0,
                 "must be a contraction of 0 mm or more (the actuator only pulls in when heated)",
             )?,
+            SetPoint::Sine(w) => {
+                check(
+                    f("target_mm.amplitude_mm"),
+                    w.amplitude_mm,
+                    w.amplitude_mm >= 0.0 && w.amplitude_mm <= 1e6,
+                    "must be an amplitude of 0 to 1e6 mm",
+                )?;
+                check(
+                    f("target_mm.mean_mm"),
+                    w.mean_mm,
+                    w.mean_mm >= w.amplitude_mm && w.mean_mm <= 2e6,
+                    format!(
+                        "must be at least the amplitude, {} mm (the set point stays a contraction of \
+                         0 mm or more: the actuator only pulls in when heated)",
+                        w.amplitude_mm
+                    ),
+                )?;
+                crate::frequency::FREQUENCY_RANGE_HZ.check(
+                    &f("target_mm.frequency_hz"),
+                    w.frequency_hz,
+                    |f, v, a| SimError::invalid(f, v, a),
+                )?;
+                check(
+                    f("target_mm.start_s"),
+                    w.start_s,
+                    w.start_s >= 0.0,
+                    "must be a time of zero or more seconds",
+                )?;
+            }
             SetPoint::Schedule(pts) => {
                 if pts.is_empty() {
                     return Err(SimError::invalid(
@@ -423,6 +492,7 @@ impl ControllerConfig {
         match &self.target_mm {
             SetPoint::Constant(v) => *v,
             SetPoint::Schedule(p) => p.iter().map(|p| p[1]).fold(0.0, f64::max),
+            SetPoint::Sine(w) => w.mean_mm + w.amplitude_mm,
         }
     }
 }
@@ -454,8 +524,16 @@ pub(crate) struct Control {
     kd: f64,
     /// The sampling period the law integrates and differentiates over, s.
     sample_period_s: f64,
-    points: Vec<[f64; 2]>,
-    hold: bool,
+    target: Target,
+}
+
+/// A compiled set point.
+#[derive(Clone, Debug, PartialEq)]
+enum Target {
+    /// Points `[time_s, target_mm]` (a constant is one point), linear or held.
+    Points { points: Vec<[f64; 2]>, hold: bool },
+    /// A sine.
+    Sine(SineSetPoint),
 }
 
 /// What the `pid` law remembers between samples (plain data, part of the
@@ -472,9 +550,16 @@ pub(crate) struct PidMemory {
 
 impl Control {
     pub(crate) fn new(c: &ControllerConfig, step_s: f64) -> Self {
-        let points = match &c.target_mm {
-            SetPoint::Constant(v) => vec![[0.0, *v]],
-            SetPoint::Schedule(p) => p.clone(),
+        let target = match &c.target_mm {
+            SetPoint::Constant(v) => Target::Points {
+                points: vec![[0.0, *v]],
+                hold: c.target_hold,
+            },
+            SetPoint::Schedule(p) => Target::Points {
+                points: p.clone(),
+                hold: c.target_hold,
+            },
+            SetPoint::Sine(w) => Target::Sine(*w),
         };
         let sample_steps = c.sample_steps(step_s);
         Control {
@@ -492,21 +577,23 @@ impl Control {
             ki: c.ki_a_per_mm_s,
             kd: c.kd_a_s_per_mm,
             sample_period_s: sample_steps as f64 * step_s,
-            points,
-            hold: c.target_hold,
+            target,
         }
     }
 
     /// The set point at `t`, mm (binary search: no allocation, no state).
     #[inline]
     pub(crate) fn target_at(&self, t: f64) -> f64 {
-        let p = &self.points;
+        let (p, hold) = match &self.target {
+            Target::Points { points, hold } => (points, *hold),
+            Target::Sine(w) => return w.at(t),
+        };
         // Index of the first point later than t.
         let j = p.partition_point(|q| q[0] <= t);
         if j == 0 {
             return p[0][1];
         }
-        if j == p.len() || self.hold {
+        if j == p.len() || hold {
             return p[j - 1][1];
         }
         let (a, b) = (p[j - 1], p[j]);
@@ -810,6 +897,61 @@ mod tests {
             assert_eq!(field(k).as_deref(), Some("input.noise_mm"), "{bad}");
         }
         assert!(cfg().validate("input", 1e-4, 5.0).is_ok());
+    }
+
+    #[test]
+    fn a_sine_set_point_is_checked_by_field_and_compiled_to_its_values() {
+        let sine = |mean_mm, amplitude_mm, frequency_hz, start_s| {
+            let mut k = cfg();
+            k.target_mm = SetPoint::Sine(SineSetPoint {
+                mean_mm,
+                amplitude_mm,
+                frequency_hz,
+                start_s,
+            });
+            k
+        };
+        let field = |k: ControllerConfig| {
+            k.validate("input", 1e-4, 5.0)
+                .unwrap_err()
+                .field()
+                .map(str::to_string)
+        };
+        // The trough would ask for -0.5 mm: refused by the mean.
+        assert_eq!(
+            field(sine(0.5, 1.0, 1.0, 0.0)).as_deref(),
+            Some("input.target_mm.mean_mm")
+        );
+        for (k, name) in [
+            (sine(2.0, -1.0, 1.0, 0.0), "input.target_mm.amplitude_mm"),
+            (
+                sine(2.0, f64::NAN, 1.0, 0.0),
+                "input.target_mm.amplitude_mm",
+            ),
+            (sine(2.0, 1.0, 0.0, 0.0), "input.target_mm.frequency_hz"),
+            (
+                sine(2.0, 1.0, f64::INFINITY, 0.0),
+                "input.target_mm.frequency_hz",
+            ),
+            (sine(2.0, 1.0, 1.0, -1.0), "input.target_mm.start_s"),
+        ] {
+            assert_eq!(field(k).as_deref(), Some(name));
+        }
+        let k = sine(2.0, 1.0, 0.5, 0.25);
+        assert!(k.validate("input", 1e-4, 5.0).is_ok());
+        assert_eq!(k.max_target_mm(), 3.0);
+        // Compiled: the mean before the start, then 2 + sin(pi (t - 0.25)):
+        // the crest a quarter period (0.5 s) in, the mean half a period in,
+        // the trough at three quarters (rounding of sin near pi: 1e-15).
+        let c = Control::new(&k, 1e-4);
+        assert_eq!(c.target_at(0.0), 2.0);
+        for (t, want) in [(0.75, 3.0), (1.25, 2.0), (1.75, 1.0), (2.25, 2.0)] {
+            assert!(
+                (c.target_at(t) - want).abs() < 1e-15,
+                "{t}: {}",
+                c.target_at(t)
+            );
+        }
     }
 
     #[test]

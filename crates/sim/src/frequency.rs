@@ -54,6 +54,11 @@
 //! `log f` between the points that bracket the crossing (the first fall
 //! below the level), `None` where the sweep does not cross.
 //!
+//! Closed loop: a controller tracking a sine set point (`target_mm = {
+//! mean_mm, amplitude_mm, frequency_hz }`); each period is a whole number of
+//! its samples (the frequency snapped to it), and the tracking gain (first
+//! harmonic over the set point's amplitude) gives `tracking_bandwidth_hz`.
+//!
 //! Check (tests/frequency.rs): a wire that stays linear (the thesis
 //! fiber: one resistance, no latent heat, a linear loss) has the closed-form
 //! steady temperature ripple of a first-order system under a square wave of
@@ -65,6 +70,7 @@ use std::f64::consts::PI;
 use serde::Deserialize;
 use smact_fiber::Range;
 
+use crate::control::{SetPoint, SineSetPoint};
 use crate::engine::Simulator;
 use crate::error::SimError;
 use crate::input::CurrentInput;
@@ -140,6 +146,36 @@ struct Wrapper {
     frequency_response: FrequencyResponseConfig,
 }
 
+/// What a frequency response drives at each frequency.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Drive {
+    /// Open loop: the scenario's PWM (`[input] kind = "pwm"`), its
+    /// `frequency_hz` varied; periods counted from its `start_s`; the first
+    /// harmonics are measured against the PWM's, whose phase is `pi duty`.
+    Pwm {
+        /// Fraction of each period that is on.
+        duty: f64,
+        /// Start of the modulation, s.
+        start_s: f64,
+    },
+    /// Closed loop: the scenario's controller tracking a sine set point
+    /// (`target_mm = { mean_mm, amplitude_mm, frequency_hz }`), its
+    /// frequency varied; the first harmonics are measured against the set
+    /// point's (a sine: phase `pi/2` from its `start_s`).
+    Tracking(SineSetPoint),
+}
+
+impl Drive {
+    /// The phase origin (s) and the reference phase (rad) the first
+    /// harmonics are measured against.
+    fn reference(&self) -> (f64, f64) {
+        match *self {
+            Drive::Pwm { duty, start_s } => (start_s, PI * duty),
+            Drive::Tracking(w) => (w.start_s, PI / 2.0),
+        }
+    }
+}
+
 /// A validated frequency response of one scenario.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FrequencyResponse {
@@ -147,8 +183,11 @@ pub struct FrequencyResponse {
     pub config: FrequencyResponseConfig,
     /// The settling time used, s.
     pub settle_s: f64,
-    /// The frequencies, Hz, increasing.
+    /// The frequencies, Hz, increasing (for a controller, each snapped to a
+    /// period of a whole number of the scenario's steps).
     pub frequencies: Vec<f64>,
+    /// What is driven.
+    pub drive: Drive,
     nominal: Scenario,
 }
 
@@ -197,6 +236,11 @@ pub struct CyclePoint {
     pub temperature_amplitude_c: f64,
     /// Its phase against the drive's first harmonic, degrees.
     pub temperature_phase_deg: f64,
+    /// Set point amplitude, mm (NaN open loop).
+    pub target_amplitude_mm: f64,
+    /// RMS of the set point minus the contraction over the period, mm (NaN
+    /// open loop).
+    pub tracking_rms_error_mm: f64,
     /// Lowest Martensite fraction of the driven fibers.
     pub rm_min: f64,
     /// Highest Martensite fraction of the driven fibers.
@@ -212,6 +256,16 @@ impl CyclePoint {
     /// Stroke: peak-to-peak contraction over the period, mm.
     pub fn stroke_pp_mm(&self) -> f64 {
         self.contraction_max_mm - self.contraction_min_mm
+    }
+
+    /// Closed loop: the first harmonic of the contraction over the set
+    /// point's amplitude (1: tracked; NaN open loop or for a zero amplitude).
+    pub fn tracking_gain(&self) -> f64 {
+        if self.target_amplitude_mm > 0.0 {
+            self.stroke_amplitude_mm / self.target_amplitude_mm
+        } else {
+            f64::NAN
+        }
     }
 }
 
@@ -293,8 +347,16 @@ impl FrequencyResponse {
                     )
                 })?,
         };
-        match &nominal.input {
-            CurrentInput::Pwm { stop_s: None, .. } => {}
+        let drive = match &nominal.input {
+            CurrentInput::Pwm {
+                stop_s: None,
+                duty,
+                start_s,
+                ..
+            } => Drive::Pwm {
+                duty: *duty,
+                start_s: *start_s,
+            },
             CurrentInput::Pwm {
                 stop_s: Some(s), ..
             } => {
@@ -305,15 +367,28 @@ impl FrequencyResponse {
                      every run (leave stop_s out)",
                 ));
             }
+            CurrentInput::Controller(c) => match &c.target_mm {
+                SetPoint::Sine(w) => Drive::Tracking(*w),
+                _ => {
+                    return Err(SimError::invalid(
+                        "input.target_mm",
+                        "(not a sine)",
+                        "must be a sine { mean_mm, amplitude_mm, frequency_hz } with \
+                         [frequency_response]: its frequency is what the response varies (a \
+                         closed-loop tracking response)",
+                    ));
+                }
+            },
             other => {
                 return Err(SimError::invalid(
                     "input.kind",
                     other.kind(),
-                    "must be \"pwm\" with [frequency_response]: its frequency_hz is what the \
-                     response varies (amplitude_a, duty, base_a and start_s are kept)",
+                    "must be \"pwm\" with [frequency_response] (open loop: its frequency_hz is \
+                     what the response varies; amplitude_a, duty, base_a and start_s are kept), \
+                     or \"controller\" with a sine target_mm (closed loop)",
                 ));
             }
-        }
+        };
         if nominal.sweep.is_some() {
             return Err(SimError::invalid(
                 "frequency_response",
@@ -334,10 +409,50 @@ impl FrequencyResponse {
                 }
             })
             .collect();
+        let frequencies = match drive {
+            Drive::Pwm { .. } => frequencies,
+            Drive::Tracking(_) => {
+                // The controller's sampling fixes the step, and a periodic
+                // response needs the samples to fall at the same instants of
+                // every period: each period is a whole number of samples,
+                // the frequency snapped to it (within 1/(2 n) of the
+                // log-spaced one, n samples a period), and at least
+                // steps_per_cycle steps; frequencies that snap to the same
+                // period are one.
+                let step = nominal.time.step_s;
+                let quantum = self_sample_s(&nominal);
+                let least = (c.steps_per_cycle as f64 * step / quantum).ceil() * quantum;
+                let most = 1.0 / least;
+                if c.to_hz > most * (1.0 + 1e-9) {
+                    return Err(SimError::invalid(
+                        "frequency_response.to_hz",
+                        c.to_hz,
+                        format!(
+                            "must be at most {} Hz with a controller: each period is a whole \
+                             number of its samples (sample_s = {} s) and at least \
+                             frequency_response.steps_per_cycle = {} steps of time.step_s = {} s; \
+                             a lower to_hz, a shorter time.step_s or fewer steps_per_cycle",
+                            smact_fiber::range::show(most),
+                            smact_fiber::range::show(quantum),
+                            c.steps_per_cycle,
+                            smact_fiber::range::show(step),
+                        ),
+                    ));
+                }
+                let per_sample = (quantum / step).round() as u64;
+                let mut periods: Vec<u64> = frequencies
+                    .iter()
+                    .map(|f| ((1.0 / f / quantum).round() as u64).max(1) * per_sample)
+                    .collect();
+                periods.dedup();
+                periods.iter().map(|&m| 1.0 / (m as f64 * step)).collect()
+            }
+        };
         let fr = FrequencyResponse {
             config,
             settle_s,
             frequencies,
+            drive,
             nominal,
         };
         let total: f64 = (0..fr.frequencies.len())
@@ -364,9 +479,20 @@ impl FrequencyResponse {
     /// The time grid of frequency `k`.
     pub fn grid(&self, k: usize) -> CycleGrid {
         let f = self.frequencies[k];
-        let period_s = 1.0 / f;
-        let finest = (period_s / self.nominal.time.step_s * (1.0 - 1e-12)).ceil();
-        let m = (self.config.steps_per_cycle as f64).max(finest).min(1e12) as u64;
+        let step = self.nominal.time.step_s;
+        let (period_s, m) = match self.drive {
+            Drive::Pwm { .. } => {
+                let period_s = 1.0 / f;
+                let finest = (period_s / step * (1.0 - 1e-12)).ceil();
+                let m = (self.config.steps_per_cycle as f64).max(finest).min(1e12) as u64;
+                (period_s, m)
+            }
+            Drive::Tracking(_) => {
+                // Snapped in `new`: the period is m steps exactly.
+                let m = ((1.0 / f / step).round() as u64).max(1);
+                (m as f64 * step, m)
+            }
+        };
         let settle = (self.settle_s * f * (1.0 - 1e-12)).ceil().min(1e12) as u64;
         CycleGrid {
             frequency_hz: f,
@@ -382,10 +508,20 @@ impl FrequencyResponse {
     pub fn scenario(&self, k: usize) -> Result<(CycleGrid, Scenario), SimError> {
         let g = self.grid(k);
         let mut s = self.nominal.clone();
-        if let CurrentInput::Pwm { frequency_hz, .. } = &mut s.input {
-            *frequency_hz = g.frequency_hz;
+        match &mut s.input {
+            CurrentInput::Pwm { frequency_hz, .. } => {
+                *frequency_hz = g.frequency_hz;
+                s.time.step_s = g.period_s / g.steps_per_cycle as f64;
+            }
+            CurrentInput::Controller(c) => {
+                if let SetPoint::Sine(w) = &mut c.target_mm {
+                    w.frequency_hz = g.frequency_hz;
+                }
+                // The controller's window: the measured (last) period.
+                c.window_s = g.period_s;
+            }
+            _ => unreachable!("validated: PWM or a controller"),
         }
-        s.time.step_s = g.period_s / g.steps_per_cycle as f64;
         s.time.duration_s = g.period_s * g.cycles as f64;
         s.validate()?;
         Ok((g, s))
@@ -398,10 +534,6 @@ impl FrequencyResponse {
         grid: CycleGrid,
         sim: &Simulator,
     ) -> Result<(CyclePoint, RunSummary), SimError> {
-        let (duty, start_s) = match self.nominal.input {
-            CurrentInput::Pwm { duty, start_s, .. } => (duty, start_s),
-            _ => unreachable!("validated: the input is PWM"),
-        };
         // The grid's whole periods are the run's steps (`scenario` made
         // them so); a simulator of another grid would misplace the periods.
         if sim.steps() != grid.steps() {
@@ -418,33 +550,34 @@ impl FrequencyResponse {
         }
         let mut sink = CycleSink::new(grid.steps(), grid.steps_per_cycle);
         let summary = sim.run(&mut sink)?;
-        let point = sink.measure(grid, duty, start_s);
+        let point = sink.measure(grid, &self.drive);
         Ok((point, summary))
     }
 }
 
 impl FrequencyResponse {
     /// The temperatures a constant current would hold the driven fibers at,
-    /// degC: the PWM's on current at the period's lowest Martensite
+    /// degC (`None` for a controller): the PWM's on current at the period's lowest Martensite
     /// fraction (hot) and its base current at the highest (cold), each a
     /// steady state of the thermal model (`ThermalModel::steady_state_rm`:
     /// the loss law and the phase's resistance; no latent heat in a steady
     /// state). A period long enough to be quasi-static reaches both.
-    pub fn steady_temperatures(&self, sim: &Simulator, point: &CyclePoint) -> (f64, f64) {
-        let (on, base) = match self.nominal.input {
-            CurrentInput::Pwm {
-                amplitude_a,
-                base_a,
-                ..
-            } => (amplitude_a, base_a),
-            _ => unreachable!("validated: the input is PWM"),
+    pub fn steady_temperatures(&self, sim: &Simulator, point: &CyclePoint) -> Option<(f64, f64)> {
+        let CurrentInput::Pwm {
+            amplitude_a: on,
+            base_a: base,
+            ..
+        } = self.nominal.input
+        else {
+            // A controller's current follows its law: no on and off to hold.
+            return None;
         };
         let model = &sim.actuators()[0].model;
         let th = &model.fiber.thermal;
-        (
+        Some((
             th.steady_state_rm(model.fiber_current_a(on), point.rm_min),
             th.steady_state_rm(model.fiber_current_a(base), point.rm_max),
-        )
+        ))
     }
 
     /// How far the period at `point` falls short of the steady temperatures
@@ -458,6 +591,15 @@ impl FrequencyResponse {
             return 0.0;
         }
         ((hot - point.temperature_max_c).max(point.temperature_min_c - cold) / swing).max(0.0)
+    }
+}
+
+/// The sampling period of the scenario's controller, s (validated: a whole
+/// number of steps).
+fn self_sample_s(s: &Scenario) -> f64 {
+    match &s.input {
+        CurrentInput::Controller(c) => c.sample_steps(s.time.step_s) as f64 * s.time.step_s,
+        _ => s.time.step_s,
     }
 }
 
@@ -486,7 +628,8 @@ impl CycleSink {
         }
     }
 
-    fn measure(&self, grid: CycleGrid, duty: f64, start_s: f64) -> CyclePoint {
+    fn measure(&self, grid: CycleGrid, drive: &Drive) -> CyclePoint {
+        let (origin, reference) = drive.reference();
         let m = grid.steps_per_cycle as usize;
         let last = m..=2 * m;
         let range = |v: &[f64]| {
@@ -504,16 +647,31 @@ impl CycleSink {
             &self.t[m..2 * m],
             &self.c[m..2 * m],
             grid.period_s,
-            duty,
-            start_s,
+            reference,
+            origin,
         );
         let (t_mean, t_amp, t_phase) = harmonic(
             &self.t[m..2 * m],
             &self.temp[m..2 * m],
             grid.period_s,
-            duty,
-            start_s,
+            reference,
+            origin,
         );
+        let (target_amplitude_mm, tracking_rms_error_mm) = match drive {
+            Drive::Pwm { .. } => (f64::NAN, f64::NAN),
+            Drive::Tracking(w) => {
+                let w = SineSetPoint {
+                    frequency_hz: grid.frequency_hz,
+                    ..*w
+                };
+                let e2: f64 = self.t[m..2 * m]
+                    .iter()
+                    .zip(&self.c[m..2 * m])
+                    .map(|(&t, &c)| (w.at(t) - c).powi(2))
+                    .sum();
+                (w.amplitude_mm, (e2 / m as f64).sqrt())
+            }
+        };
         CyclePoint {
             grid,
             contraction_min_mm: cmin,
@@ -526,6 +684,8 @@ impl CycleSink {
             temperature_mean_c: t_mean,
             temperature_amplitude_c: t_amp,
             temperature_phase_deg: t_phase,
+            target_amplitude_mm,
+            tracking_rms_error_mm,
             rm_min,
             rm_max,
             mean_power_w: (self.e[2 * m] - self.e[m]) / grid.period_s,
@@ -550,10 +710,11 @@ impl Sink for CycleSink {
 }
 
 /// Mean, first-harmonic amplitude and phase (degrees, in (-180, 180],
-/// negative when lagging the drive's first harmonic; NaN when the amplitude
+/// negative when lagging a reference harmonic `cos(theta - reference)`,
+/// `theta = 2 pi (t - start_s) / period_s`; NaN when the amplitude
 /// is below 1e-9 of `1 + |mean|`, rounding) of one period sampled at `m`
 /// equally spaced times `t` (the period's end left out).
-fn harmonic(t: &[f64], y: &[f64], period_s: f64, duty: f64, start_s: f64) -> (f64, f64, f64) {
+fn harmonic(t: &[f64], y: &[f64], period_s: f64, reference: f64, start_s: f64) -> (f64, f64, f64) {
     let m = y.len() as f64;
     let (mut s0, mut a, mut b) = (0.0, 0.0, 0.0);
     for (&tj, &yj) in t.iter().zip(y) {
@@ -569,7 +730,7 @@ fn harmonic(t: &[f64], y: &[f64], period_s: f64, duty: f64, start_s: f64) -> (f6
     if amp <= 1e-9 * (1.0 + mean.abs()) {
         return (mean, amp, f64::NAN);
     }
-    let lag = b.atan2(a) - PI * duty;
+    let lag = b.atan2(a) - reference;
     (mean, amp, wrap_deg(-lag.to_degrees()))
 }
 
@@ -645,9 +806,16 @@ pub fn bandwidth(points: &[CyclePoint], required_stroke_mm: Option<f64>) -> Band
             None
         }
     };
+    let gain: Vec<f64> = points.iter().map(CyclePoint::tracking_gain).collect();
+    let tracking = gain.first().is_some_and(|g| !g.is_nan());
     Bandwidth {
         bandwidth_hz: at_3db(&pp),
         harmonic_bandwidth_hz: at_3db(&amp),
+        tracking_bandwidth_hz: if tracking {
+            first_fall(&f, &gain, 1.0 / 2f64.sqrt())
+        } else {
+            None
+        },
         max_frequency_hz: required_stroke_mm.and_then(|r| first_fall(&f, &pp, r)),
         required_met_at_lowest: required_stroke_mm.map(|r| pp.first().is_some_and(|&p| p >= r)),
     }
@@ -662,6 +830,10 @@ pub struct Bandwidth {
     /// Where the stroke's first harmonic is 1/sqrt(2) of the lowest
     /// frequency's, Hz (the describing function's -3 dB point).
     pub harmonic_bandwidth_hz: Option<f64>,
+    /// Closed loop: where the tracking gain (the contraction's first
+    /// harmonic over the set point's amplitude) falls below 1/sqrt(2), Hz
+    /// (-3 dB of perfect tracking; `None` open loop or not within the sweep).
+    pub tracking_bandwidth_hz: Option<f64>,
     /// The highest frequency with a stroke of at least the required one, Hz
     /// (`None`: no requirement, not met at the lowest frequency, or met at
     /// every frequency of the sweep).
@@ -692,7 +864,7 @@ mod tests {
                 2.0 + 3.0 * (th - PI / 4.0 - 0.5).cos()
             })
             .collect();
-        let (mean, amp, phase) = harmonic(&t, &y, p, 0.25, start);
+        let (mean, amp, phase) = harmonic(&t, &y, p, PI * 0.25, start);
         assert!((mean - 2.0).abs() < 1e-12, "{mean}");
         assert!((amp - 3.0).abs() < 1e-12, "{amp}");
         assert!((phase + 0.5f64.to_degrees()).abs() < 1e-10, "{phase}");

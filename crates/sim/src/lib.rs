@@ -75,7 +75,7 @@ pub mod thesis;
 pub use batch::{BLOCK_LANES, Batch, MAX_LANES, check_lane_count, check_lane_index};
 pub use control::{
     ControlLaw, ControllerConfig, MAX_GAIN, MAX_HORIZON_STEPS, MAX_NOISE_MM,
-    PREDICTIONS_PER_SAMPLE, SetPoint,
+    PREDICTIONS_PER_SAMPLE, SetPoint, SineSetPoint,
 };
 pub use engine::{
     ActuatorState, FORCE_TOL, Inputs, PAIR_TOL, PAIR_X_TOL, SimState, Simulator,

@@ -803,8 +803,9 @@ impl ScenarioDoc {
         let s = parsed.map_err(|msg| {
             if msg.contains("untagged enum SetPoint") {
                 return SimError::Parse(format!(
-                    "input.target_mm must be a contraction in mm (1.0) or a schedule \
-                     [[time_s, target_mm], ...] ({msg})"
+                    "input.target_mm must be a contraction in mm (1.0), a schedule \
+                     [[time_s, target_mm], ...] or a sine {{ mean_mm, amplitude_mm, frequency_hz, \
+                     start_s }} ({msg})"
                 ));
             }
             // Say where an overridden key's value came from.

@@ -298,7 +298,7 @@ fn the_steady_temperatures_and_the_shortfall_by_hand() {
     let (g, sc) = fr.scenario(0).unwrap();
     let sim = Simulator::new(&sc).unwrap();
     let (p, _) = fr.run(g, &sim).unwrap();
-    let (hot, cold) = fr.steady_temperatures(&sim, &p);
+    let (hot, cold) = fr.steady_temperatures(&sim, &p).expect("a PWM drive");
     assert!(
         (hot - 115.0).abs() < 1e-12 && (cold - 25.0).abs() < 1e-12,
         "{hot} {cold}"
@@ -313,5 +313,99 @@ fn the_steady_temperatures_and_the_shortfall_by_hand() {
     let (g, sc) = fr.scenario(1).unwrap();
     let sim = Simulator::new(&sc).unwrap();
     let (p, _) = fr.run(g, &sim).unwrap();
-    assert!(FrequencyResponse::shortfall(&p, fr.steady_temperatures(&sim, &p)) > 0.2);
+    let steady = fr.steady_temperatures(&sim, &p).expect("a PWM drive");
+    assert!(FrequencyResponse::shortfall(&p, steady) > 0.2);
+}
+
+/// The PI-controlled Flexinol wire of examples/straight-wire-tracking.toml
+/// (kp 0.5 A/mm, ki 0.5 A/(mm s), 0-0.6 A, 10 ms samples, 1 ms steps)
+/// tracking a sine of 1 mm around 2.5 mm.
+fn tracking(table: &str) -> Result<FrequencyResponse, SimError> {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/straight-wire-tracking.toml"
+    ))
+    .unwrap();
+    let base = &text[..text.find("[frequency_response]").unwrap()];
+    let doc = ScenarioDoc::parse(&format!("{base}\n[frequency_response]\n{table}"))?;
+    Ok(FrequencyResponse::from_doc(&doc)?.expect("the table is there"))
+}
+
+#[test]
+fn a_pi_loop_tracks_a_slow_sine_and_its_error_obeys_parseval() {
+    let fr = tracking("from_hz = 0.01\nto_hz = 2.0\npoints = 5\nsettle_s = 60.0").unwrap();
+    // Snapped to whole samples: each period is n 10 ms samples, and the
+    // frequency within half a sample of the log-spaced one (1/(2n)).
+    for (k, &f) in fr.frequencies.iter().enumerate() {
+        let n = (1.0 / f / 0.01).round();
+        assert!(
+            (1.0 / f - n * 0.01).abs() < 1e-12,
+            "{f} Hz is not {n} samples"
+        );
+        let spaced = 0.01 * 200f64.powf(k as f64 / 4.0);
+        assert!(
+            (f / spaced - 1.0).abs() <= 0.5 / n + 1e-12,
+            "{f} vs {spaced}"
+        );
+    }
+    let pts = points(&fr);
+    // The integral removes the error at zero frequency: at 0.01 Hz (100 s a
+    // period, the loop settles in about 2 s) the gain is 1 within 1 % and
+    // the lag under 1 degree; at 2 Hz the cooling cannot follow: the gain
+    // is below 1/sqrt(2) and the contraction lags by more than 45 degrees.
+    let (lo, hi) = (&pts[0], &pts[pts.len() - 1]);
+    assert!((lo.tracking_gain() - 1.0).abs() < 1e-2, "{lo:?}");
+    assert!(lo.stroke_phase_deg.abs() < 1.0, "{lo:?}");
+    assert!(
+        hi.tracking_gain() < 0.5f64.sqrt() && hi.stroke_phase_deg < -45.0,
+        "{hi:?}"
+    );
+    let bw = bandwidth(&pts, None);
+    let b = bw.tracking_bandwidth_hz.expect("crossed within 0.01-2 Hz");
+    assert!(b > 0.01 && b < 2.0, "{bw:?}");
+    // Parseval: the error's mean square is its mean squared plus half the
+    // squared amplitude of each harmonic, so at least the mean's and the
+    // first harmonic's: (c_mean - 2.5)^2 + |A - g A e^(i phi)|^2 / 2. The
+    // equality would hold for a sinusoidal response; the margin is the
+    // higher harmonics'. 1e-9 mm^2 of rounding allowed.
+    for p in &pts {
+        let a = 1.0;
+        let (g, phi) = (p.tracking_gain(), p.stroke_phase_deg.to_radians());
+        let first = ((a - g * a * phi.cos()).powi(2) + (g * a * phi.sin()).powi(2)) / 2.0;
+        let mean = (p.contraction_mean_mm - 2.5).powi(2);
+        let ms = p.tracking_rms_error_mm.powi(2);
+        assert!(
+            ms >= mean + first - 1e-9,
+            "{} Hz: {ms} < {mean} + {first}",
+            p.grid.frequency_hz
+        );
+        // Periodic: the samples fall at the same instants of each period.
+        assert!(p.drift_mm < 1e-6, "{p:?}");
+    }
+}
+
+#[test]
+fn a_tracking_response_refuses_what_it_cannot_run() {
+    // 10 ms samples and 200 steps of 1 ms a period: at most 1/0.2 s = 5 Hz.
+    let m = tracking("from_hz = 0.1\nto_hz = 10.0")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        m.contains("frequency_response.to_hz") && m.contains("at most 5 Hz"),
+        "{m}"
+    );
+    // A controller without a sine set point.
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/straight-wire-tracking.toml"
+    ))
+    .unwrap()
+    .replace(
+        "target_mm = { mean_mm = 2.5, amplitude_mm = 1.0, frequency_hz = 0.1 }",
+        "target_mm = 2.5",
+    );
+    let m = FrequencyResponse::from_doc(&ScenarioDoc::parse(&text).unwrap())
+        .unwrap_err()
+        .to_string();
+    assert!(m.contains("input.target_mm") && m.contains("sine"), "{m}");
 }

@@ -1,19 +1,21 @@
 //! `smact simulate SCENARIO` of a scenario with a `[frequency_response]`
-//! table: the PWM-driven actuator run at each frequency of a log-spaced
-//! range to its periodic steady state (`smact_sim::frequency`), in
-//! parallel; reported as a table of the last period's figures per frequency
-//! (stroke, extremes, first harmonics and phases of contraction and
-//! temperature, mean power, drift), the -3 dB bandwidth and the highest
+//! table: the actuator, driven by PWM (open loop) or by its controller
+//! tracking a sine set point (closed loop), run at each frequency of a
+//! log-spaced range to its periodic steady state (`smact_sim::frequency`),
+//! in parallel; reported as a table of the last period's figures per
+//! frequency (stroke, extremes, first harmonics and phases of contraction
+//! and temperature, Martensite range, mean power, drift; closed loop the
+//! tracking gain and error too), the -3 dB bandwidths and the highest
 //! frequency that gives the required stroke, and a two-panel figure
 //! (stroke and phase against frequency, log axes). Memory: each run keeps
-//! two periods of four numbers, whatever its settling time.
+//! two periods of five numbers, whatever its settling time.
 
 use std::path::Path;
 
 #[allow(unused_imports)]
 use crate::prelude::*;
 use rayon::prelude::*;
-use smact::sim::frequency::{CyclePoint, FrequencyResponse, bandwidth, unwrap_phases};
+use smact::sim::frequency::{CyclePoint, Drive, FrequencyResponse, bandwidth, unwrap_phases};
 use smact::sim::{RunSummary, ScenarioDoc, Simulator};
 use smact_plot::{Figure, Panel, Series};
 
@@ -48,6 +50,15 @@ pub const COLUMNS: &[PointColumn] = &[
     ("rm_max", |p| p.rm_max),
     ("mean_power_w", |p| p.mean_power_w),
     ("drift_mm", |p| p.drift_mm),
+];
+
+/// The closed loop's columns, after [`COLUMNS`]: the set point's
+/// amplitude, the tracking gain (the contraction's first harmonic over it)
+/// and the RMS tracking error over the period.
+pub const TRACKING_COLUMNS: &[PointColumn] = &[
+    ("target_amplitude_mm", |p| p.target_amplitude_mm),
+    ("tracking_gain", |p| p.tracking_gain()),
+    ("tracking_rms_error_mm", |p| p.tracking_rms_error_mm),
 ];
 
 /// A point whose lowest or highest contraction moved by more than this
@@ -115,29 +126,32 @@ pub fn study(
     let bw = bandwidth(&points, required);
 
     let nominal = fr.nominal();
-    let name = if nominal.name.is_empty() {
-        path.display().to_string()
-    } else {
-        nominal.name.clone()
-    };
-    let (amplitude_a, duty, base_a) = match nominal.input {
-        smact::sim::CurrentInput::Pwm {
-            amplitude_a,
-            duty,
-            base_a,
-            ..
-        } => (amplitude_a, duty, base_a),
-        _ => unreachable!("validated: the input is PWM"),
-    };
-    let mut r = Study::new(format!("Frequency response: {name}"));
-    if !nominal.description.is_empty() {
-        r.note(nominal.description.clone());
-    }
+    let (name, mut r) = super::simulate::scenario_study("Frequency response", nominal, path);
     let low = &points[0];
-    r.kv("amplitude_a", amplitude_a)
-        .kv("base_a", base_a)
-        .kv("duty", duty)
-        .kv("from_hz", fr.config.from_hz)
+    match (&nominal.input, fr.drive) {
+        (
+            smact::sim::CurrentInput::Pwm {
+                amplitude_a,
+                duty,
+                base_a,
+                ..
+            },
+            _,
+        ) => {
+            r.kv("drive", "pwm")
+                .kv("amplitude_a", *amplitude_a)
+                .kv("base_a", *base_a)
+                .kv("duty", *duty);
+        }
+        (smact::sim::CurrentInput::Controller(c), Drive::Tracking(w)) => {
+            r.kv("drive", "controller")
+                .kv("control_law", c.law.name())
+                .kv("target_mean_mm", w.mean_mm)
+                .kv("target_amplitude_mm", w.amplitude_mm);
+        }
+        _ => unreachable!("validated: PWM or a controller tracking a sine"),
+    }
+    r.kv("from_hz", fr.config.from_hz)
         .kv("to_hz", fr.config.to_hz)
         .kv("points", points.len())
         .kv("settle_s", fr.settle_s)
@@ -152,14 +166,22 @@ pub fn study(
         .kv("low_frequency_amplitude_mm", low.stroke_amplitude_mm)
         .kv("bandwidth_hz", bw.bandwidth_hz)
         .kv("harmonic_bandwidth_hz", bw.harmonic_bandwidth_hz);
+    if let Drive::Tracking(_) = fr.drive {
+        r.kv("low_frequency_tracking_gain", low.tracking_gain())
+            .kv("tracking_bandwidth_hz", bw.tracking_bandwidth_hz);
+    }
     if let Some(req) = required {
         r.kv("required_stroke_mm", req)
             .kv("max_frequency_hz", bw.max_frequency_hz);
     }
-    let names: Vec<&str> = COLUMNS.iter().map(|c| c.0).collect();
+    let columns: Vec<PointColumn> = match fr.drive {
+        Drive::Pwm { .. } => COLUMNS.to_vec(),
+        Drive::Tracking(_) => [COLUMNS, TRACKING_COLUMNS].concat(),
+    };
+    let names: Vec<&str> = columns.iter().map(|c| c.0).collect();
     let mut t = Table::new("frequency_response", &names);
     for p in &points {
-        t.push_nums(&COLUMNS.iter().map(|c| (c.1)(p)).collect::<Vec<_>>());
+        t.push_nums(&columns.iter().map(|c| (c.1)(p)).collect::<Vec<_>>());
     }
     r.tables.push(t);
 
@@ -184,10 +206,11 @@ pub fn study(
         .map(|p| (p.grid.frequency_hz, p.drift_mm))
         .collect();
     crate::warn::not_periodic(&mut r, &drifting, largest, fr.settle_s);
-    let steady = fr.steady_temperatures(&prepared[0].1, low);
-    let short = FrequencyResponse::shortfall(low, steady);
-    if short > QUASI_STATIC_SHORTFALL {
-        crate::warn::not_quasi_static(&mut r, fr.config.from_hz, low, steady, short);
+    if let Some(steady) = fr.steady_temperatures(&prepared[0].1, low) {
+        let short = FrequencyResponse::shortfall(low, steady);
+        if short > QUASI_STATIC_SHORTFALL {
+            crate::warn::not_quasi_static(&mut r, fr.config.from_hz, low, steady, short);
+        }
     }
     if bw.bandwidth_hz.is_none() && low.stroke_pp_mm() > 0.0 {
         r.note(format!(
@@ -219,24 +242,66 @@ pub fn study(
             _ => {}
         }
     }
+    let grid = match fr.drive {
+        Drive::Pwm { .. } => format!(
+            "on at least {} steps a period (more where time.step_s is finer)",
+            fr.config.steps_per_cycle
+        ),
+        Drive::Tracking(_) => format!(
+            "on the scenario's time.step_s, each period a whole number of the controller's samples \
+             (the frequencies snapped to that, within half a sample) and at least {} steps",
+            fr.config.steps_per_cycle
+        ),
+    };
     r.note(format!(
         "each frequency runs {} s of settling (frequency_response.settle_s) in whole periods, then two \
-         measured periods, on at least {} steps a period (more where time.step_s is finer); figures are \
-         the driven actuator's over the last period; phases are of the first harmonic against the \
-         drive's (the middle of its on-time), negative when lagging; bandwidth_hz is where the \
-         stroke (peak to peak) falls to 1/sqrt(2) of its value at the lowest frequency, \
-         harmonic_bandwidth_hz the same of its first harmonic, both interpolated in log frequency (docs/MODEL-sim.md, \"Frequency response\")",
+         measured periods, {grid}; figures are the driven actuator's over the last period; phases \
+         are of the first harmonic against the drive's (the middle of a PWM's on-time; a \
+         controller's sine set point), negative when lagging; bandwidth_hz is where the stroke \
+         (peak to peak) falls to 1/sqrt(2) of its value at the lowest frequency, \
+         harmonic_bandwidth_hz the same of its first harmonic, tracking_bandwidth_hz (closed loop) \
+         where the first harmonic falls below 1/sqrt(2) of the set point's amplitude, each \
+         interpolated in log frequency (docs/MODEL-sim.md, \"Frequency response\")",
         number(fr.settle_s),
-        fr.config.steps_per_cycle
     ));
+    // The figure marks the headline -3 dB point: the stroke's (open loop)
+    // or the tracking gain's on the first harmonic (closed loop).
+    let (target_pp, mark) = match fr.drive {
+        Drive::Tracking(w) => (
+            Some(2.0 * w.amplitude_mm),
+            bw.tracking_bandwidth_hz.map(|b| {
+                (
+                    b,
+                    w.amplitude_mm / 2f64.sqrt(),
+                    format!("tracking -3 dB at {} Hz", number(b)),
+                )
+            }),
+        ),
+        Drive::Pwm { .. } => (
+            None,
+            bw.bandwidth_hz.map(|b| {
+                (
+                    b,
+                    low.stroke_pp_mm() / 2f64.sqrt(),
+                    format!("-3 dB at {} Hz", number(b)),
+                )
+            }),
+        ),
+    };
     r.chart(
         "frequency-response",
-        figure(&name, &points, required, bw.bandwidth_hz),
+        figure(&name, &points, required, target_pp, mark),
     );
     Ok(r)
 }
 
-fn figure(name: &str, points: &[CyclePoint], required: Option<f64>, bw: Option<f64>) -> Figure {
+fn figure(
+    name: &str,
+    points: &[CyclePoint],
+    required: Option<f64>,
+    target_pp: Option<f64>,
+    mark: Option<(f64, f64, String)>,
+) -> Figure {
     let xy = |get: fn(&CyclePoint) -> f64| -> Vec<(f64, f64)> {
         points
             .iter()
@@ -261,15 +326,17 @@ fn figure(name: &str, points: &[CyclePoint], required: Option<f64>, bw: Option<f
             .color(127, 127, 127),
         );
     }
-    if let Some(b) = bw {
-        let pp0 = points[0].stroke_pp_mm();
+    if let Some(t) = target_pp {
         stroke = stroke.with(
-            Series::points(
-                format!("-3 dB at {} Hz", number(b)),
-                vec![(b, pp0 / 2f64.sqrt())],
+            Series::dashed(
+                format!("set point, {} mm peak to peak", number(t)),
+                vec![(f0, t), (f1, t)],
             )
-            .color(214, 39, 40),
+            .color(44, 160, 44),
         );
+    }
+    if let Some((x, y, label)) = mark {
+        stroke = stroke.with(Series::points(label, vec![(x, y)]).color(214, 39, 40));
     }
     let phase = Panel::new(
         "Phase against the drive",

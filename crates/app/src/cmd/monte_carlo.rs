@@ -185,15 +185,7 @@ pub fn study(
             path.display()
         );
     }
-    let name = if nominal.name.is_empty() {
-        path.display().to_string()
-    } else {
-        nominal.name.clone()
-    };
-    let mut r = Study::new(format!("Monte Carlo: {name}"));
-    if !nominal.description.is_empty() {
-        r.note(nominal.description.clone());
-    }
+    let (name, mut r) = super::simulate::scenario_study("Monte Carlo", &nominal, path);
     r.kv("runs", mc.runs as i64)
         .kv("runs_failed", failed.len() as i64)
         .kv("seed", mc.seed as i64)

@@ -161,47 +161,41 @@ pub fn study(args: &Args) -> Result<Study> {
     }
     if doc.get("frequency_response").is_some() {
         // Flags of a plain run or sweep that a frequency response would
-        // otherwise ignore in silence.
-        let refuse = |flag: &str, why: &str| -> Result<Study> {
+        // otherwise ignore in silence: the flag as given, and why.
+        let single = "run one frequency as a plain scenario";
+        let refused: [(Option<String>, String); 6] = [
+            (
+                args.shard.map(|sh| format!("--shard {sh}")),
+                "it runs whole; --shard splits a [sweep]'s runs".into(),
+            ),
+            (
+                args.monte_carlo.map(|n| format!("--monte-carlo {n}")),
+                "run a Monte Carlo analysis at one frequency, without the [frequency_response] table"
+                    .into(),
+            ),
+            (
+                args.check_step.then(|| "--check-step".to_string()),
+                "check the step with frequency_response.steps_per_cycle doubled (--set \
+                 frequency_response.steps_per_cycle=400) and compare"
+                    .into(),
+            ),
+            (
+                args.cycles.get()?.map(|_| "--cycles".to_string()),
+                format!("a frequency response reports no life; {single} with --cycles"),
+            ),
+            (
+                args.every.map(|n| format!("--every {n}")),
+                format!("it keeps no time series to decimate; {single} for its series"),
+            ),
+            (
+                args.series.then(|| "--series".to_string()),
+                format!("it reports one row per frequency, no time series; {single} for its series"),
+            ),
+        ];
+        if let Some((Some(flag), why)) = refused.into_iter().find(|(f, _)| f.is_some()) {
             bail!(
                 "{flag}: scenario {} is a frequency response ([frequency_response]); {why}",
                 path.display()
-            )
-        };
-        if let Some(sh) = args.shard {
-            return refuse(
-                &format!("--shard {sh}"),
-                "it runs whole; --shard splits a [sweep]'s runs",
-            );
-        }
-        if let Some(n) = args.monte_carlo {
-            return refuse(
-                &format!("--monte-carlo {n}"),
-                "run a Monte Carlo analysis at one frequency, without the [frequency_response] table",
-            );
-        }
-        if args.check_step {
-            return refuse(
-                "--check-step",
-                "check the step with frequency_response.steps_per_cycle doubled (--set                  frequency_response.steps_per_cycle=400) and compare",
-            );
-        }
-        if args.cycles.get()?.is_some() {
-            return refuse(
-                "--cycles",
-                "a frequency response reports no life; run one frequency as a plain scenario with --cycles",
-            );
-        }
-        if let Some(n) = args.every {
-            return refuse(
-                &format!("--every {n}"),
-                "it keeps no time series to decimate; run one frequency as a plain scenario for its series",
-            );
-        }
-        if args.series {
-            return refuse(
-                "--series",
-                "it reports one row per frequency, no time series; run one frequency as a plain                  scenario for its series",
             );
         }
         let base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
@@ -333,6 +327,22 @@ pub fn study(args: &Args) -> Result<Study> {
     }
     report.chart("simulate", figure);
     Ok(report)
+}
+
+/// A study of many runs of one scenario (a Monte Carlo analysis, a
+/// frequency response): titled `{what}: {name}` (the scenario's name, or its
+/// file), its description as the first note.
+pub(super) fn scenario_study(what: &str, nominal: &Scenario, path: &Path) -> (String, Study) {
+    let name = if nominal.name.is_empty() {
+        path.display().to_string()
+    } else {
+        nominal.name.clone()
+    };
+    let mut r = Study::new(format!("{what}: {name}"));
+    if !nominal.description.is_empty() {
+        r.note(nominal.description.clone());
+    }
+    (name, r)
 }
 
 /// The key of a `--set KEY=VALUE` assignment.

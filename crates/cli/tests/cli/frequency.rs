@@ -230,3 +230,40 @@ fn csv_and_a_figure_are_written() {
     );
     assert!(std::fs::metadata(&png).unwrap().len() > 1000);
 }
+
+#[test]
+fn the_tracking_example_reports_its_gain_and_its_bandwidth_from_its_table() {
+    let ex = examples().join("straight-wire-tracking.toml");
+    let j = json(&["simulate", ex.to_str().unwrap()]);
+    assert_eq!(j["summary"]["drive"], "controller");
+    assert_eq!(j["summary"]["control_law"], "pid");
+    let rows = j["tables"]["frequency_response"].as_array().unwrap();
+    assert_eq!(rows.len(), 11);
+    let f = col(rows, "frequency_hz");
+    let gain = col(rows, "tracking_gain");
+    // The gain is the first harmonic over the set point's 1 mm.
+    let amp = col(rows, "stroke_amplitude_mm");
+    for k in 0..rows.len() {
+        assert!((gain[k] - amp[k] / 1.0).abs() < 1e-12, "{k}");
+        assert_eq!(rows[k]["target_amplitude_mm"].as_f64(), Some(1.0));
+    }
+    // Integral action: perfect tracking at low frequency (1 % for the
+    // 100 s period's residual dynamics).
+    assert!((gain[0] - 1.0).abs() < 1e-2, "{gain:?}");
+    assert_eq!(
+        j["summary"]["low_frequency_tracking_gain"].as_f64(),
+        Some(gain[0])
+    );
+    // -3 dB of perfect tracking, from the printed gains.
+    let bw = j["summary"]["tracking_bandwidth_hz"].as_f64().unwrap();
+    let level = 0.5f64.sqrt();
+    let k = f.iter().position(|&x| x > bw).unwrap();
+    assert!(gain[k - 1] >= level && gain[k] < level, "{bw} {gain:?}");
+    let w = (bw.ln() - f[k - 1].ln()) / (f[k].ln() - f[k - 1].ln());
+    let at = gain[k - 1] + w * (gain[k] - gain[k - 1]);
+    assert!((at / level - 1.0).abs() < 1e-9, "{at} at {bw} Hz");
+    // The RMS error grows with frequency once the loop stops following.
+    let e = col(rows, "tracking_rms_error_mm");
+    assert!(e[0] < 0.01 && e[rows.len() - 1] > 0.5, "{e:?}");
+    assert!(warning_codes(&j).is_empty(), "{}", j["warnings"]);
+}
