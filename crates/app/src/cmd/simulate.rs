@@ -159,6 +159,14 @@ pub fn study(args: &Args) -> Result<Study> {
     if let Some(n) = args.every {
         super::common::set_count(&mut doc, "output.every", n)?;
     }
+    // The per-scenario options of every run: the material flags and a
+    // table input's file (read once, relative to the scenario).
+    let base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+    let table = TableCache::new();
+    let prepare = |sc: &mut Scenario| -> Result<()> {
+        args.fiber.apply_to_scenario(sc)?;
+        load_table(sc, &base_dir, &table)
+    };
     if doc.get("frequency_response").is_some() {
         // Flags of a plain run or sweep that a frequency response would
         // otherwise ignore in silence: the flag as given, and why.
@@ -198,12 +206,6 @@ pub fn study(args: &Args) -> Result<Study> {
                 path.display()
             );
         }
-        let base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
-        let table = TableCache::new();
-        let prepare = |sc: &mut Scenario| -> Result<()> {
-            args.fiber.apply_to_scenario(sc)?;
-            load_table(sc, &base_dir, &table)
-        };
         let mut r = super::frequency::study(&doc, path, &args.set, &prepare)?;
         if !args.set.is_empty() {
             r.kv("overrides", args.set.join("; "));
@@ -232,12 +234,6 @@ pub fn study(args: &Args) -> Result<Study> {
                 path.display()
             );
         }
-        let base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
-        let table = TableCache::new();
-        let prepare = |sc: &mut Scenario| -> Result<()> {
-            args.fiber.apply_to_scenario(sc)?;
-            load_table(sc, &base_dir, &table)
-        };
         return super::monte_carlo::study(
             &doc,
             path,
@@ -270,13 +266,10 @@ pub fn study(args: &Args) -> Result<Study> {
             (runs, Some((sh, start)))
         }
     };
-    let base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
     // Validate and compile every run before running any.
     let mut prepared = Vec::new();
-    let table = TableCache::new();
     for (value, mut scenario) in runs {
-        args.fiber.apply_to_scenario(&mut scenario)?;
-        load_table(&mut scenario, &base_dir, &table)?;
+        prepare(&mut scenario)?;
         let sim = Simulator::new(&scenario).with_context(|| {
             format!(
                 "scenario {}{}",
