@@ -11,7 +11,7 @@
 //! | `stays-martensite` | a current that never heats the fiber to As, or a simulated run that leaves it mostly Martensite: (almost) no contraction |
 //! | `beyond-reach` | a bend beyond the reachable angle in its direction |
 //! | `life-short` | a run whose expected life falls short of `--cycles` |
-//! | `step-dependent` | `simulate --check-step`: a summary figure that moves by more than 1 % (estimated) when the time step is halved (`cmd::simulate::step_check`) |
+//! | `step-dependent` | `simulate --check-step`: a summary figure that moves by more than 1 % (estimated) when the time step is halved (`cmd::simulate::step_check`; a frequency response's figures, `cmd::frequency`) |
 //! | `not-periodic` | a frequency response whose last period still drifts (its lowest or highest contraction moved by more than `cmd::frequency::DRIFT_FRACTION` of the largest stroke from the period before): the settling time is too short |
 //! | `not-quasi-static` | a frequency response whose lowest frequency's period does not bring the fibers within `cmd::frequency::QUASI_STATIC_SHORTFALL` of the temperatures a constant on and off current hold, so its bandwidth is relative to a falling response |
 
@@ -359,6 +359,43 @@ pub fn life_value(life: smact::fiber::fatigue::Life) -> crate::study::Value {
             crate::study::Value::Text(format!("less than {}", number(first_cycles)))
         }
     }
+}
+
+/// A figure that moves by more than the step check's tolerance when the
+/// step is halved.
+pub struct StepMove<'a> {
+    /// Whose figure ("the run", "sweep value 4.2", "the frequency response").
+    pub what: &'a str,
+    /// The figure's key.
+    pub name: &'a str,
+    /// Its value at the step.
+    pub value: f64,
+    /// The step, in words ("time.step_s = 0.001 s").
+    pub step: &'a str,
+    /// Its value at half the step.
+    pub at_half: f64,
+    /// The estimated relative error.
+    pub relative_error: f64,
+    /// What to do about it.
+    pub advice: &'a str,
+}
+
+/// The `step-dependent` warning of a [`StepMove`].
+pub fn step_dependent(s: &mut Study, m: &StepMove<'_>) {
+    s.warn(
+        "step-dependent",
+        format!(
+            "{}: {} is {} at {} and {} at half that step, an estimated error of {} % (twice the \
+             change, the results converging at first order in the step); {}",
+            m.what,
+            m.name,
+            number(m.value),
+            m.step,
+            number(m.at_half),
+            number(100.0 * m.relative_error),
+            m.advice
+        ),
+    );
 }
 
 /// A frequency response's points that have not reached their periodic

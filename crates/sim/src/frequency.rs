@@ -471,6 +471,19 @@ impl FrequencyResponse {
         Ok(fr)
     }
 
+    /// The same response at half the step, for a step check: twice the
+    /// steps a period (at most the range's 1e5) and half the scenario's
+    /// `time.step_s` (a controller's `sample_s` is then twice as many steps:
+    /// the same samples and the same snapped frequencies).
+    pub fn at_half_step(&self) -> Result<FrequencyResponse, SimError> {
+        let mut config = self.config.clone();
+        config.steps_per_cycle = (2 * config.steps_per_cycle).min(STEPS_PER_CYCLE_RANGE.hi as u32);
+        config.settle_s = Some(self.settle_s);
+        let mut nominal = self.nominal.clone();
+        nominal.time.step_s *= 0.5;
+        FrequencyResponse::new(config, nominal)
+    }
+
     /// The scenario the response varies (as written, before any frequency).
     pub fn nominal(&self) -> &Scenario {
         &self.nominal

@@ -74,19 +74,32 @@ pub const DRIFT_FRACTION: f64 = 1e-3;
 /// of the temperature swing.
 pub const QUASI_STATIC_SHORTFALL: f64 = 0.01;
 
-/// Runs the frequency response of `doc`. `prepare` applies the command's
-/// per-scenario options (material, diameter) to each frequency's scenario.
-pub fn study(
-    doc: &ScenarioDoc,
+/// One frequency's run, ready: its grid, its simulator and its material's
+/// one-cycle stress limit.
+struct Prepared {
+    grid: smact::sim::frequency::CycleGrid,
+    sim: Simulator,
+    one_cycle: (f64, &'static str),
+}
+
+/// What the runs of a response give: each frequency's last period (phases
+/// unwrapped along the frequencies) and its run's summary with its
+/// one-cycle limit; and the prepared runs.
+struct Measured {
+    points: Vec<CyclePoint>,
+    summaries: Vec<(RunSummary, (f64, &'static str))>,
+    prepared: Vec<Prepared>,
+}
+
+/// Validates and compiles every frequency's run of `fr` before running any,
+/// then runs them in parallel.
+fn measure(
+    fr: &FrequencyResponse,
     path: &Path,
     sets: &[String],
     prepare: &(dyn Fn(&mut smact::sim::Scenario) -> Result<()> + Sync),
-) -> Result<Study> {
+) -> Result<Measured> {
     let refused = |e| super::simulate::scenario_error(e, path, sets);
-    let fr = FrequencyResponse::from_doc(doc)
-        .map_err(refused)?
-        .context("no [frequency_response] table")?;
-    // Validate and compile every frequency's run before running any.
     let mut prepared = Vec::new();
     for k in 0..fr.frequencies.len() {
         let (grid, mut sc) = fr.scenario(k).map_err(refused)?;
@@ -94,25 +107,29 @@ pub fn study(
         let sim = Simulator::new(&sc).map_err(refused)?;
         let material = sc.actuator.spec("actuator")?.fiber_material()?;
         let one_cycle = crate::warn::one_cycle_limit(material.fatigue.as_ref());
-        prepared.push((grid, sim, one_cycle));
+        prepared.push(Prepared {
+            grid,
+            sim,
+            one_cycle,
+        });
     }
     let results: Vec<std::result::Result<(CyclePoint, RunSummary), smact::sim::SimError>> =
         prepared
             .par_iter()
-            .map(|(grid, sim, _)| fr.run(*grid, sim))
+            .map(|p| fr.run(p.grid, &p.sim))
             .collect();
     let mut points = Vec::new();
     let mut summaries = Vec::new();
-    for (r, (grid, _, one_cycle)) in results.into_iter().zip(&prepared) {
-        let (p, s) = r.map_err(|e| {
+    for (r, p) in results.into_iter().zip(&prepared) {
+        let (point, s) = r.map_err(|e| {
             AppError::from(e).in_file(format!(
                 "scenario {}, frequency_response at {} Hz",
                 path.display(),
-                number(grid.frequency_hz)
+                number(p.grid.frequency_hz)
             ))
         })?;
-        points.push(p);
-        summaries.push((s, *one_cycle));
+        points.push(point);
+        summaries.push((s, p.one_cycle));
     }
     let mut stroke_phase: Vec<f64> = points.iter().map(|p| p.stroke_phase_deg).collect();
     let mut temp_phase: Vec<f64> = points.iter().map(|p| p.temperature_phase_deg).collect();
@@ -122,6 +139,55 @@ pub fn study(
         p.stroke_phase_deg = *s;
         p.temperature_phase_deg = *t;
     }
+    Ok(Measured {
+        points,
+        summaries,
+        prepared,
+    })
+}
+
+/// The summary figures of a response that `--check-step` compares: each
+/// name (unit in the key) and its value, `None` where undefined.
+fn figures(fr: &FrequencyResponse, points: &[CyclePoint]) -> Vec<(&'static str, Option<f64>)> {
+    let bw = bandwidth(points, fr.config.required_stroke_mm);
+    let low = &points[0];
+    let mut v = vec![
+        ("low_frequency_stroke_mm", Some(low.stroke_pp_mm())),
+        ("low_frequency_amplitude_mm", Some(low.stroke_amplitude_mm)),
+        ("bandwidth_hz", bw.bandwidth_hz),
+        ("harmonic_bandwidth_hz", bw.harmonic_bandwidth_hz),
+    ];
+    if fr.config.required_stroke_mm.is_some() {
+        v.push(("max_frequency_hz", bw.max_frequency_hz));
+    }
+    if let Drive::Tracking(_) = fr.drive {
+        v.push(("low_frequency_tracking_gain", Some(low.tracking_gain())));
+        v.push(("tracking_bandwidth_hz", bw.tracking_bandwidth_hz));
+    }
+    v
+}
+
+/// Runs the frequency response of `doc`. `prepare` applies the command's
+/// per-scenario options (material, diameter) to each frequency's scenario.
+/// With `check_step`, the whole response again at half the step
+/// (`FrequencyResponse::at_half_step`), its summary figures compared in a
+/// `step_check` table as `smact simulate --check-step` compares a run's.
+pub fn study(
+    doc: &ScenarioDoc,
+    path: &Path,
+    sets: &[String],
+    check_step: bool,
+    prepare: &(dyn Fn(&mut smact::sim::Scenario) -> Result<()> + Sync),
+) -> Result<Study> {
+    let refused = |e| super::simulate::scenario_error(e, path, sets);
+    let fr = FrequencyResponse::from_doc(doc)
+        .map_err(refused)?
+        .context("no [frequency_response] table")?;
+    let Measured {
+        points,
+        summaries,
+        prepared,
+    } = measure(&fr, path, sets, prepare)?;
     let required = fr.config.required_stroke_mm;
     let bw = bandwidth(&points, required);
 
@@ -157,10 +223,7 @@ pub fn study(
         .kv("settle_s", fr.settle_s)
         .kv(
             "steps",
-            prepared
-                .iter()
-                .map(|(g, _, _)| g.steps() as i64)
-                .sum::<i64>(),
+            prepared.iter().map(|p| p.grid.steps() as i64).sum::<i64>(),
         )
         .kv("low_frequency_stroke_mm", low.stroke_pp_mm())
         .kv("low_frequency_amplitude_mm", low.stroke_amplitude_mm)
@@ -206,7 +269,7 @@ pub fn study(
         .map(|p| (p.grid.frequency_hz, p.drift_mm))
         .collect();
     crate::warn::not_periodic(&mut r, &drifting, largest, fr.settle_s);
-    if let Some(steady) = fr.steady_temperatures(&prepared[0].1, low) {
+    if let Some(steady) = fr.steady_temperatures(&prepared[0].sim, low) {
         let short = FrequencyResponse::shortfall(low, steady);
         if short > QUASI_STATIC_SHORTFALL {
             crate::warn::not_quasi_static(&mut r, fr.config.from_hz, low, steady, short);
@@ -264,6 +327,70 @@ pub fn study(
          interpolated in log frequency (docs/MODEL-sim.md, \"Frequency response\")",
         number(fr.settle_s),
     ));
+    if check_step {
+        let half = fr.at_half_step().map_err(refused)?;
+        let hm = measure(&half, path, sets, prepare)
+            .context("--check-step: the frequency response at half the step")?;
+        let mut t = Table::new(
+            "step_check",
+            &[
+                "figure",
+                "value",
+                "value_at_half_step",
+                "estimated_error",
+                "relative_error",
+            ],
+        );
+        let mut worst: Option<(&str, f64, f64, f64)> = None;
+        for ((name, a), (_, b)) in figures(&fr, &points)
+            .into_iter()
+            .zip(figures(&half, &hm.points))
+        {
+            let (Some(a), Some(b)) = (a, b) else {
+                continue;
+            };
+            // First-order convergence: the error is about twice the change.
+            let err = 2.0 * (a - b).abs();
+            let rel = if a != 0.0 { err / a.abs() } else { 0.0 };
+            t.push(vec![
+                name.into(),
+                a.into(),
+                b.into(),
+                err.into(),
+                rel.into(),
+            ]);
+            if rel > super::simulate::STEP_CHECK_TOLERANCE && worst.is_none_or(|w| rel > w.3) {
+                worst = Some((name, a, b, rel));
+            }
+        }
+        r.tables.push(t);
+        if let Some((name, a, b, rel)) = worst {
+            let step = format!("{} steps a period at least", fr.config.steps_per_cycle);
+            crate::warn::step_dependent(
+                &mut r,
+                &crate::warn::StepMove {
+                    what: "the frequency response",
+                    name,
+                    value: a,
+                    step: &step,
+                    at_half: b,
+                    relative_error: rel,
+                    advice: "raise frequency_response.steps_per_cycle (and lower time.step_s) and \
+                             check again",
+                },
+            );
+        }
+        r.note(format!(
+            "step_check: the whole response again at half the step ({} steps a period at least{}); \
+             estimated_error = 2 |value - value_at_half_step| (first-order convergence), relative to \
+             the value",
+            half.config.steps_per_cycle,
+            match fr.drive {
+                Drive::Pwm { .. } => ", time.step_s halved",
+                Drive::Tracking(_) => ", time.step_s halved, the same samples",
+            }
+        ));
+    }
     // The figure marks the headline -3 dB point: the stroke's (open loop)
     // or the tracking gain's on the first harmonic (closed loop).
     let (target_pp, mark) = match fr.drive {

@@ -46,7 +46,9 @@ const PLOT_POINTS: u64 = 4_000;
 /// Arguments of `smact simulate`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Scenario file (TOML). See examples/*.toml.
+    /// Scenario file (TOML). See examples/*.toml. A [sweep], [monte_carlo]
+    /// or [frequency_response] table in it makes the command a study of many
+    /// runs (docs/MODEL-sim.md).
     #[arg(required_unless_present = "prototype_pulse")]
     pub scenario: Option<PathBuf>,
     /// Instead of a scenario: the prototype pair's pulse families of thesis
@@ -171,7 +173,7 @@ pub fn study(args: &Args) -> Result<Study> {
         // Flags of a plain run or sweep that a frequency response would
         // otherwise ignore in silence: the flag as given, and why.
         let single = "run one frequency as a plain scenario";
-        let refused: [(Option<String>, String); 6] = [
+        let refused: [(Option<String>, String); 5] = [
             (
                 args.shard.map(|sh| format!("--shard {sh}")),
                 "it runs whole; --shard splits a [sweep]'s runs".into(),
@@ -179,12 +181,6 @@ pub fn study(args: &Args) -> Result<Study> {
             (
                 args.monte_carlo.map(|n| format!("--monte-carlo {n}")),
                 "run a Monte Carlo analysis at one frequency, without the [frequency_response] table"
-                    .into(),
-            ),
-            (
-                args.check_step.then(|| "--check-step".to_string()),
-                "check the step with frequency_response.steps_per_cycle doubled (--set \
-                 frequency_response.steps_per_cycle=400) and compare"
                     .into(),
             ),
             (
@@ -206,7 +202,7 @@ pub fn study(args: &Args) -> Result<Study> {
                 path.display()
             );
         }
-        let mut r = super::frequency::study(&doc, path, &args.set, &prepare)?;
+        let mut r = super::frequency::study(&doc, path, &args.set, args.check_step, &prepare)?;
         if !args.set.is_empty() {
             r.kv("overrides", args.set.join("; "));
         }
@@ -477,19 +473,18 @@ fn step_check(r: &mut Study, done: &[Done], sweep: bool) -> Result<()> {
             }
         }
         if let Some((name, a, b, rel)) = worst {
-            r.warn(
-                "step-dependent",
-                format!(
-                    "{}: {name} is {} at time.step_s = {} s and {} at half that step, an estimated \
-                     error of {} % (twice the change, the results converging at first order in the \
-                     step); check again at a shorter time.step_s (a figure set by a switching \
-                     controller's limit cycle may not converge)",
-                    run_name(d.value),
-                    crate::format::number(a),
-                    crate::format::number(s.step_s),
-                    crate::format::number(b),
-                    crate::format::number(100.0 * rel)
-                ),
+            crate::warn::step_dependent(
+                r,
+                &crate::warn::StepMove {
+                    what: &run_name(d.value),
+                    name,
+                    value: a,
+                    step: &format!("time.step_s = {} s", crate::format::number(s.step_s)),
+                    at_half: b,
+                    relative_error: rel,
+                    advice: "check again at a shorter time.step_s (a figure set by a switching \
+                             controller's limit cycle may not converge)",
+                },
             );
         }
     }

@@ -150,7 +150,6 @@ fn flags_and_values_a_frequency_response_cannot_take_are_refused() {
     for (flags, needle) in [
         (vec!["--shard", "1/2"], "--shard 1/2"),
         (vec!["--monte-carlo", "4"], "--monte-carlo 4"),
-        (vec!["--check-step"], "--check-step"),
         (vec!["--cycles", "1000"], "--cycles"),
         (vec!["--series"], "--series"),
         (vec!["--every", "10"], "--every 10"),
@@ -266,4 +265,47 @@ fn the_tracking_example_reports_its_gain_and_its_bandwidth_from_its_table() {
     let e = col(rows, "tracking_rms_error_mm");
     assert!(e[0] < 0.01 && e[rows.len() - 1] > 0.5, "{e:?}");
     assert!(warning_codes(&j).is_empty(), "{}", j["warnings"]);
+}
+
+#[test]
+fn check_step_runs_the_response_at_half_the_step_and_warns_where_it_moves() {
+    let ex = example();
+    // At the defaults the figures converge: 200 and 400 steps a period put
+    // the stroke's -3 dB point within 0.05 % (measured 0.048 %), under the
+    // 1 % of the run's step check; no warning.
+    let j = json(&["simulate", &ex, "--check-step"]);
+    let rows = j["tables"]["step_check"].as_array().unwrap();
+    let bw = rows.iter().find(|r| r["figure"] == "bandwidth_hz").unwrap();
+    assert_eq!(bw["value"], j["summary"]["bandwidth_hz"]);
+    let (a, b) = (
+        bw["value"].as_f64().unwrap(),
+        bw["value_at_half_step"].as_f64().unwrap(),
+    );
+    assert!((bw["estimated_error"].as_f64().unwrap() - 2.0 * (a - b).abs()).abs() < 1e-15);
+    assert!(bw["relative_error"].as_f64().unwrap() < 0.01, "{bw}");
+    assert!(
+        warnings_of(&j, "step-dependent").is_empty(),
+        "{}",
+        j["warnings"]
+    );
+    // 20 steps a period (the range's least) and a step too long to refine
+    // it: the bandwidths move by several per cent and are warned of.
+    let j = json(&[
+        "simulate",
+        &ex,
+        "--check-step",
+        "--set",
+        "frequency_response.steps_per_cycle=20",
+        "--set",
+        "time.step_s=10",
+        "--set",
+        "frequency_response.points=7",
+    ]);
+    let w = warnings_of(&j, "step-dependent");
+    assert_eq!(w.len(), 1, "{}", j["warnings"]);
+    assert!(
+        w[0].contains("frequency_response.steps_per_cycle"),
+        "{}",
+        w[0]
+    );
 }
