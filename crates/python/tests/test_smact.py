@@ -907,6 +907,31 @@ def test_a_frequency_response_is_a_study_with_numpy_columns():
         smact.study("simulate", str(path), set="frequency_response.points=1")
 
 
+def test_frequency_response_gives_numpy_columns_and_the_clis_summary():
+    path = EXAMPLES / "straight-wire-frequency-response.toml"
+    fr = smact.frequency_response(path, {"frequency_response.points": 4, "input.duty": 0.5})
+    theirs = cli("simulate", path, "--set", "frequency_response.points=4", "--set", "input.duty=0.5")
+    assert fr["summary"] == theirs["summary"]
+    rows = theirs["tables"]["frequency_response"]
+    assert isinstance(fr["stroke_pp_mm"], np.ndarray) and fr["stroke_pp_mm"].dtype == np.float64
+    assert fr["stroke_pp_mm"].tolist() == [r["stroke_pp_mm"] for r in rows]
+    assert fr["warnings"] == []
+    # The closed loop's tracking columns, and the step check on request.
+    tr = smact.frequency_response(
+        EXAMPLES / "straight-wire-tracking.toml", {"frequency_response.points": 3}, check_step=True
+    )
+    assert tr["tracking_gain"][0] == pytest.approx(1.0, abs=1e-2)  # integral action
+    assert {r["figure"] for r in tr["step_check"]} >= {"tracking_bandwidth_hz", "bandwidth_hz"}
+    # Bad input: a value refused by its key, a key that is no str, a file
+    # without the table.
+    with pytest.raises(ValueError, match="frequency_response.points"):
+        smact.frequency_response(path, {"frequency_response.points": 1})
+    with pytest.raises(TypeError, match="overrides"):
+        smact.frequency_response(path, {3: 1})
+    with pytest.raises(ValueError, match="no \\[frequency_response\\] table"):
+        smact.frequency_response(EXAMPLES / "constant-force-step.toml")
+
+
 # --------------------------------------------------------------------- sweeps
 
 

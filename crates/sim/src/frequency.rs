@@ -471,6 +471,16 @@ impl FrequencyResponse {
         Ok(fr)
     }
 
+    /// [`bandwidth`] of this response's points: its required stroke, and its
+    /// scenario's `output.motion_threshold_mm` as the least stroke.
+    pub fn bandwidth(&self, points: &[CyclePoint]) -> Bandwidth {
+        bandwidth(
+            points,
+            self.config.required_stroke_mm,
+            self.nominal.output.motion_threshold_mm,
+        )
+    }
+
     /// The same response at half the step, for a step check: twice the
     /// steps a period (at most the range's 1e5) and half the scenario's
     /// `time.step_s` (a controller's `sample_s` is then twice as many steps:
@@ -806,14 +816,24 @@ pub fn first_fall(f: &[f64], y: &[f64], level: f64) -> Option<f64> {
 /// The -3 dB frequencies of the stroke and of its first harmonic, each
 /// relative to the lowest frequency's, and (with a required stroke) the
 /// highest frequency that still gives it: see the module docs.
-pub fn bandwidth(points: &[CyclePoint], required_stroke_mm: Option<f64>) -> Bandwidth {
+///
+/// `moves_mm` is the least stroke that counts as motion (the scenario's
+/// `output.motion_threshold_mm`): below it at the lowest frequency nothing
+/// moves, and the stroke bandwidths are undefined (rounding noise would
+/// otherwise fall by 3 dB somewhere).
+pub fn bandwidth(
+    points: &[CyclePoint],
+    required_stroke_mm: Option<f64>,
+    moves_mm: f64,
+) -> Bandwidth {
     let f: Vec<f64> = points.iter().map(|p| p.grid.frequency_hz).collect();
     let amp: Vec<f64> = points.iter().map(|p| p.stroke_amplitude_mm).collect();
     let pp: Vec<f64> = points.iter().map(CyclePoint::stroke_pp_mm).collect();
+    let moves = pp.first().is_some_and(|&p| p >= moves_mm);
     let at_3db = |y: &[f64]| {
         let y0 = y.first().copied().unwrap_or(f64::NAN);
         // Nothing moves at the lowest frequency: no bandwidth to speak of.
-        if y0 > 0.0 {
+        if moves && y0 > 0.0 {
             first_fall(&f, y, y0 / 2f64.sqrt())
         } else {
             None

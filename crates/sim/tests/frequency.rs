@@ -216,7 +216,14 @@ fn the_stroke_falls_with_frequency_from_the_quasi_static_one_to_nothing() {
     // The phase lags more at each frequency where the stroke is defined.
     let ph: Vec<f64> = pts.iter().map(|p| p.stroke_phase_deg).collect();
     assert!(ph[0] < 0.0, "{ph:?}");
-    let bw = bandwidth(&pts, Some(0.5 * pp[0]));
+    let bw = bandwidth(&pts, Some(0.5 * pp[0]), 0.01);
+    // A stroke below the motion threshold at the lowest frequency has no
+    // bandwidth: the same points with a threshold above their 4.25 mm.
+    let none = bandwidth(&pts, None, 5.0);
+    assert_eq!(
+        (none.bandwidth_hz, none.harmonic_bandwidth_hz),
+        (None, None)
+    );
     let b = bw.bandwidth_hz.expect("crossed within 0.01-10 Hz");
     let h = bw.harmonic_bandwidth_hz.expect("crossed within 0.01-10 Hz");
     assert!(h < b, "the first harmonic falls first: {bw:?}");
@@ -360,7 +367,7 @@ fn a_pi_loop_tracks_a_slow_sine_and_its_error_obeys_parseval() {
         hi.tracking_gain() < 0.5f64.sqrt() && hi.stroke_phase_deg < -45.0,
         "{hi:?}"
     );
-    let bw = bandwidth(&pts, None);
+    let bw = fr.bandwidth(&pts);
     let b = bw.tracking_bandwidth_hz.expect("crossed within 0.01-2 Hz");
     assert!(b > 0.01 && b < 2.0, "{bw:?}");
     // Parseval: the error's mean square is its mean squared plus half the

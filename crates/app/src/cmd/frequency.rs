@@ -15,7 +15,7 @@ use std::path::Path;
 #[allow(unused_imports)]
 use crate::prelude::*;
 use rayon::prelude::*;
-use smact::sim::frequency::{CyclePoint, Drive, FrequencyResponse, bandwidth, unwrap_phases};
+use smact::sim::frequency::{CyclePoint, Drive, FrequencyResponse, unwrap_phases};
 use smact::sim::{RunSummary, ScenarioDoc, Simulator};
 use smact_plot::{Figure, Panel, Series};
 
@@ -149,7 +149,7 @@ fn measure(
 /// The summary figures of a response that `--check-step` compares: each
 /// name (unit in the key) and its value, `None` where undefined.
 fn figures(fr: &FrequencyResponse, points: &[CyclePoint]) -> Vec<(&'static str, Option<f64>)> {
-    let bw = bandwidth(points, fr.config.required_stroke_mm);
+    let bw = fr.bandwidth(points);
     let low = &points[0];
     let mut v = vec![
         ("low_frequency_stroke_mm", Some(low.stroke_pp_mm())),
@@ -189,7 +189,7 @@ pub fn study(
         prepared,
     } = measure(&fr, path, sets, prepare)?;
     let required = fr.config.required_stroke_mm;
-    let bw = bandwidth(&points, required);
+    let bw = fr.bandwidth(&points);
 
     let nominal = fr.nominal();
     let (name, mut r) = super::simulate::scenario_study("Frequency response", nominal, path);
@@ -275,7 +275,16 @@ pub fn study(
             crate::warn::not_quasi_static(&mut r, fr.config.from_hz, low, steady, short);
         }
     }
-    if bw.bandwidth_hz.is_none() && low.stroke_pp_mm() > 0.0 {
+    let moves = nominal.output.motion_threshold_mm;
+    if low.stroke_pp_mm() < moves {
+        r.note(format!(
+            "the stroke at {} Hz, {} mm, is below the {} mm that counts as motion \
+             (output.motion_threshold_mm): nothing moves, so no bandwidth is given",
+            number(fr.config.from_hz),
+            number(low.stroke_pp_mm()),
+            number(moves)
+        ));
+    } else if bw.bandwidth_hz.is_none() {
         r.note(format!(
             "the stroke stays above 1/sqrt(2) of its value at {} Hz up to {} Hz: \
              the bandwidth is above the sweep (raise frequency_response.to_hz)",

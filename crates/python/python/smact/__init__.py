@@ -1,8 +1,8 @@
 """smact: simulator and design tool for shape-memory-alloy (SMA) actuators.
 
 The physics and every command run in Rust (the extension ``smact._smact``);
-this package adds what is Python's own: the bending actuator's tables as
-numpy arrays, and sweeps on threads or a Dask cluster.
+this package adds what is Python's own: the bending actuator's tables and a
+frequency response as numpy arrays, and sweeps on threads or a Dask cluster.
 
 Units are in every argument and key name: mm, N, MPa, s, A, degC; strains
 are fractions (0.04, not 4 %).
@@ -52,6 +52,7 @@ __all__ = [
     "State",
     "actuators",
     "columns",
+    "frequency_response",
     "materials",
     "study",
     "sweep",
@@ -207,3 +208,62 @@ def sweep(
     n = len(values)
     futures = client.map(_run_one, [text] * n, [base_dir] * n, [key] * n, values, pure=False)
     return client.gather(futures)
+
+
+def _toml_value(name: str, v: Any) -> str:
+    """A Python value as the TOML text of a ``--set KEY=VALUE``."""
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, str):
+        import json
+
+        return json.dumps(v)
+    if isinstance(v, (list, tuple)):
+        return "[" + ", ".join(_toml_value(name, x) for x in v) + "]"
+    if isinstance(v, int):
+        return str(v)
+    return repr(_number(name, v))
+
+
+def frequency_response(
+    scenario: Union[str, os.PathLike],
+    overrides: Optional[Mapping[str, Any]] = None,
+    check_step: bool = False,
+) -> Dict[str, Any]:
+    """The frequency response of the scenario file's ``[frequency_response]``
+    table (``smact simulate SCENARIO``; docs/MODEL-sim.md, "Frequency
+    response"): open loop for a PWM input, closed loop for a controller
+    tracking a sine set point. ``overrides`` are ``--set`` fields
+    (``{"frequency_response.points": 25, "input.duty": 0.3}``).
+
+    Returns the table's columns as float64 numpy arrays, one value per
+    frequency (``frequency_hz``, ``stroke_pp_mm``, ``stroke_amplitude_mm``,
+    ``stroke_phase_deg``, ``temperature_max_c``, ..., closed loop also
+    ``tracking_gain``), with ``summary`` (``bandwidth_hz``,
+    ``max_frequency_hz``, ...), ``warnings`` and, with ``check_step``, the
+    ``step_check`` rows (the whole response again at half the step).
+
+    >>> fr = frequency_response("examples/straight-wire-frequency-response.toml",
+    ...                         {"frequency_response.points": 4})  # doctest: +SKIP
+    >>> fr["frequency_hz"]                                        # doctest: +SKIP
+    array([ 0.01,  0.1 ,  1.  , 10.  ])
+    """
+    words: List[str] = [os.fspath(scenario)]
+    for key, value in (overrides or {}).items():
+        if not isinstance(key, str):
+            raise TypeError(f"overrides: the key {key!r} is invalid: must be a dotted field name (a str)")
+        words += ["--set", f"{key}={_toml_value(key, value)}"]
+    if check_step:
+        words.append("--check-step")
+    s = study("simulate", *words)
+    if "frequency_response" not in s["tables"]:
+        raise ValueError(
+            f"scenario {os.fspath(scenario)} has no [frequency_response] table: add one "
+            "(from_hz, to_hz, points; docs/MODEL-sim.md), or use Simulator.from_toml for one run"
+        )
+    out = columns(s["tables"]["frequency_response"])
+    out["summary"] = s["summary"]
+    out["warnings"] = s["warnings"]
+    if check_step:
+        out["step_check"] = s["tables"]["step_check"]
+    return out
