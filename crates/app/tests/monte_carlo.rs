@@ -357,3 +357,78 @@ fn monte_carlo_refuses_the_flags_it_would_ignore() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn a_frequency_response_monte_carlo_is_its_runs_responses_whatever_the_threads() {
+    // The Flexinol wire's frequency response (5 frequencies, 0.01-10 Hz)
+    // with the room at 15-35 C and the wire's diameter +-2 % (1 sd): each
+    // run is a whole response; its bandwidth's distribution and the stroke
+    // bands must be those of the responses built here, one per drawn run,
+    // through smact_sim alone.
+    let base = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/straight-wire-frequency-response.toml"
+    ))
+    .unwrap()
+    .replace("points = 13", "points = 5");
+    let text = format!(
+        "{base}\n[monte_carlo]\nruns = 9\nseed = 11\n\
+         [[monte_carlo.vary]]\nkey = \"actuator.ambient_c\"\ndist = \"uniform\"\nlow = 15.0\nhigh = 35.0\n\
+         [[monte_carlo.vary]]\nkey = \"actuator.spec.fiber_diameter_mm\"\ndist = \"normal\"\nsd_rel = 0.02\n"
+    );
+    let dir = std::env::temp_dir().join(format!("smact-app-mc-fr-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("fr.toml");
+    std::fs::write(&path, &text).unwrap();
+    let cmd = Command::from_args(["simulate", path.to_str().unwrap(), "--quiet"]).unwrap();
+    let pool = |n| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .unwrap()
+    };
+    let a = pool(1).install(|| smact_app::study(&cmd)).unwrap();
+    let b = pool(2).install(|| smact_app::study(&cmd)).unwrap();
+    assert_eq!(a.tables, b.tables, "1 and 2 threads give the same figures");
+
+    // The reference: each run's document, its response through smact_sim.
+    use smact::sim::frequency::{CyclePoint, FrequencyResponse};
+    let doc = ScenarioDoc::parse(&text).unwrap();
+    let mc = MonteCarlo::from_doc(&doc).unwrap().unwrap();
+    let (mut bws, mut pp_at_01hz) = (Vec::new(), Vec::new());
+    for i in 0..9 {
+        let (_, d) = mc.run_doc(&doc, i).unwrap();
+        let fr = FrequencyResponse::from_doc(&d).unwrap().unwrap();
+        let pts: Vec<CyclePoint> = (0..fr.frequencies.len())
+            .map(|k| {
+                let (g, sc) = fr.scenario(k).unwrap();
+                fr.run(g, &Simulator::new(&sc).unwrap()).unwrap().0
+            })
+            .collect();
+        bws.push(fr.bandwidth(&pts).bandwidth_hz.unwrap());
+        pp_at_01hz.push(pts[1].stroke_pp_mm()); // 0.01 * 1000^(1/4) = 0.0562 Hz
+    }
+    let mut sorted = bws.clone();
+    sorted.sort_by(f64::total_cmp);
+    // defined, mean, sd, min, p5, p50, p95, max: order statistics exactly
+    // (p50 of 9 values is the fifth), the mean to the rounding of 9 terms.
+    let got = row(&a, "bandwidth_hz");
+    assert_eq!(got[0], 9.0);
+    assert_eq!((got[3], got[5], got[7]), (sorted[0], sorted[4], sorted[8]));
+    let mean = bws.iter().sum::<f64>() / 9.0;
+    assert!(
+        (got[1] - mean).abs() <= 1e-12 * mean,
+        "{} vs {mean}",
+        got[1]
+    );
+    // The draws matter: the room and the diameter move the bandwidth (by 4 %
+    // over these nine runs on this coarse grid; 2 % would still tell a study
+    // that ignored the draws, which would give nine equal values).
+    assert!(sorted[8] / sorted[0] > 1.02, "{sorted:?}");
+    // The stroke band at the second frequency: the runs' median.
+    let bands = a.table("frequency_response_bands").unwrap();
+    let mut pp = pp_at_01hz.clone();
+    pp.sort_by(f64::total_cmp);
+    assert_eq!(bands.rows[1][2], smact_app::Value::Num(pp[4]));
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -922,6 +922,15 @@ def test_frequency_response_gives_numpy_columns_and_the_clis_summary():
     )
     assert tr["tracking_gain"][0] == pytest.approx(1.0, abs=1e-2)  # integral action
     assert {r["figure"] for r in tr["step_check"]} >= {"tracking_bandwidth_hz", "bandwidth_hz"}
+    # Tolerances: the bands as numpy columns, ordered at every frequency.
+    mc = smact.frequency_response(
+        EXAMPLES / "straight-wire-frequency-response-monte-carlo.toml",
+        {"frequency_response.points": 3, "monte_carlo.runs": 6},
+    )
+    b = mc["bands"]
+    assert np.all(b["stroke_pp_p5_mm"] <= b["stroke_pp_p50_mm"])
+    assert np.all(b["stroke_pp_p50_mm"] <= b["stroke_pp_p95_mm"])
+    assert {r["figure"] for r in mc["monte_carlo_summary"]} >= {"bandwidth_hz"}
     # Bad input: a value refused by its key, a key that is no str, a file
     # without the table.
     with pytest.raises(ValueError, match="frequency_response.points"):

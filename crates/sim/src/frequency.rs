@@ -272,8 +272,9 @@ impl CyclePoint {
 impl FrequencyResponse {
     /// The document's `[frequency_response]` table, validated against its
     /// scenario; `None` if there is none. The scenario must be driven by
-    /// `[input] kind = "pwm"` without `stop_s`, and have no `[sweep]` or
-    /// `[monte_carlo]` table.
+    /// `[input] kind = "pwm"` without `stop_s` or by a controller tracking a
+    /// sine, and have no `[sweep]` (a `[monte_carlo]` table beside it is the
+    /// caller's: each draw's response, `smact simulate`).
     pub fn from_doc(doc: &ScenarioDoc) -> Result<Option<FrequencyResponse>, SimError> {
         let Some(v) = doc.get("frequency_response") else {
             return Ok(None);
@@ -290,14 +291,6 @@ impl FrequencyResponse {
         let config = smact_fiber::toml_path::from_table::<Wrapper>(&wrapper)
             .map_err(SimError::Parse)?
             .frequency_response;
-        if doc.get("monte_carlo").is_some() {
-            return Err(SimError::invalid(
-                "frequency_response",
-                "(with [monte_carlo])",
-                "cannot be combined with a [monte_carlo] table: run the response of the nominal \
-                 scenario, or a Monte Carlo analysis at one frequency",
-            ));
-        }
         let nominal = doc.scenario()?;
         Self::new(config, nominal).map(Some)
     }

@@ -301,6 +301,7 @@ fn parse_vary(doc: &ScenarioDoc, path: &str, e: &toml::Table) -> Result<Varied, 
         "output",
         "sweep",
         "monte_carlo",
+        "frequency_response",
         "name",
         "description",
     ]
@@ -309,8 +310,9 @@ fn parse_vary(doc: &ScenarioDoc, path: &str, e: &toml::Table) -> Result<Varied, 
         return Err(SimError::invalid(
             format!("{path}.key"),
             &key,
-            "cannot vary: time and output fields are shared by every run (their time series must \
-             line up); vary actuator, load, input or dynamics fields",
+            "cannot vary: time, output and frequency-response fields are shared by every run (their \
+             time series and frequencies must line up); vary actuator, load, input or dynamics \
+             fields",
         ));
     }
     // A count (`actuator.spec.wires`, `disks`): the distributions draw real

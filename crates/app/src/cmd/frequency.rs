@@ -16,6 +16,7 @@ use std::path::Path;
 use crate::prelude::*;
 use rayon::prelude::*;
 use smact::sim::frequency::{CyclePoint, Drive, FrequencyResponse, unwrap_phases};
+use smact::sim::monte_carlo::{MonteCarlo, percentile};
 use smact::sim::{RunSummary, ScenarioDoc, Simulator};
 use smact_plot::{Figure, Panel, Series};
 
@@ -177,10 +178,37 @@ pub fn study(
     path: &Path,
     sets: &[String],
     check_step: bool,
+    runs_override: Option<u64>,
     prepare: &(dyn Fn(&mut smact::sim::Scenario) -> Result<()> + Sync),
 ) -> Result<Study> {
+    let mut doc = doc.clone();
+    if let Some(n) = runs_override {
+        if doc.get("monte_carlo").is_none() {
+            bail!(
+                "--monte-carlo {n}: scenario {} has no [monte_carlo] table saying what varies; add \
+                 one with [[monte_carlo.vary]] entries (docs/MODEL-sim.md) for the distribution of \
+                 the response",
+                path.display()
+            );
+        }
+        super::common::set_count(&mut doc, "monte_carlo.runs", n).context("--monte-carlo")?;
+    }
+    let given: Vec<String> = sets
+        .iter()
+        .cloned()
+        .chain(runs_override.map(|n| format!("monte_carlo.runs={n}")))
+        .collect();
+    let sets = &given[..];
     let refused = |e| super::simulate::scenario_error(e, path, sets);
-    let fr = FrequencyResponse::from_doc(doc)
+    let mc = MonteCarlo::from_doc(&doc).map_err(refused)?;
+    if mc.is_some() && check_step {
+        bail!(
+            "--check-step: scenario {} draws its response's fields from [monte_carlo]; check the \
+             nominal response's step without the table, then run the analysis at that step",
+            path.display()
+        );
+    }
+    let fr = FrequencyResponse::from_doc(&doc)
         .map_err(refused)?
         .context("no [frequency_response] table")?;
     let Measured {
@@ -400,6 +428,12 @@ pub fn study(
             }
         ));
     }
+    let bands = match &mc {
+        Some(mc) => Some(tolerances(
+            &mut r, mc, &doc, &fr, &points, &prepared, path, sets, prepare,
+        )?),
+        None => None,
+    };
     // The figure marks the headline -3 dB point: the stroke's (open loop)
     // or the tracking gain's on the first harmonic (closed loop).
     let (target_pp, mark) = match fr.drive {
@@ -426,7 +460,7 @@ pub fn study(
     };
     r.chart(
         "frequency-response",
-        figure(&name, &points, required, target_pp, mark),
+        figure(&name, &points, required, target_pp, mark, bands.as_deref()),
     );
     Ok(r)
 }
@@ -437,6 +471,7 @@ fn figure(
     required: Option<f64>,
     target_pp: Option<f64>,
     mark: Option<(f64, f64, String)>,
+    bands: Option<&[[f64; 3]]>,
 ) -> Figure {
     let xy = |get: fn(&CyclePoint) -> f64| -> Vec<(f64, f64)> {
         points
@@ -449,8 +484,19 @@ fn figure(
         points[0].grid.frequency_hz,
         points[points.len() - 1].grid.frequency_hz,
     );
-    let mut stroke = Panel::new("Stroke", "Frequency (Hz)", "Stroke (mm)")
-        .log_x()
+    let mut stroke = Panel::new("Stroke", "Frequency (Hz)", "Stroke (mm)").log_x();
+    if let Some(b) = bands {
+        let at = |k: usize| -> Vec<(f64, f64)> {
+            points
+                .iter()
+                .zip(b)
+                .map(|(p, q)| (p.grid.frequency_hz, q[k]))
+                .filter(|(_, y)| y.is_finite())
+                .collect()
+        };
+        stroke = stroke.with(Series::band("5-95 % of runs", &at(0), &at(2)).color(31, 119, 180));
+    }
+    stroke = stroke
         .with(Series::line("peak to peak", xy(|p| p.stroke_pp_mm())).color(31, 119, 180))
         .with(Series::dashed("first harmonic", xy(|p| p.stroke_amplitude_mm)).color(31, 119, 180));
     if let Some(req) = required {
@@ -483,4 +529,123 @@ fn figure(
     .with(Series::line("contraction", xy(|p| p.stroke_phase_deg)).color(31, 119, 180))
     .with(Series::line("temperature", xy(|p| p.temperature_phase_deg)).color(214, 39, 40));
     Figure::row(format!("{name}: frequency response"), vec![stroke, phase])
+}
+
+/// The Monte Carlo analysis of a response (its scenario's `[monte_carlo]`
+/// table): each run draws its fields, as `smact_sim::monte_carlo` does, and
+/// runs the whole response; adds the distribution of every summary figure
+/// (`monte_carlo_summary`) and the 5/50/95 % of the stroke at each frequency
+/// (`frequency_response_bands`, returned for the figure) to `r`.
+#[allow(clippy::too_many_arguments)]
+fn tolerances(
+    r: &mut Study,
+    mc: &MonteCarlo,
+    doc: &ScenarioDoc,
+    fr: &FrequencyResponse,
+    nominal: &[CyclePoint],
+    prepared: &[Prepared],
+    path: &Path,
+    sets: &[String],
+    prepare: &(dyn Fn(&mut smact::sim::Scenario) -> Result<()> + Sync),
+) -> Result<Vec<[f64; 3]>> {
+    let refused = |e| super::simulate::scenario_error(e, path, sets);
+    let steps: f64 = prepared.iter().map(|p| p.grid.steps() as f64).sum();
+    mc.check_work(steps).map_err(refused)?;
+    type Run = (Vec<Option<f64>>, Vec<f64>);
+    let one = |i: u64| -> std::result::Result<Run, String> {
+        let (_, rdoc) = mc.run_doc(doc, i).map_err(|e| e.to_string())?;
+        let fri = FrequencyResponse::from_doc(&rdoc)
+            .map_err(|e| e.to_string())?
+            .ok_or("no [frequency_response] table")?;
+        if fri.frequencies != fr.frequencies {
+            return Err(format!(
+                "its frequencies differ from the nominal response's (a controller's sample_s \
+                 drawn to {} s snaps them elsewhere): vary other fields",
+                fri.nominal()
+                    .input
+                    .controller()
+                    .map_or(f64::NAN, |c| c.sample_s)
+            ));
+        }
+        let m = measure(&fri, path, sets, prepare).map_err(|e| e.to_string())?;
+        let figs = figures(&fri, &m.points)
+            .into_iter()
+            .map(|(_, v)| v)
+            .collect();
+        let pp = m.points.iter().map(CyclePoint::stroke_pp_mm).collect();
+        Ok((figs, pp))
+    };
+    // In index order whatever the thread count: each run's values depend on
+    // its index alone.
+    let results: Vec<std::result::Result<Run, String>> =
+        (0..mc.runs).into_par_iter().map(one).collect();
+    let failed: Vec<(u64, &String)> = results
+        .iter()
+        .enumerate()
+        .filter_map(|(i, r)| r.as_ref().err().map(|e| (i as u64, e)))
+        .collect();
+    let ok: Vec<&Run> = results.iter().filter_map(|r| r.as_ref().ok()).collect();
+    if ok.is_empty() {
+        let (i, e) = failed[0];
+        bail!(
+            "scenario {}: every Monte Carlo run failed; run {i}: {e}",
+            path.display()
+        );
+    }
+    r.kv("runs", mc.runs as i64)
+        .kv("runs_failed", failed.len() as i64)
+        .kv("seed", mc.seed as i64)
+        .kv(
+            "varied",
+            mc.vary
+                .iter()
+                .map(|v| v.key.as_str())
+                .collect::<Vec<_>>()
+                .join(", "),
+        );
+    let names: Vec<&str> = figures(fr, nominal).into_iter().map(|(n, _)| n).collect();
+    let mut t = Table::new("monte_carlo_summary", super::monte_carlo::SUMMARY_COLUMNS);
+    for (k, name) in names.iter().enumerate() {
+        let v: Vec<f64> = ok.iter().filter_map(|(f, _)| f[k]).collect();
+        t.push(super::monte_carlo::distribution_row(name, v));
+    }
+    r.tables.push(t);
+    let mut b = Table::new(
+        "frequency_response_bands",
+        &[
+            "frequency_hz",
+            "stroke_pp_p5_mm",
+            "stroke_pp_p50_mm",
+            "stroke_pp_p95_mm",
+        ],
+    );
+    let mut bands = Vec::new();
+    for (k, &f) in fr.frequencies.iter().enumerate() {
+        let mut col: Vec<f64> = ok.iter().map(|(_, pp)| pp[k]).collect();
+        col.sort_by(f64::total_cmp);
+        let q = [
+            percentile(&col, 0.05),
+            percentile(&col, 0.5),
+            percentile(&col, 0.95),
+        ];
+        b.push_nums(&[f, q[0], q[1], q[2]]);
+        bands.push(q);
+    }
+    r.tables.push(b);
+    if let Some(&(i, e)) = failed.first() {
+        r.note(format!(
+            "{} of {} Monte Carlo runs failed and are left out of the distributions; the first, run \
+             {i}: {e}",
+            failed.len(),
+            mc.runs
+        ));
+    }
+    r.note(format!(
+        "Monte Carlo: {} runs of the whole response, each drawing its values from its own stream \
+         (seed {}, stream = run index), so the result does not depend on the thread count; the \
+         frequency_response table and the warnings are the nominal scenario's; percentiles \
+         interpolate linearly between order statistics",
+        mc.runs, mc.seed
+    ));
+    Ok(bands)
 }

@@ -204,20 +204,7 @@ pub fn study(
     // when the scenario has a controller.
     let controlled = ok.iter().any(|(_, m)| m.summary.control.is_some());
     let figures = figures(controlled);
-    let mut t = Table::new(
-        "monte_carlo_summary",
-        &[
-            "figure",
-            "defined_runs",
-            "mean",
-            "sd",
-            "min",
-            "p5",
-            "p50",
-            "p95",
-            "max",
-        ],
-    );
+    let mut t = Table::new("monte_carlo_summary", SUMMARY_COLUMNS);
     for (fig, get) in &figures {
         let v: Vec<f64> = ok.iter().filter_map(|(_, m)| get(&m.summary)).collect();
         t.push(distribution_row(fig, v));
@@ -306,12 +293,25 @@ pub fn study(
     Ok(r)
 }
 
+/// The columns of a `monte_carlo_summary` table ([`distribution_row`]).
+pub(super) const SUMMARY_COLUMNS: &[&str] = &[
+    "figure",
+    "defined_runs",
+    "mean",
+    "sd",
+    "min",
+    "p5",
+    "p50",
+    "p95",
+    "max",
+];
+
 /// The row of the `monte_carlo_summary` table of one figure from its
 /// values over the runs where it is defined (non-finite values left out):
 /// the figure's name, the count, the mean, the sample standard deviation
 /// (divided by n - 1; NaN for a single value), min, 5/50/95 % percentiles
 /// and max.
-fn distribution_row(figure: &str, mut v: Vec<f64>) -> Vec<Value> {
+pub(super) fn distribution_row(figure: &str, mut v: Vec<f64>) -> Vec<Value> {
     v.retain(|x| x.is_finite());
     v.sort_by(f64::total_cmp);
     let n = v.len();

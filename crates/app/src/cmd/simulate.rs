@@ -173,15 +173,10 @@ pub fn study(args: &Args) -> Result<Study> {
         // Flags of a plain run or sweep that a frequency response would
         // otherwise ignore in silence: the flag as given, and why.
         let single = "run one frequency as a plain scenario";
-        let refused: [(Option<String>, String); 5] = [
+        let refused: [(Option<String>, String); 4] = [
             (
                 args.shard.map(|sh| format!("--shard {sh}")),
                 "it runs whole; --shard splits a [sweep]'s runs".into(),
-            ),
-            (
-                args.monte_carlo.map(|n| format!("--monte-carlo {n}")),
-                "run a Monte Carlo analysis at one frequency, without the [frequency_response] table"
-                    .into(),
             ),
             (
                 args.cycles.get()?.map(|_| "--cycles".to_string()),
@@ -193,7 +188,9 @@ pub fn study(args: &Args) -> Result<Study> {
             ),
             (
                 args.series.then(|| "--series".to_string()),
-                format!("it reports one row per frequency, no time series; {single} for its series"),
+                format!(
+                    "it reports one row per frequency, no time series; {single} for its series"
+                ),
             ),
         ];
         if let Some((Some(flag), why)) = refused.into_iter().find(|(f, _)| f.is_some()) {
@@ -202,7 +199,14 @@ pub fn study(args: &Args) -> Result<Study> {
                 path.display()
             );
         }
-        let mut r = super::frequency::study(&doc, path, &args.set, args.check_step, &prepare)?;
+        let mut r = super::frequency::study(
+            &doc,
+            path,
+            &args.set,
+            args.check_step,
+            args.monte_carlo,
+            &prepare,
+        )?;
         if !args.set.is_empty() {
             r.kv("overrides", args.set.join("; "));
         }

@@ -149,7 +149,6 @@ fn flags_and_values_a_frequency_response_cannot_take_are_refused() {
     let ex = example();
     for (flags, needle) in [
         (vec!["--shard", "1/2"], "--shard 1/2"),
-        (vec!["--monte-carlo", "4"], "--monte-carlo 4"),
         (vec!["--cycles", "1000"], "--cycles"),
         (vec!["--series"], "--series"),
         (vec!["--every", "10"], "--every 10"),
@@ -164,6 +163,17 @@ fn flags_and_values_a_frequency_response_cannot_take_are_refused() {
             "{err}"
         );
     }
+    // --monte-carlo N needs a [monte_carlo] table saying what varies.
+    let out = smact()
+        .args(["simulate", ex.as_str(), "--monte-carlo", "4"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--monte-carlo 4") && err.contains("no [monte_carlo] table"),
+        "{err}"
+    );
     // A bad value by --set: usage (2), named by its key path.
     for (set, field) in [
         ("frequency_response.points=1", "frequency_response.points"),
@@ -308,4 +318,54 @@ fn check_step_runs_the_response_at_half_the_step_and_warns_where_it_moves() {
         "{}",
         w[0]
     );
+}
+
+#[test]
+fn the_monte_carlo_example_spreads_the_bandwidth_around_the_nominal_response() {
+    let ex = examples().join("straight-wire-frequency-response-monte-carlo.toml");
+    let j = json(&[
+        "simulate",
+        ex.to_str().unwrap(),
+        "--monte-carlo",
+        "12",
+        "--quiet",
+    ]);
+    assert_eq!(j["summary"]["runs"], 12);
+    assert_eq!(j["summary"]["runs_failed"], 0);
+    let rows = j["tables"]["monte_carlo_summary"].as_array().unwrap();
+    let bw = rows.iter().find(|r| r["figure"] == "bandwidth_hz").unwrap();
+    let q = |k: &str| bw[k].as_f64().unwrap();
+    assert!(
+        q("min") <= q("p5") && q("p5") <= q("p50") && q("p50") <= q("p95") && q("p95") <= q("max")
+    );
+    // The nominal response is in the spread of its draws (a room of 15-35 C
+    // around the example's 25 C, the diameter around its 0.1524 mm).
+    let nominal = j["summary"]["bandwidth_hz"].as_f64().unwrap();
+    assert!(
+        q("min") < nominal && nominal < q("max"),
+        "{nominal} outside {bw}"
+    );
+    // Bands per frequency, ordered, and the same again for the same seed.
+    for b in j["tables"]["frequency_response_bands"].as_array().unwrap() {
+        let (lo, mid, hi) = (
+            b["stroke_pp_p5_mm"].as_f64().unwrap(),
+            b["stroke_pp_p50_mm"].as_f64().unwrap(),
+            b["stroke_pp_p95_mm"].as_f64().unwrap(),
+        );
+        assert!(lo <= mid && mid <= hi, "{b}");
+    }
+    let again = json(&[
+        "simulate",
+        ex.to_str().unwrap(),
+        "--monte-carlo",
+        "12",
+        "--quiet",
+    ]);
+    assert_eq!(again["tables"], j["tables"]);
+    // --check-step is the nominal response's business.
+    let out = smact()
+        .args(["simulate", ex.to_str().unwrap(), "--check-step"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
 }

@@ -241,7 +241,10 @@ def frequency_response(
     ``stroke_phase_deg``, ``temperature_max_c``, ..., closed loop also
     ``tracking_gain``), with ``summary`` (``bandwidth_hz``,
     ``max_frequency_hz``, ...), ``warnings`` and, with ``check_step``, the
-    ``step_check`` rows (the whole response again at half the step).
+    ``step_check`` rows (the whole response again at half the step). With a
+    ``[monte_carlo]`` table in the scenario, also ``monte_carlo_summary``
+    (the rows of each summary figure's distribution) and ``bands`` (the
+    5/50/95 % stroke at each frequency, numpy columns).
 
     >>> fr = frequency_response("examples/straight-wire-frequency-response.toml",
     ...                         {"frequency_response.points": 4})  # doctest: +SKIP
@@ -266,4 +269,7 @@ def frequency_response(
     out["warnings"] = s["warnings"]
     if check_step:
         out["step_check"] = s["tables"]["step_check"]
+    if "monte_carlo_summary" in s["tables"]:
+        out["monte_carlo_summary"] = s["tables"]["monte_carlo_summary"]
+        out["bands"] = columns(s["tables"]["frequency_response_bands"])
     return out
