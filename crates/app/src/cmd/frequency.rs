@@ -201,6 +201,9 @@ pub fn study(
     let sets = &given[..];
     let refused = |e| super::simulate::scenario_error(e, path, sets);
     let mc = MonteCarlo::from_doc(&doc).map_err(refused)?;
+    if let Some(mc) = &mc {
+        super::monte_carlo::refuse_replaced_sets(mc, sets, path)?;
+    }
     if mc.is_some() && check_step {
         bail!(
             "--check-step: scenario {} draws its response's fields from [monte_carlo]; check the \

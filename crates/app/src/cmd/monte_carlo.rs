@@ -110,20 +110,7 @@ pub fn study(
     let mc = MonteCarlo::from_doc(&doc)
         .map_err(refused)?
         .context("no [monte_carlo] table")?;
-    // A --set of a field whose distribution gives its own centre would be
-    // replaced in every run, in silence.
-    for s in sets {
-        let key = super::simulate::set_key(s);
-        if let Some(i) = mc.vary.iter().position(|v| v.key == key && v.own_centre) {
-            return Err(AppError::Usage(format!(
-                "--set {s}: scenario {} draws {key} in every run from monte_carlo.vary[{i}], whose \
-                 distribution gives its own centre (mean, median, or low and high), so the value \
-                 set would be ignored: change the distribution in the file, or centre it on the \
-                 scenario's value (no mean, median, low or high) so that --set moves it",
-                path.display()
-            )));
-        }
-    }
+    refuse_replaced_sets(&mc, sets, path)?;
     let nominal = doc.scenario().map_err(refused)?;
     if nominal.sweep.is_some() {
         bail!(
@@ -291,6 +278,25 @@ pub fn study(
     ));
     r.chart("monte-carlo", band_figure(&name, &times, &cb, &tb));
     Ok(r)
+}
+
+/// Refuses a `--set` of a field whose distribution gives its own centre
+/// (mean, median, or low and high): every run would replace it, in silence.
+/// The one rule of a Monte Carlo analysis and of a frequency response's.
+pub(super) fn refuse_replaced_sets(mc: &MonteCarlo, sets: &[String], path: &Path) -> Result<()> {
+    for s in sets {
+        let key = super::simulate::set_key(s);
+        if let Some(i) = mc.vary.iter().position(|v| v.key == key && v.own_centre) {
+            return Err(AppError::Usage(format!(
+                "--set {s}: scenario {} draws {key} in every run from monte_carlo.vary[{i}], whose \
+                 distribution gives its own centre (mean, median, or low and high), so the value \
+                 set would be ignored: change the distribution in the file, or centre it on the \
+                 scenario's value (no mean, median, low or high) so that --set moves it",
+                path.display()
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// The columns of a `monte_carlo_summary` table ([`distribution_row`]).

@@ -362,6 +362,19 @@ fn the_monte_carlo_example_spreads_the_bandwidth_around_the_nominal_response() {
         "--quiet",
     ]);
     assert_eq!(again["tables"], j["tables"]);
+    // A --set the draws would replace is refused (the room is drawn from
+    // its own 15-35 C in every run), as in any Monte Carlo analysis.
+    let out = smact()
+        .args([
+            "simulate",
+            ex.to_str().unwrap(),
+            "--set",
+            "actuator.ambient_c=30",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("monte_carlo.vary[0]"));
     // --check-step is the nominal response's business.
     let out = smact()
         .args(["simulate", ex.to_str().unwrap(), "--check-step"])
