@@ -181,23 +181,7 @@ pub fn study(
     runs_override: Option<u64>,
     prepare: &(dyn Fn(&mut smact::sim::Scenario) -> Result<()> + Sync),
 ) -> Result<Study> {
-    let mut doc = doc.clone();
-    if let Some(n) = runs_override {
-        if doc.get("monte_carlo").is_none() {
-            bail!(
-                "--monte-carlo {n}: scenario {} has no [monte_carlo] table saying what varies; add \
-                 one with [[monte_carlo.vary]] entries (docs/MODEL-sim.md) for the distribution of \
-                 the response",
-                path.display()
-            );
-        }
-        super::common::set_count(&mut doc, "monte_carlo.runs", n).context("--monte-carlo")?;
-    }
-    let given: Vec<String> = sets
-        .iter()
-        .cloned()
-        .chain(runs_override.map(|n| format!("monte_carlo.runs={n}")))
-        .collect();
+    let (doc, given) = super::monte_carlo::with_runs(doc, path, sets, runs_override)?;
     let sets = &given[..];
     let refused = |e| super::simulate::scenario_error(e, path, sets);
     let mc = MonteCarlo::from_doc(&doc).map_err(refused)?;
@@ -578,23 +562,8 @@ fn tolerances(
         let pp = m.points.iter().map(CyclePoint::stroke_pp_mm).collect();
         Ok((figs, pp))
     };
-    // In index order whatever the thread count: each run's values depend on
-    // its index alone.
-    let results: Vec<std::result::Result<Run, String>> =
-        (0..mc.runs).into_par_iter().map(one).collect();
-    let failed: Vec<(u64, &String)> = results
-        .iter()
-        .enumerate()
-        .filter_map(|(i, r)| r.as_ref().err().map(|e| (i as u64, e)))
-        .collect();
-    let ok: Vec<&Run> = results.iter().filter_map(|r| r.as_ref().ok()).collect();
-    if ok.is_empty() {
-        let (i, e) = failed[0];
-        bail!(
-            "scenario {}: every Monte Carlo run failed; run {i}: {e}",
-            path.display()
-        );
-    }
+    let (ok, failed) = super::monte_carlo::run_all(mc, one, path)?;
+    let ok: Vec<&Run> = ok.iter().map(|(_, r)| r).collect();
     r.kv("runs", mc.runs as i64)
         .kv("runs_failed", failed.len() as i64)
         .kv("seed", mc.seed as i64)
@@ -635,7 +604,7 @@ fn tolerances(
         bands.push(q);
     }
     r.tables.push(b);
-    if let Some(&(i, e)) = failed.first() {
+    if let Some((i, e)) = failed.first() {
         r.note(format!(
             "{} of {} Monte Carlo runs failed and are left out of the distributions; the first, run \
              {i}: {e}",

@@ -89,23 +89,7 @@ pub fn study(
     with_series: bool,
     prepare: &(dyn Fn(&mut smact::sim::Scenario) -> Result<()> + Sync),
 ) -> Result<Study> {
-    let mut doc = doc.clone();
-    if let Some(n) = runs_override {
-        if doc.get("monte_carlo").is_none() {
-            bail!(
-                "--monte-carlo {n}: scenario {} has no [monte_carlo] table saying what varies; add one \
-                 with [[monte_carlo.vary]] entries (key, dist and its parameters; see docs/MODEL-sim.md)",
-                path.display()
-            );
-        }
-        super::common::set_count(&mut doc, "monte_carlo.runs", n).context("--monte-carlo")?;
-    }
-    // What the options gave: the --set assignments and --monte-carlo N.
-    let given: Vec<String> = sets
-        .iter()
-        .cloned()
-        .chain(runs_override.map(|n| format!("monte_carlo.runs={n}")))
-        .collect();
+    let (doc, given) = with_runs(doc, path, sets, runs_override)?;
     let refused = |e| super::simulate::scenario_error(e, path, &given);
     let mc = MonteCarlo::from_doc(&doc)
         .map_err(refused)?
@@ -151,27 +135,8 @@ pub fn study(
             temperature: sink.temperature,
         })
     };
-    // In index order whatever the thread count: each run's values depend on
-    // its index alone.
-    let results: Vec<std::result::Result<McRun, String>> =
-        (0..mc.runs).into_par_iter().map(one).collect();
-    let failed: Vec<(u64, &String)> = results
-        .iter()
-        .enumerate()
-        .filter_map(|(i, r)| r.as_ref().err().map(|e| (i as u64, e)))
-        .collect();
-    let ok: Vec<(u64, &McRun)> = results
-        .iter()
-        .enumerate()
-        .filter_map(|(i, r)| r.as_ref().ok().map(|r| (i as u64, r)))
-        .collect();
-    if ok.is_empty() {
-        let (i, e) = failed[0];
-        bail!(
-            "scenario {}: every Monte Carlo run failed; run {i}: {e}",
-            path.display()
-        );
-    }
+    let (ok, failed) = run_all(&mc, one, path)?;
+    let ok: Vec<(u64, &McRun)> = ok.iter().map(|(i, m)| (*i, m)).collect();
     let (name, mut r) = super::simulate::scenario_study("Monte Carlo", &nominal, path);
     r.kv("runs", mc.runs as i64)
         .kv("runs_failed", failed.len() as i64)
@@ -262,7 +227,7 @@ pub fn study(
         }
         r.tables.push(runs);
     }
-    if let Some(&(i, e)) = failed.first() {
+    if let Some((i, e)) = failed.first() {
         r.note(format!(
             "{} of {} runs failed and are left out of the figures; the first, run {i}: {e}",
             failed.len(),
@@ -278,6 +243,67 @@ pub fn study(
     ));
     r.chart("monte-carlo", band_figure(&name, &times, &cb, &tb));
     Ok(r)
+}
+
+/// `doc` with `--monte-carlo N` applied (`runs_override`: the runs of its
+/// `[monte_carlo]` table, which it must have), and what the options gave:
+/// the `--set` assignments and `monte_carlo.runs=N` (so that a value they
+/// gave that is refused exits 2). The one rule of every Monte Carlo study.
+pub(super) fn with_runs(
+    doc: &ScenarioDoc,
+    path: &Path,
+    sets: &[String],
+    runs_override: Option<u64>,
+) -> Result<(ScenarioDoc, Vec<String>)> {
+    let mut doc = doc.clone();
+    if let Some(n) = runs_override {
+        if doc.get("monte_carlo").is_none() {
+            bail!(
+                "--monte-carlo {n}: scenario {} has no [monte_carlo] table saying what varies; add one \
+                 with [[monte_carlo.vary]] entries (key, dist and its parameters; see docs/MODEL-sim.md)",
+                path.display()
+            );
+        }
+        super::common::set_count(&mut doc, "monte_carlo.runs", n).context("--monte-carlo")?;
+    }
+    let given: Vec<String> = sets
+        .iter()
+        .cloned()
+        .chain(runs_override.map(|n| format!("monte_carlo.runs={n}")))
+        .collect();
+    Ok((doc, given))
+}
+
+/// The runs of an analysis that succeeded and those that failed (with why),
+/// each with its run index.
+pub(super) type Outcomes<R> = (Vec<(u64, R)>, Vec<(u64, String)>);
+
+/// Runs `one` for every run index of `mc`, in parallel, the results in
+/// index order whatever the thread count (each run's values depend on its
+/// index alone): the runs that succeeded and those that failed, with their
+/// indices. Fails when every run failed (naming the first).
+pub(super) fn run_all<R: Send>(
+    mc: &MonteCarlo,
+    one: impl Fn(u64) -> std::result::Result<R, String> + Sync + Send,
+    path: &Path,
+) -> Result<Outcomes<R>> {
+    let results: Vec<std::result::Result<R, String>> =
+        (0..mc.runs).into_par_iter().map(one).collect();
+    let (mut ok, mut failed) = (Vec::new(), Vec::new());
+    for (i, r) in results.into_iter().enumerate() {
+        match r {
+            Ok(r) => ok.push((i as u64, r)),
+            Err(e) => failed.push((i as u64, e)),
+        }
+    }
+    if ok.is_empty() {
+        let (i, e) = &failed[0];
+        bail!(
+            "scenario {}: every Monte Carlo run failed; run {i}: {e}",
+            path.display()
+        );
+    }
+    Ok((ok, failed))
 }
 
 /// Refuses a `--set` of a field whose distribution gives its own centre
