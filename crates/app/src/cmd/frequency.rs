@@ -567,14 +567,7 @@ fn tolerances(
     r.kv("runs", mc.runs as i64)
         .kv("runs_failed", failed.len() as i64)
         .kv("seed", mc.seed as i64)
-        .kv(
-            "varied",
-            mc.vary
-                .iter()
-                .map(|v| v.key.as_str())
-                .collect::<Vec<_>>()
-                .join(", "),
-        );
+        .kv("varied", super::monte_carlo::varied(mc));
     let names: Vec<&str> = figures(fr, nominal).into_iter().map(|(n, _)| n).collect();
     let mut t = Table::new("monte_carlo_summary", super::monte_carlo::SUMMARY_COLUMNS);
     for (k, name) in names.iter().enumerate() {

@@ -144,14 +144,7 @@ pub fn study(
         .kv("steps", nominal.steps() as i64)
         .kv("step_s", nominal.time.step_s)
         .kv("duration_s", nominal.time.duration_s)
-        .kv(
-            "varied",
-            mc.vary
-                .iter()
-                .map(|v| v.key.as_str())
-                .collect::<Vec<_>>()
-                .join(", "),
-        );
+        .kv("varied", varied(&mc));
     // The distribution of every summary figure, the closed-loop ones too
     // when the scenario has a controller.
     let controlled = ok.iter().any(|(_, m)| m.summary.control.is_some());
@@ -304,6 +297,12 @@ pub(super) fn run_all<R: Send>(
         );
     }
     Ok((ok, failed))
+}
+
+/// The varied fields' keys, in the table's order, for a summary.
+pub(super) fn varied(mc: &MonteCarlo) -> String {
+    let keys: Vec<&str> = mc.vary.iter().map(|v| v.key.as_str()).collect();
+    keys.join(", ")
 }
 
 /// Refuses a `--set` of a field whose distribution gives its own centre
