@@ -153,6 +153,10 @@ pub enum Drive {
     /// `frequency_hz` varied; periods counted from its `start_s`; the first
     /// harmonics are measured against the PWM's, whose phase is `pi duty`.
     Pwm {
+        /// Current while on, A.
+        amplitude_a: f64,
+        /// Current while off, A.
+        base_a: f64,
         /// Fraction of each period that is on.
         duty: f64,
         /// Start of the modulation, s.
@@ -170,7 +174,7 @@ impl Drive {
     /// harmonics are measured against.
     fn reference(&self) -> (f64, f64) {
         match *self {
-            Drive::Pwm { duty, start_s } => (start_s, PI * duty),
+            Drive::Pwm { duty, start_s, .. } => (start_s, PI * duty),
             Drive::Tracking(w) => (w.start_s, PI / 2.0),
         }
     }
@@ -343,10 +347,14 @@ impl FrequencyResponse {
         let drive = match &nominal.input {
             CurrentInput::Pwm {
                 stop_s: None,
+                amplitude_a,
+                base_a,
                 duty,
                 start_s,
                 ..
             } => Drive::Pwm {
+                amplitude_a: *amplitude_a,
+                base_a: *base_a,
                 duty: *duty,
                 start_s: *start_s,
             },
@@ -413,7 +421,7 @@ impl FrequencyResponse {
                 // steps_per_cycle steps; frequencies that snap to the same
                 // period are one.
                 let step = nominal.time.step_s;
-                let quantum = self_sample_s(&nominal);
+                let quantum = sample_period_s(&nominal);
                 let least = (c.steps_per_cycle as f64 * step / quantum).ceil() * quantum;
                 let most = 1.0 / least;
                 if c.to_hz > most * (1.0 + 1e-9) {
@@ -579,11 +587,11 @@ impl FrequencyResponse {
     /// the loss law and the phase's resistance; no latent heat in a steady
     /// state). A period long enough to be quasi-static reaches both.
     pub fn steady_temperatures(&self, sim: &Simulator, point: &CyclePoint) -> Option<(f64, f64)> {
-        let CurrentInput::Pwm {
+        let Drive::Pwm {
             amplitude_a: on,
             base_a: base,
             ..
-        } = self.nominal.input
+        } = self.drive
         else {
             // A controller's current follows its law: no on and off to hold.
             return None;
@@ -612,7 +620,7 @@ impl FrequencyResponse {
 
 /// The sampling period of the scenario's controller, s (validated: a whole
 /// number of steps).
-fn self_sample_s(s: &Scenario) -> f64 {
+fn sample_period_s(s: &Scenario) -> f64 {
     match &s.input {
         CurrentInput::Controller(c) => c.sample_steps(s.time.step_s) as f64 * s.time.step_s,
         _ => s.time.step_s,

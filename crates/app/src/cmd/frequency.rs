@@ -15,7 +15,7 @@ use std::path::Path;
 #[allow(unused_imports)]
 use crate::prelude::*;
 use rayon::prelude::*;
-use smact::sim::frequency::{CyclePoint, Drive, FrequencyResponse, unwrap_phases};
+use smact::sim::frequency::{Bandwidth, CyclePoint, Drive, FrequencyResponse, unwrap_phases};
 use smact::sim::monte_carlo::{MonteCarlo, percentile};
 use smact::sim::{RunSummary, ScenarioDoc, Simulator};
 use smact_plot::{Figure, Panel, Series};
@@ -92,15 +92,27 @@ struct Measured {
     prepared: Vec<Prepared>,
 }
 
+/// What every response of a request is run with: the scenario's file (for
+/// messages), the options' assignments (a value they gave that is refused
+/// exits 2) and the command's per-scenario options.
+struct Runner<'a> {
+    path: &'a Path,
+    sets: &'a [String],
+    prepare: &'a (dyn Fn(&mut smact::sim::Scenario) -> Result<()> + Sync),
+}
+
+impl Runner<'_> {
+    /// A refused scenario value as the command's error.
+    fn refused(&self, e: smact::sim::SimError) -> AppError {
+        super::simulate::scenario_error(e, self.path, self.sets)
+    }
+}
+
 /// Validates and compiles every frequency's run of `fr` before running any,
 /// then runs them in parallel.
-fn measure(
-    fr: &FrequencyResponse,
-    path: &Path,
-    sets: &[String],
-    prepare: &(dyn Fn(&mut smact::sim::Scenario) -> Result<()> + Sync),
-) -> Result<Measured> {
-    let refused = |e| super::simulate::scenario_error(e, path, sets);
+fn measure(fr: &FrequencyResponse, run: &Runner<'_>) -> Result<Measured> {
+    let (path, prepare) = (run.path, run.prepare);
+    let refused = |e| run.refused(e);
     let mut prepared = Vec::new();
     for k in 0..fr.frequencies.len() {
         let (grid, mut sc) = fr.scenario(k).map_err(refused)?;
@@ -147,10 +159,14 @@ fn measure(
     })
 }
 
-/// The summary figures of a response that `--check-step` compares: each
-/// name (unit in the key) and its value, `None` where undefined.
-fn figures(fr: &FrequencyResponse, points: &[CyclePoint]) -> Vec<(&'static str, Option<f64>)> {
-    let bw = fr.bandwidth(points);
+/// The summary figures of a response, in report order: each name (unit in
+/// the key) and its value, `None` where undefined. The one list the
+/// summary, `--check-step` and the Monte Carlo distributions read.
+fn figures(
+    fr: &FrequencyResponse,
+    points: &[CyclePoint],
+    bw: &Bandwidth,
+) -> Vec<(&'static str, Option<f64>)> {
     let low = &points[0];
     let mut v = vec![
         ("low_frequency_stroke_mm", Some(low.stroke_pp_mm())),
@@ -158,14 +174,19 @@ fn figures(fr: &FrequencyResponse, points: &[CyclePoint]) -> Vec<(&'static str, 
         ("bandwidth_hz", bw.bandwidth_hz),
         ("harmonic_bandwidth_hz", bw.harmonic_bandwidth_hz),
     ];
-    if fr.config.required_stroke_mm.is_some() {
-        v.push(("max_frequency_hz", bw.max_frequency_hz));
-    }
     if let Drive::Tracking(_) = fr.drive {
         v.push(("low_frequency_tracking_gain", Some(low.tracking_gain())));
         v.push(("tracking_bandwidth_hz", bw.tracking_bandwidth_hz));
     }
+    if fr.config.required_stroke_mm.is_some() {
+        v.push(("max_frequency_hz", bw.max_frequency_hz));
+    }
     v
+}
+
+/// [`figures`] of a response's points, their bandwidths computed here.
+fn figures_of(fr: &FrequencyResponse, points: &[CyclePoint]) -> Vec<(&'static str, Option<f64>)> {
+    figures(fr, points, &fr.bandwidth(points))
 }
 
 /// Runs the frequency response of `doc`. `prepare` applies the command's
@@ -183,7 +204,12 @@ pub fn study(
 ) -> Result<Study> {
     let (doc, given) = super::monte_carlo::with_runs(doc, path, sets, runs_override)?;
     let sets = &given[..];
-    let refused = |e| super::simulate::scenario_error(e, path, sets);
+    let runner = Runner {
+        path,
+        sets,
+        prepare,
+    };
+    let refused = |e| runner.refused(e);
     let mc = MonteCarlo::from_doc(&doc).map_err(refused)?;
     if let Some(mc) = &mc {
         super::monte_carlo::refuse_replaced_sets(mc, sets, path)?;
@@ -202,35 +228,32 @@ pub fn study(
         points,
         summaries,
         prepared,
-    } = measure(&fr, path, sets, prepare)?;
+    } = measure(&fr, &runner)?;
     let required = fr.config.required_stroke_mm;
     let bw = fr.bandwidth(&points);
 
     let nominal = fr.nominal();
     let (name, mut r) = super::simulate::scenario_study("Frequency response", nominal, path);
     let low = &points[0];
-    match (&nominal.input, fr.drive) {
-        (
-            smact::sim::CurrentInput::Pwm {
-                amplitude_a,
-                duty,
-                base_a,
-                ..
-            },
-            _,
-        ) => {
+    match fr.drive {
+        Drive::Pwm {
+            amplitude_a,
+            base_a,
+            duty,
+            ..
+        } => {
             r.kv("drive", "pwm")
-                .kv("amplitude_a", *amplitude_a)
-                .kv("base_a", *base_a)
-                .kv("duty", *duty);
+                .kv("amplitude_a", amplitude_a)
+                .kv("base_a", base_a)
+                .kv("duty", duty);
         }
-        (smact::sim::CurrentInput::Controller(c), Drive::Tracking(w)) => {
+        Drive::Tracking(w) => {
+            let law = nominal.input.controller().map_or("", |c| c.law.name());
             r.kv("drive", "controller")
-                .kv("control_law", c.law.name())
+                .kv("control_law", law)
                 .kv("target_mean_mm", w.mean_mm)
                 .kv("target_amplitude_mm", w.amplitude_mm);
         }
-        _ => unreachable!("validated: PWM or a controller tracking a sine"),
     }
     r.kv("from_hz", fr.config.from_hz)
         .kv("to_hz", fr.config.to_hz)
@@ -239,18 +262,14 @@ pub fn study(
         .kv(
             "steps",
             prepared.iter().map(|p| p.grid.steps() as i64).sum::<i64>(),
-        )
-        .kv("low_frequency_stroke_mm", low.stroke_pp_mm())
-        .kv("low_frequency_amplitude_mm", low.stroke_amplitude_mm)
-        .kv("bandwidth_hz", bw.bandwidth_hz)
-        .kv("harmonic_bandwidth_hz", bw.harmonic_bandwidth_hz);
-    if let Drive::Tracking(_) = fr.drive {
-        r.kv("low_frequency_tracking_gain", low.tracking_gain())
-            .kv("tracking_bandwidth_hz", bw.tracking_bandwidth_hz);
-    }
-    if let Some(req) = required {
-        r.kv("required_stroke_mm", req)
-            .kv("max_frequency_hz", bw.max_frequency_hz);
+        );
+    let nominal_figures = figures(&fr, &points, &bw);
+    for &(name, value) in &nominal_figures {
+        if let (Some(req), "max_frequency_hz") = (required, name) {
+            // The requirement beside what it gives.
+            r.kv("required_stroke_mm", req);
+        }
+        r.kv(name, value);
     }
     let columns: Vec<PointColumn> = match fr.drive {
         Drive::Pwm { .. } => COLUMNS.to_vec(),
@@ -353,29 +372,15 @@ pub fn study(
     ));
     if check_step {
         let half = fr.at_half_step().map_err(refused)?;
-        let hm = measure(&half, path, sets, prepare)
+        let hm = measure(&half, &runner)
             .context("--check-step: the frequency response at half the step")?;
-        let mut t = Table::new(
-            "step_check",
-            &[
-                "figure",
-                "value",
-                "value_at_half_step",
-                "estimated_error",
-                "relative_error",
-            ],
-        );
+        let mut t = Table::new("step_check", &super::simulate::STEP_CHECK_COLUMNS);
         let mut worst: Option<(&str, f64, f64, f64)> = None;
-        for ((name, a), (_, b)) in figures(&fr, &points)
-            .into_iter()
-            .zip(figures(&half, &hm.points))
-        {
+        for (&(name, a), (_, b)) in nominal_figures.iter().zip(figures_of(&half, &hm.points)) {
             let (Some(a), Some(b)) = (a, b) else {
                 continue;
             };
-            // First-order convergence: the error is about twice the change.
-            let err = 2.0 * (a - b).abs();
-            let rel = if a != 0.0 { err / a.abs() } else { 0.0 };
+            let (err, rel) = super::simulate::step_error(a, b, a.abs());
             t.push(vec![
                 name.into(),
                 a.into(),
@@ -416,35 +421,27 @@ pub fn study(
         ));
     }
     let bands = match &mc {
-        Some(mc) => Some(tolerances(
-            &mut r, mc, &doc, &fr, &points, &prepared, path, sets, prepare,
-        )?),
+        Some(mc) => Some(tolerances(&mut r, mc, &doc, &fr, &points, &runner)?),
         None => None,
     };
     // The figure marks the headline -3 dB point: the stroke's (open loop)
     // or the tracking gain's on the first harmonic (closed loop).
-    let (target_pp, mark) = match fr.drive {
+    let (target_pp, marked, level, what) = match fr.drive {
         Drive::Tracking(w) => (
             Some(2.0 * w.amplitude_mm),
-            bw.tracking_bandwidth_hz.map(|b| {
-                (
-                    b,
-                    w.amplitude_mm / 2f64.sqrt(),
-                    format!("tracking -3 dB at {} Hz", number(b)),
-                )
-            }),
+            bw.tracking_bandwidth_hz,
+            w.amplitude_mm,
+            "tracking ",
         ),
-        Drive::Pwm { .. } => (
-            None,
-            bw.bandwidth_hz.map(|b| {
-                (
-                    b,
-                    low.stroke_pp_mm() / 2f64.sqrt(),
-                    format!("-3 dB at {} Hz", number(b)),
-                )
-            }),
-        ),
+        Drive::Pwm { .. } => (None, bw.bandwidth_hz, low.stroke_pp_mm(), ""),
     };
+    let mark = marked.map(|b| {
+        (
+            b,
+            level / 2f64.sqrt(),
+            format!("{what}-3 dB at {} Hz", number(b)),
+        )
+    });
     r.chart(
         "frequency-response",
         figure(&name, &points, required, target_pp, mark, bands.as_deref()),
@@ -523,21 +520,16 @@ fn figure(
 /// runs the whole response; adds the distribution of every summary figure
 /// (`monte_carlo_summary`) and the 5/50/95 % of the stroke at each frequency
 /// (`frequency_response_bands`, returned for the figure) to `r`.
-#[allow(clippy::too_many_arguments)]
 fn tolerances(
     r: &mut Study,
     mc: &MonteCarlo,
     doc: &ScenarioDoc,
     fr: &FrequencyResponse,
     nominal: &[CyclePoint],
-    prepared: &[Prepared],
-    path: &Path,
-    sets: &[String],
-    prepare: &(dyn Fn(&mut smact::sim::Scenario) -> Result<()> + Sync),
+    run: &Runner<'_>,
 ) -> Result<Vec<[f64; 3]>> {
-    let refused = |e| super::simulate::scenario_error(e, path, sets);
-    let steps: f64 = prepared.iter().map(|p| p.grid.steps() as f64).sum();
-    mc.check_work(steps).map_err(refused)?;
+    let steps: f64 = nominal.iter().map(|p| p.grid.steps() as f64).sum();
+    mc.check_work(steps).map_err(|e| run.refused(e))?;
     type Run = (Vec<Option<f64>>, Vec<f64>);
     let one = |i: u64| -> std::result::Result<Run, String> {
         let (_, rdoc) = mc.run_doc(doc, i).map_err(|e| e.to_string())?;
@@ -554,21 +546,24 @@ fn tolerances(
                     .map_or(f64::NAN, |c| c.sample_s)
             ));
         }
-        let m = measure(&fri, path, sets, prepare).map_err(|e| e.to_string())?;
-        let figs = figures(&fri, &m.points)
+        let m = measure(&fri, run).map_err(|e| e.to_string())?;
+        let figs = figures_of(&fri, &m.points)
             .into_iter()
             .map(|(_, v)| v)
             .collect();
         let pp = m.points.iter().map(CyclePoint::stroke_pp_mm).collect();
         Ok((figs, pp))
     };
-    let (ok, failed) = super::monte_carlo::run_all(mc, one, path)?;
+    let (ok, failed) = super::monte_carlo::run_all(mc, one, run.path)?;
     let ok: Vec<&Run> = ok.iter().map(|(_, r)| r).collect();
     r.kv("runs", mc.runs as i64)
         .kv("runs_failed", failed.len() as i64)
         .kv("seed", mc.seed as i64)
         .kv("varied", super::monte_carlo::varied(mc));
-    let names: Vec<&str> = figures(fr, nominal).into_iter().map(|(n, _)| n).collect();
+    let names: Vec<&str> = figures_of(fr, nominal)
+        .into_iter()
+        .map(|(n, _)| n)
+        .collect();
     let mut t = Table::new("monte_carlo_summary", super::monte_carlo::SUMMARY_COLUMNS);
     for (k, name) in names.iter().enumerate() {
         let v: Vec<f64> = ok.iter().filter_map(|(f, _)| f[k]).collect();

@@ -397,6 +397,23 @@ fn run_name(value: Option<f64>) -> String {
 /// energy (the default steps of the examples are at or below 0.05 %).
 pub const STEP_CHECK_TOLERANCE: f64 = 0.01;
 
+/// The columns of a `step_check` table (a sweep's has `sweep_value` first).
+pub(super) const STEP_CHECK_COLUMNS: [&str; 5] = [
+    "figure",
+    "value",
+    "value_at_half_step",
+    "estimated_error",
+    "relative_error",
+];
+
+/// The estimated error of a figure that is `a` at the step and `b` at half
+/// of it: twice the change (the results converge at first order in the
+/// step), and that relative to `scale` (0 for a scale of 0).
+pub(super) fn step_error(a: f64, b: f64, scale: f64) -> (f64, f64) {
+    let err = 2.0 * (a - b).abs();
+    (err, if scale > 0.0 { err / scale } else { 0.0 })
+}
+
 /// `--check-step`: each run again at half its step (in parallel), every
 /// summary figure compared. The estimated error of the run's figure is
 /// `2 |x(h) - x(h/2)|` (first-order convergence: `x(h) = x* + C h`), and it
@@ -422,13 +439,7 @@ fn step_check(r: &mut Study, done: &[Done], sweep: bool) -> Result<()> {
             sim.run(&mut smact::sim::NullSink).with_context(what)
         })
         .collect();
-    let mut cols = vec![
-        "figure",
-        "value",
-        "value_at_half_step",
-        "estimated_error",
-        "relative_error",
-    ];
+    let mut cols = STEP_CHECK_COLUMNS.to_vec();
     if sweep {
         cols.insert(0, "sweep_value");
     }
@@ -441,7 +452,6 @@ fn step_check(r: &mut Study, done: &[Done], sweep: bool) -> Result<()> {
             let (Some(a), Some(b)) = (get(s), get(&half)) else {
                 continue;
             };
-            let err = 2.0 * (a - b).abs();
             let scale = if name.ends_with("_mm") {
                 s.peak_contraction_mm.abs().max(s.motion_threshold_mm)
             } else if *name == "min_rm" {
@@ -455,7 +465,7 @@ fn step_check(r: &mut Study, done: &[Done], sweep: bool) -> Result<()> {
             } else {
                 a.abs()
             };
-            let rel = if scale > 0.0 { err / scale } else { 0.0 };
+            let (err, rel) = step_error(a, b, scale);
             let mut row = vec![
                 Value::from(*name),
                 a.into(),

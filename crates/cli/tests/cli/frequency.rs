@@ -155,21 +155,14 @@ fn flags_and_values_a_frequency_response_cannot_take_are_refused() {
     ] {
         let mut args = vec!["simulate", ex.as_str()];
         args.extend(flags);
-        let out = smact().args(&args).output().unwrap();
-        assert_eq!(out.status.code(), Some(2), "{args:?}");
-        let err = String::from_utf8_lossy(&out.stderr);
+        let err = stderr_of(&args, 2);
         assert!(
             err.contains(needle) && err.contains("[frequency_response]"),
             "{err}"
         );
     }
     // --monte-carlo N needs a [monte_carlo] table saying what varies.
-    let out = smact()
-        .args(["simulate", ex.as_str(), "--monte-carlo", "4"])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = stderr_of(&["simulate", ex.as_str(), "--monte-carlo", "4"], 2);
     assert!(
         err.contains("--monte-carlo 4") && err.contains("no [monte_carlo] table"),
         "{err}"
@@ -188,12 +181,7 @@ fn flags_and_values_a_frequency_response_cannot_take_are_refused() {
         ),
         ("input.stop_s=3.0", "input.stop_s"),
     ] {
-        let out = smact()
-            .args(["simulate", &ex, "--set", set])
-            .output()
-            .unwrap();
-        assert_eq!(out.status.code(), Some(2), "{set}");
-        let err = String::from_utf8_lossy(&out.stderr);
+        let err = stderr_of(&["simulate", &ex, "--set", set], 2);
         assert!(
             err.contains(field) && !err.contains("panicked"),
             "{set}: {err}"
@@ -208,12 +196,7 @@ fn flags_and_values_a_frequency_response_cannot_take_are_refused() {
     );
     assert!(text.contains("kind = \"constant\""));
     std::fs::write(&bad, text).unwrap();
-    let out = smact()
-        .args(["simulate", bad.to_str().unwrap()])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(1));
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = stderr_of(&["simulate", bad.to_str().unwrap()], 1);
     assert!(
         err.contains("input.kind") && err.contains("\"pwm\""),
         "{err}"
@@ -271,7 +254,13 @@ fn the_tracking_example_reports_its_gain_and_its_bandwidth_from_its_table() {
     let w = (bw.ln() - f[k - 1].ln()) / (f[k].ln() - f[k - 1].ln());
     let at = gain[k - 1] + w * (gain[k] - gain[k - 1]);
     assert!((at / level - 1.0).abs() < 1e-9, "{at} at {bw} Hz");
-    // The RMS error grows with frequency once the loop stops following.
+    // The RMS error grows with frequency once the loop stops following: at
+    // 0.01 Hz it is the residual of a gain within 1 % of 1 (at most about
+    // 0.01 mm / sqrt(2) for the first harmonic's part); at 2 Hz the gain is
+    // below 1/sqrt(2) with a lag past 45 degrees (tests/frequency.rs of the
+    // sim crate), and Parseval puts the error at |1 - g e^(i phi)| / sqrt(2)
+    // of the 1 mm amplitude or more, above 0.5 mm for any g <= 0.29 or lag
+    // past 90 degrees, as the table's first harmonic of about 0.12 mm is.
     let e = col(rows, "tracking_rms_error_mm");
     assert!(e[0] < 0.01 && e[rows.len() - 1] > 0.5, "{e:?}");
     assert!(warning_codes(&j).is_empty(), "{}", j["warnings"]);
@@ -364,21 +353,9 @@ fn the_monte_carlo_example_spreads_the_bandwidth_around_the_nominal_response() {
     assert_eq!(again["tables"], j["tables"]);
     // A --set the draws would replace is refused (the room is drawn from
     // its own 15-35 C in every run), as in any Monte Carlo analysis.
-    let out = smact()
-        .args([
-            "simulate",
-            ex.to_str().unwrap(),
-            "--set",
-            "actuator.ambient_c=30",
-        ])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("monte_carlo.vary[0]"));
+    let ex = ex.to_str().unwrap();
+    let err = stderr_of(&["simulate", ex, "--set", "actuator.ambient_c=30"], 2);
+    assert!(err.contains("monte_carlo.vary[0]"));
     // --check-step is the nominal response's business.
-    let out = smact()
-        .args(["simulate", ex.to_str().unwrap(), "--check-step"])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(2));
+    stderr_of(&["simulate", ex, "--check-step"], 2);
 }

@@ -38,6 +38,13 @@ pub fn fails_with(args: &[&str], needle: &str) {
     assert!(!err.contains("panicked"), "{err}");
 }
 
+/// Runs `smact ARGS`, which must exit with `code`, and returns its stderr.
+pub fn stderr_of(args: &[&str], code: i32) -> String {
+    let out = smact().args(args).output().unwrap();
+    assert_eq!(out.status.code(), Some(code), "{args:?}");
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
 /// The repository's `examples/` directory.
 pub fn examples() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples")
